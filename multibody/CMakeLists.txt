@@ -1,0 +1,1 @@
+pemo_add_module(multibody DEPS pemo::core Eigen3::Eigen PRIVATE_DEPS urdfdom::urdfdom_model)

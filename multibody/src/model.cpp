@@ -1,0 +1,22 @@
+#include "pemo/multibody/model.hpp"
+
+#include <pemo/core/error.hpp>
+
+namespace pemo::multibody {
+
+int Model::jointIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].name == name) return static_cast<int>(i);
+  }
+  throw InputError((source.empty() ? std::string("model") : source) + ": no movable joint '" +
+                   name + "'");
+}
+
+std::vector<std::string> Model::jointNames() const {
+  std::vector<std::string> names;
+  names.reserve(joints.size());
+  for (const Joint& j : joints) names.push_back(j.name);
+  return names;
+}
+
+}  // namespace pemo::multibody
