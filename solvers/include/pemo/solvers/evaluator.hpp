@@ -1,0 +1,110 @@
+#pragma once
+
+#include <chrono>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pemo/solvers/nlp_problem.hpp"
+#include "pemo/solvers/solve_result.hpp"
+#include "pemo/solvers/solver_options.hpp"
+
+namespace pemo::solvers {
+
+/// Why an Evaluator asked the backend to stop.
+enum class StopReason {
+  None,
+  NonFinite,  ///< an evaluation produced NaN or Inf
+  Exception,  ///< an evaluation hook threw
+  UserStop,   ///< the iteration callback returned false
+  TimeLimit,  ///< the wall-time limit was reached
+};
+
+/// The only way a backend reaches an NlpProblem. It holds the problem's structure (read once),
+/// caches values and derivatives per x (so f, grad f, c and J requested separately at one x cost
+/// one call of each hook), counts requests, checks every output for NaN/Inf, captures hook
+/// exceptions, and runs the iteration callback and the wall-time limit. Once a stop reason is
+/// set, every evaluation returns false without calling the problem again, so a backend that
+/// ignores one failure cannot loop on hooks. All buffers are allocated in the constructor.
+class Evaluator {
+ public:
+  /// Reads sizes, bounds, structure and x0 from `problem` (which the caller has validated).
+  Evaluator(NlpProblem& problem, const SolverOptions& options);
+
+  int numVariables() const { return n_; }
+  int numConstraints() const { return m_; }
+  int jacobianNonzeros() const { return static_cast<int>(jacobian_.size()); }
+  int hessianNonzeros() const { return static_cast<int>(hessian_.size()); }
+  bool hasHessian() const { return hasHessian_; }
+  const Eigen::VectorXd& variableLower() const { return xLower_; }
+  const Eigen::VectorXd& variableUpper() const { return xUpper_; }
+  const Eigen::VectorXd& constraintLower() const { return cLower_; }
+  const Eigen::VectorXd& constraintUpper() const { return cUpper_; }
+  const Eigen::VectorXd& initialGuess() const { return x0_; }
+  const std::vector<SparseEntry>& jacobianStructure() const { return jacobian_; }
+  const std::vector<SparseEntry>& hessianStructure() const { return hessian_; }
+
+  /// Each writes the requested quantity for x (n values) into the output array (f; n; m; nnz;
+  /// Hessian nnz) and returns true, or returns false when the solve must stop (stopReason()).
+  bool objective(const double* x, double& f);
+  bool gradient(const double* x, double* grad);
+  bool constraints(const double* x, double* c);
+  bool jacobianValues(const double* x, double* values);
+  bool hessianValues(const double* x, double objFactor, const double* lambda, double* values);
+
+  /// Reports a finished iteration to SolverOptions::onIteration with f and the violation at the
+  /// latest evaluated point, then checks the wall-time limit. False: stop (stopReason() says why).
+  bool iterationDone(int iteration);
+  /// Sets StopReason::TimeLimit and returns true when maxWallTime has passed.
+  bool timeLimitReached();
+  /// Seconds since construction.
+  double elapsed() const;
+
+  StopReason stopReason() const { return stop_; }
+  /// One line on why the solve stopped, naming the function ("objective", "gradient",
+  /// "constraints", "jacobian", "hessian") for NaN/Inf and exceptions.
+  const std::string& stopMessage() const { return stopMessage_; }
+  /// The exception a hook threw, if stopReason() == Exception.
+  std::exception_ptr exception() const { return exception_; }
+
+  /// Absolute max violation of the variable bounds by x and of the constraint bounds by c.
+  double maxViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& c) const;
+
+  /// f, c and their max violation at x evaluated after the backend returned, ignoring the stop
+  /// latch (the values may be non-finite). Exceptions from the hook propagate.
+  void finalValues(const Eigen::VectorXd& x, double& f, double& violation);
+
+  const EvaluationCounts& counts() const { return counts_; }
+
+ private:
+  bool ensureValues(const double* x);
+  bool ensureDerivatives(const double* x);
+  bool fail(StopReason reason, std::string message);
+  bool allFinite(const Eigen::VectorXd& v, const char* what);
+
+  NlpProblem& problem_;
+  const SolverOptions& options_;
+  int n_;
+  int m_;
+  bool hasHessian_;
+  Eigen::VectorXd xLower_, xUpper_, cLower_, cUpper_, x0_;
+  std::vector<SparseEntry> jacobian_;
+  std::vector<SparseEntry> hessian_;
+
+  // Value cache (f, c at xValues_) and derivative cache (grad, J at xDerivatives_).
+  Eigen::VectorXd xValues_, xDerivatives_, xHessian_;
+  bool valuesValid_ = false;
+  bool derivativesValid_ = false;
+  double f_ = 0.0;
+  Eigen::VectorXd c_, grad_, jac_, lambda_, hess_;
+
+  EvaluationCounts counts_;
+  StopReason stop_ = StopReason::None;
+  std::string stopMessage_;
+  std::exception_ptr exception_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace pemo::solvers

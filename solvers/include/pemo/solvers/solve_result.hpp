@@ -1,0 +1,57 @@
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace pemo::solvers {
+
+/// Why a solve ended, the same vocabulary for every backend (see docs/solvers.md for the map).
+enum class SolveStatus {
+  Solved,          ///< converged to the tolerances, and pemo confirmed feasibility
+  Acceptable,      ///< converged to looser tolerances, feasible by pemo's check
+  IterationLimit,  ///< maxIterations reached
+  TimeLimit,       ///< maxWallTime reached
+  Infeasible,      ///< no feasible point found (or the backend's "solved" point is infeasible)
+  NumericalError,  ///< NaN/Inf in an evaluation, or the backend failed numerically
+  UserStop,        ///< the iteration callback returned false
+  InvalidProblem,  ///< the problem was rejected before or by the backend
+};
+
+/// "solved", "acceptable", "iteration_limit", "time_limit", "infeasible", "numerical_error",
+/// "user_stop", "invalid_problem".
+const char* toString(SolveStatus status);
+
+/// How often the backend asked for each quantity, and how often the problem's hooks actually
+/// ran (the difference is what the per-x cache saved).
+struct EvaluationCounts {
+  int objective = 0;    ///< requests for f
+  int gradient = 0;     ///< requests for grad f
+  int constraints = 0;  ///< requests for c
+  int jacobian = 0;     ///< requests for the Jacobian values
+  int hessian = 0;      ///< calls of evalHessian
+  int valueCalls = 0;       ///< calls of NlpProblem::evalValues
+  int derivativeCalls = 0;  ///< calls of NlpProblem::evalDerivatives
+};
+
+/// Outcome of Solver::solve().
+struct SolveResult {
+  SolveStatus status = SolveStatus::InvalidProblem;
+  std::string solver;          ///< backend name, e.g. "slsqp"
+  int backendCode = 0;         ///< the backend's raw return code
+  std::string backendMessage;  ///< the backend's name for that code
+  std::string message;         ///< pemo's one-line explanation (which function gave NaN, ...)
+  Eigen::VectorXd x;           ///< final point, size n (x0 when the backend never ran)
+  double objective = 0.0;      ///< f(x), re-evaluated by pemo
+  double maxViolation = 0.0;   ///< absolute max violation of bounds and constraints at x
+  int iterations = 0;          ///< backend iterations (NLopt: objective evaluations)
+  EvaluationCounts evaluations;
+  double wallTime = 0.0;       ///< [s]
+
+  /// Solved or Acceptable.
+  bool success() const {
+    return status == SolveStatus::Solved || status == SolveStatus::Acceptable;
+  }
+};
+
+}  // namespace pemo::solvers

@@ -1,0 +1,71 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pemo/solvers/nlp_problem.hpp"
+#include "pemo/solvers/solve_result.hpp"
+#include "pemo/solvers/solver_options.hpp"
+
+namespace pemo::solvers {
+
+class Evaluator;
+
+/// One backend-specific option a backend accepts through SolverOptions::backendOptions.
+struct OptionInfo {
+  std::string name;          ///< full key, e.g. "ipopt.mu_strategy"
+  std::string type;          ///< "number", "integer" or "string"
+  std::string defaultValue;  ///< as text
+  std::string description;   ///< one line
+};
+
+/// A nonlinear-programming backend. solve() is the same for all of them: it checks options and
+/// problem, runs the backend through an Evaluator (cache, counts, NaN checks, callbacks), then
+/// re-evaluates the final point itself, so objective, violation and feasibility never depend on
+/// the backend's word. Backends implement the private hooks only.
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  /// Registry name, e.g. "slsqp", "ipopt".
+  const std::string& name() const { return name_; }
+
+  /// Whether the backend handles equality rows (cLower == cUpper).
+  bool supportsEqualities() const { return doSupportsEqualities(); }
+
+  /// Backend-specific options accepted in SolverOptions::backendOptions.
+  std::vector<OptionInfo> backendOptions() const { return doBackendOptions(); }
+
+  /// Throws pemo::InputError naming the option when a common option is out of range, a key has
+  /// no known prefix, or a key with this backend's prefix is unknown or has an invalid value.
+  void checkOptions(const SolverOptions& options) const;
+
+  /// Solves `problem` from its initial guess. Throws pemo::InputError for invalid options; an
+  /// invalid problem (sizes, structure, bounds, x0) gives status InvalidProblem without running
+  /// the backend; an exception thrown by an evaluation hook is rethrown after the backend has
+  /// returned. Backends that are not thread-safe (Ipopt) serialize themselves.
+  SolveResult solve(NlpProblem& problem, const SolverOptions& options);
+
+ protected:
+  explicit Solver(std::string name) : name_(std::move(name)) {}
+
+ private:
+  /// Prefix of this backend's pass-through keys ("ipopt." or "nlopt.").
+  virtual const char* doOptionPrefix() const = 0;
+  virtual bool doSupportsEqualities() const = 0;
+  virtual std::vector<OptionInfo> doBackendOptions() const = 0;
+  /// Check one pass-through option, `key` without the prefix; throw pemo::InputError if invalid.
+  virtual void doCheckBackendOption(const std::string& key, const std::string& value) const = 0;
+  /// Run the backend. Set result.status (the mapped backend status), backendCode,
+  /// backendMessage, x (size n) and iterations; the rest is filled in by solve(). Evaluations
+  /// go through `evaluator`; when it returns false the backend must stop as soon as it can.
+  virtual void doSolve(Evaluator& evaluator, const SolverOptions& options,
+                       SolveResult& result) = 0;
+
+  std::string name_;
+};
+
+}  // namespace pemo::solvers

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+
+namespace pemo::solvers {
+
+/// Names of the common options, as used in problem files and `--set solver.<name>=...`.
+namespace options {
+inline constexpr const char* kTolerance = "tolerance";
+inline constexpr const char* kConstraintTolerance = "constraint_tolerance";
+inline constexpr const char* kMaxIterations = "max_iterations";
+inline constexpr const char* kMaxWallTime = "max_wall_time";
+inline constexpr const char* kPrintLevel = "print_level";
+/// Prefixes of backend pass-through keys in SolverOptions::backendOptions.
+inline constexpr const char* kIpoptPrefix = "ipopt.";
+inline constexpr const char* kNloptPrefix = "nlopt.";
+}  // namespace options
+
+/// What the iteration callback sees.
+struct IterationInfo {
+  int iteration = 0;         ///< backend iteration (SLSQP/MMA/CCSAQ: objective evaluations)
+  double objective = 0.0;    ///< f at the latest evaluated point
+  double maxViolation = 0.0; ///< absolute max violation of bounds and constraints there
+  double elapsed = 0.0;      ///< wall time since the solve started [s]
+};
+
+/// Options every backend understands, plus checked backend-specific pass-through.
+struct SolverOptions {
+  /// Relative optimality tolerance (Ipopt `tol`; NLopt `ftol_rel` and `xtol_rel`).
+  double tolerance = 1e-8;
+  /// Absolute tolerance on bound and constraint violation; also what pemo uses to decide
+  /// whether a backend's "solved" is feasible.
+  double constraintTolerance = 1e-6;
+  /// Ipopt: iterations; NLopt algorithms: objective evaluations (NLopt counts no iterations).
+  int maxIterations = 3000;
+  /// Wall-clock limit [s]; infinity = none.
+  double maxWallTime = std::numeric_limits<double>::infinity();
+  /// 0 = silent; Ipopt takes it as its print_level (0..12), NLopt MMA/CCSAQ as verbosity.
+  int printLevel = 0;
+  /// Keys "ipopt.<option>" or "nlopt.<option>" with values as text, checked against what the
+  /// chosen backend accepts before it runs; an unknown key or a bad value is a pemo::InputError.
+  /// Keys with the other backend's prefix are ignored, so one map can serve every backend.
+  std::map<std::string, std::string> backendOptions;
+  /// Called once per iteration; returning false stops the solve with status UserStop.
+  std::function<bool(const IterationInfo&)> onIteration;
+};
+
+}  // namespace pemo::solvers
