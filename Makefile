@@ -1,0 +1,47 @@
+# The front door: thin wrappers over `cmake --preset`. Every target installs missing Debian
+# packages first (scripts/debian-packages.txt), so a fresh Debian 12 machine needs nothing else.
+.PHONY: all deps build demo test bench debug asan test-asan install format clean
+
+OUT ?= out
+PREFIX ?= $(CURDIR)/build/install
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	cmake --preset release
+	cmake --build --preset release
+
+# The paper's three studies with both backends: report and figures in $(OUT)/paper/.
+demo: build
+	scripts/demo.sh build/release/bin/pemo $(OUT)
+
+test: build
+	ctest --preset release
+
+bench: deps
+	cmake --preset release
+	cmake --build --preset release --target benchmarks
+	scripts/run-benchmarks.sh build/release
+
+debug: deps
+	cmake --preset debug
+	cmake --build --preset debug
+
+asan: deps
+	cmake --preset asan
+	cmake --build --preset asan
+
+test-asan: asan
+	ctest --preset asan
+
+install: build
+	cmake --install build/release --prefix $(PREFIX)
+
+format:
+	git ls-files '*.cpp' '*.hpp' '*.h' | xargs clang-format -i
+
+clean:
+	rm -rf build

@@ -1,0 +1,7 @@
+file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_executable(pemo ${app_sources})
+target_link_libraries(pemo PRIVATE pemo::pemo CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(pemo PRIVATE PEMO_BUILD_PLUGIN_DIR="${PEMO_BUILD_PLUGIN_DIR}"
+                                        PEMO_INSTALL_PLUGIN_SUBDIR="${PEMO_INSTALL_PLUGIN_DIR}")
+pemo_set_warnings(pemo)
+install(TARGETS pemo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "pemo/core/log.hpp"
+
+namespace pemo::app {
+
+/// What every subcommand shares: the user's verbosity, global search paths, and the exit status
+/// the chosen subcommand decided on.
+struct Context {
+  Log log;
+  std::vector<std::string> pluginPaths;  ///< from --plugin-path, searched before PEMO_PLUGIN_PATH
+  int exitStatus = 0;
+};
+
+/// A subcommand adds itself to `app` and, when chosen, runs from its CLI11 callback and stores
+/// its exit status in `ctx`. Errors are thrown as pemo::Error; main() turns them into a status.
+using RegisterCommand = void (*)(CLI::App& app, Context& ctx);
+
+// One declaration per subcommand, each defined in cmd_<name>.cpp.
+}  // namespace pemo::app

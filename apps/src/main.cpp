@@ -1,0 +1,61 @@
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "pemo/core/error.hpp"
+#include "pemo/core/exit_status.hpp"
+#include "pemo/core/version.hpp"
+
+namespace {
+
+// Every subcommand of the tool; `pemo --help` lists them in this order.
+const std::vector<pemo::app::RegisterCommand> kCommands = {};
+
+int usageError(const std::string& message) {
+  std::cerr << "error: " << message << " (see 'pemo --help')\n";
+  return static_cast<int>(pemo::ExitStatus::InvalidInput);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pemo::app::Context ctx;
+  CLI::App app{
+      "pemo - optimal point-to-point motions of robot arms (Projection Equation, "
+      "B-splines, SQP / interior point)",
+      "pemo"};
+  app.set_version_flag("--version", std::string("pemo ") + PEMO_VERSION_STRING);
+  bool quiet = false;
+  bool verbose = false;
+  app.add_flag("-q,--quiet", quiet, "Print only errors");
+  app.add_flag("-v,--verbose", verbose, "Print details of the work");
+  app.add_option("--plugin-path", ctx.pluginPaths, "Extra folders searched for cost plugins")
+      ->type_name("DIR");
+  app.parse_complete_callback([&] {
+    ctx.log.setVerbosity(quiet     ? pemo::Verbosity::Quiet
+                         : verbose ? pemo::Verbosity::Verbose
+                                   : pemo::Verbosity::Normal);
+  });
+  for (const auto registerCommand : kCommands) registerCommand(app, ctx);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help and --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return usageError(e.what());
+  } catch (const pemo::Error& e) {
+    ctx.log.error(e.what());
+    return static_cast<int>(pemo::exitStatusFor(e));
+  } catch (const std::exception& e) {
+    ctx.log.error(std::string("internal: ") + e.what());
+    return static_cast<int>(pemo::ExitStatus::Internal);
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << app.help();
+    return static_cast<int>(pemo::ExitStatus::InvalidInput);
+  }
+  return ctx.exitStatus;
+}

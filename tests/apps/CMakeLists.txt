@@ -1,0 +1,11 @@
+# CLI tests run the built `pemo` binary as a user would. Add a cli test file with
+# pemo_add_cli_test(<name> SOURCES ...).
+function(pemo_add_cli_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  pemo_add_gtest(${name} SOURCES ${ARG_SOURCES} run_command.cpp LIBS ${ARG_LIBS} pemo::core)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE PEMO_EXECUTABLE="$<TARGET_FILE:pemo>")
+  add_dependencies(${name} pemo)
+endfunction()
+
+pemo_add_cli_test(test_cli_basics SOURCES test_cli_basics.cpp)

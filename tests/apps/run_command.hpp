@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pemo::test {
+
+/// What a finished command printed and returned.
+struct CommandResult {
+  int exitStatus = -1;
+  std::string out;  ///< standard output
+  std::string err;  ///< standard error
+};
+
+/// Runs the built pemo binary with `args` (each shell-quoted), in `workDir` when given.
+CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir = "");
+
+/// Number of lines in `text` (a trailing newline does not start a new line).
+int lineCount(const std::string& text);
+
+}  // namespace pemo::test

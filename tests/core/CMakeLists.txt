@@ -1,0 +1,2 @@
+pemo_add_gtest(test_core SOURCES test_core_errors.cpp test_core_log.cpp test_core_files.cpp
+               LIBS pemo::core)
