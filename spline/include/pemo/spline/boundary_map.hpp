@@ -8,7 +8,8 @@ namespace pemo::spline {
 /// variables x and all control points D (J x n).
 ///
 /// A clamped spline starts at d_0 and leaves it along d_1 − d_0, so
-///   q(0) = q0, q̇(0) = 0   ⇔  d_0 = d_1 = q0,      q(t_f) = qf, q̇(t_f) = 0 ⇔ d_{n-2} = d_{n-1} = qf,
+///   q(0) = q0, q̇(0) = 0   ⇔  d_0 = d_1 = q0,      q(t_f) = qf, q̇(t_f) = 0 ⇔ d_{n-2} = d_{n-1} =
+///   qf,
 /// and with zeroEndAcceleration also d_2 = q0, d_{n-3} = qf (q̈ = 0 at both ends). These hold
 /// for every clamped knot vector and degree ≥ 1 (≥ 2 for the acceleration), so the conditions
 /// become fixed control points, not constraints.

@@ -30,7 +30,6 @@ struct SampledBasis {
 /// Basis matrices of `basis` at `taus` for derivative orders 0..maxOrder (≤ 3), with respect to
 /// τ (the caller scales order k by 1 / t_f^k). Throws InputError for τ outside [0, 1] or a bad
 /// order.
-SampledBasis sampleBasis(const BSplineBasis& basis, const Eigen::VectorXd& taus,
-                         int maxOrder = 2);
+SampledBasis sampleBasis(const BSplineBasis& basis, const Eigen::VectorXd& taus, int maxOrder = 2);
 
 }  // namespace pemo::spline
