@@ -44,9 +44,9 @@ extern "C" {
 
 /* What a cost may know about the model, given once at create. */
 typedef struct pemo_cost_model_info {
-  uint32_t nq;                      /* number of (active) joints */
-  const char* const* joint_names;   /* nq names, model joint order */
-  double gravity[3];                /* [m/s^2], root frame */
+  uint32_t nq;                    /* number of (active) joints */
+  const char* const* joint_names; /* nq names, model joint order */
+  double gravity[3];              /* [m/s^2], root frame */
   /* 9 * nq: row-major rotation of each joint's frame before its motion (the URDF <origin>
    * frame) relative to the root frame, evaluated at q = 0. */
   const double* joint_rotation;
@@ -57,13 +57,13 @@ typedef struct pemo_cost_model_info {
 
 /* The quantities at one sample time. */
 typedef struct pemo_cost_sample {
-  double t;             /* [s] */
+  double t; /* [s] */
   uint32_t nq;
-  const double* q;      /* nq, [rad | m] */
-  const double* qd;     /* nq, [rad/s | m/s] */
-  const double* qdd;    /* nq, [rad/s^2 | m/s^2] */
-  const double* tau;    /* nq, generalized joint forces [N m | N], rotor terms included */
-  uint32_t n_wrench;    /* number of joints returned by wrench_joints */
+  const double* q;   /* nq, [rad | m] */
+  const double* qd;  /* nq, [rad/s | m/s] */
+  const double* qdd; /* nq, [rad/s^2 | m/s^2] */
+  const double* tau; /* nq, generalized joint forces [N m | N], rotor terms included */
+  uint32_t n_wrench; /* number of joints returned by wrench_joints */
   /* 6 * n_wrench, in wrench_joints order: W_J = (fx, fy, fz [N], mx, my, mz [N m]) that J's
    * parent exerts on the subtree below J, moment about J's origin, both in J's frame before
    * J moves. */
@@ -88,8 +88,8 @@ typedef struct pemo_cost_descriptor {
   const char* build_fingerprint; /* compiler, C++ ABI, pointer size, SDK ABI version */
 
   /* params_json: a JSON object (the cost parameters of the problem file). */
-  int (*create)(const char* params_json, const pemo_cost_model_info* model, void** out,
-                char* err, size_t err_len);
+  int (*create)(const char* params_json, const pemo_cost_model_info* model, void** out, char* err,
+                size_t err_len);
   /* Never fails; called exactly once per created object. */
   void (*destroy)(void* self);
   /* Joints whose wrenches the cost reads (and whose gradients it writes), by name. */
@@ -129,9 +129,9 @@ PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(void);
 #else
 #define PEMO_COST_CXX11_ABI "n/a"
 #endif
-#define PEMO_COST_BUILD_FINGERPRINT                                                        \
-  PEMO_COST_COMPILER "; cxx11abi=" PEMO_COST_CXX11_ABI                                     \
-                     "; ptr=" PEMO_COST_STR(__SIZEOF_POINTER__) "; abi=" PEMO_COST_STR( \
-                         PEMO_COST_ABI_VERSION)
+#define PEMO_COST_BUILD_FINGERPRINT     \
+  PEMO_COST_COMPILER                    \
+      "; cxx11abi=" PEMO_COST_CXX11_ABI \
+      "; ptr=" PEMO_COST_STR(__SIZEOF_POINTER__) "; abi=" PEMO_COST_STR(PEMO_COST_ABI_VERSION)
 
 #endif /* PEMO_TASKS_COST_ABI_H */

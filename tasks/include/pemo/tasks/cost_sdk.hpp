@@ -120,8 +120,8 @@ class Params {
       if (found) continue;
       std::string list;
       for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      throw ParamError("unknown parameter '" + item.key() + "' (known: " +
-                       (list.empty() ? std::string("none") : list) + ")");
+      throw ParamError("unknown parameter '" + item.key() +
+                       "' (known: " + (list.empty() ? std::string("none") : list) + ")");
     }
   }
 
@@ -135,8 +135,7 @@ class Params {
     return v.get<double>();
   }
   static long toInteger(const std::string& key, const nlohmann::json& v) {
-    if (!v.is_number_integer())
-      throw ParamError("parameter '" + key + "': expected an integer");
+    if (!v.is_number_integer()) throw ParamError("parameter '" + key + "': expected an integer");
     return v.get<long>();
   }
   static std::string toString(const std::string& key, const nlohmann::json& v) {
@@ -239,7 +238,8 @@ namespace detail {
 inline void writeError(char* err, std::size_t len, const char* msg) {
   if (!err || len == 0) return;
   std::size_t n = 0;
-  for (; msg[n] != '\0' && n + 1 < len; ++n) err[n] = (msg[n] == '\n' || msg[n] == '\r') ? ' ' : msg[n];
+  for (; msg[n] != '\0' && n + 1 < len; ++n)
+    err[n] = (msg[n] == '\n' || msg[n] == '\r') ? ' ' : msg[n];
   err[n] = '\0';
 }
 
@@ -279,12 +279,13 @@ inline void checkSample(const Instance& in, const pemo_cost_sample* s) {
 
 template <class C>
 struct Adapter {
-  static_assert(std::is_base_of<Cost, C>::value, "PEMO_COST_PLUGIN: class must derive from pemo::sdk::Cost");
+  static_assert(std::is_base_of<Cost, C>::value,
+                "PEMO_COST_PLUGIN: class must derive from pemo::sdk::Cost");
   static_assert(std::is_constructible<C, const Params&, const ModelInfo&>::value,
                 "PEMO_COST_PLUGIN: class needs a constructor (const Params&, const ModelInfo&)");
 
-  static int create(const char* params, const pemo_cost_model_info* model, void** out,
-                    char* err, std::size_t len) noexcept {
+  static int create(const char* params, const pemo_cost_model_info* model, void** out, char* err,
+                    std::size_t len) noexcept {
     return guarded(err, len, [&] {
       if (!model || !out) throw std::invalid_argument("null model info or output");
       *out = nullptr;
@@ -305,8 +306,8 @@ struct Adapter {
       *names = in.wrenchNamePtrs.data();
     });
   }
-  static int running(void* self, const pemo_cost_sample* s, double* value,
-                     pemo_cost_sample_grad* g, char* err, std::size_t len) noexcept {
+  static int running(void* self, const pemo_cost_sample* s, double* value, pemo_cost_sample_grad* g,
+                     char* err, std::size_t len) noexcept {
     return guarded(err, len, [&] {
       const auto& in = *static_cast<Instance*>(self);
       checkSample(in, s);
@@ -315,7 +316,8 @@ struct Adapter {
     });
   }
   static int hasTerminal(void* self, int32_t* out, char* err, std::size_t len) noexcept {
-    return guarded(err, len, [&] { *out = static_cast<Instance*>(self)->cost->hasTerminal() ? 1 : 0; });
+    return guarded(err, len,
+                   [&] { *out = static_cast<Instance*>(self)->cost->hasTerminal() ? 1 : 0; });
   }
   static int terminal(void* self, const pemo_cost_sample* s, double* value,
                       pemo_cost_sample_grad* g, char* err, std::size_t len) noexcept {
@@ -334,22 +336,22 @@ struct Adapter {
 /// Exports @p ClassName as the plugin's cost named @p NameLiteral (the file must be
 /// pemo_cost_<name>.so for discovery by name; pemo_add_cost_plugin does that). Use once per
 /// plugin, at namespace scope.
-#define PEMO_COST_PLUGIN(ClassName, NameLiteral, VersionLiteral)                      \
+#define PEMO_COST_PLUGIN(ClassName, NameLiteral, VersionLiteral)                         \
   extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(void) { \
-    using PemoCostAdapter_ = ::pemo::sdk::detail::Adapter<ClassName>;                 \
-    static const pemo_cost_descriptor descriptor = {                                  \
-        PEMO_COST_ABI_VERSION,                                                        \
-        static_cast<uint32_t>(sizeof(pemo_cost_descriptor)),                          \
-        NameLiteral,                                                                  \
-        VersionLiteral,                                                               \
-        PEMO_COST_BUILD_FINGERPRINT,                                                  \
-        &PemoCostAdapter_::create,                                                    \
-        &PemoCostAdapter_::destroy,                                                   \
-        &PemoCostAdapter_::wrenchJoints,                                              \
-        &PemoCostAdapter_::running,                                                   \
-        &PemoCostAdapter_::hasTerminal,                                               \
-        &PemoCostAdapter_::terminal};                                                 \
-    return &descriptor;                                                               \
+    using PemoCostAdapter_ = ::pemo::sdk::detail::Adapter<ClassName>;                    \
+    static const pemo_cost_descriptor descriptor = {                                     \
+        PEMO_COST_ABI_VERSION,                                                           \
+        static_cast<uint32_t>(sizeof(pemo_cost_descriptor)),                             \
+        NameLiteral,                                                                     \
+        VersionLiteral,                                                                  \
+        PEMO_COST_BUILD_FINGERPRINT,                                                     \
+        &PemoCostAdapter_::create,                                                       \
+        &PemoCostAdapter_::destroy,                                                      \
+        &PemoCostAdapter_::wrenchJoints,                                                 \
+        &PemoCostAdapter_::running,                                                      \
+        &PemoCostAdapter_::hasTerminal,                                                  \
+        &PemoCostAdapter_::terminal};                                                    \
+    return &descriptor;                                                                  \
   }
 
 #endif  // PEMO_TASKS_COST_SDK_HPP

@@ -1,0 +1,120 @@
+#pragma once
+/// @file
+/// Host side of cost plugins: loading and checking a library, creating and calling its cost.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pemo/tasks/cost_abi.h"
+#include "pemo/tasks/cost_plugin_model.hpp"
+#include "pemo/tasks/cost_plugin_search.hpp"
+
+namespace pemo {
+class SharedLibrary;
+}
+
+namespace pemo::tasks {
+
+/// A loaded cost plugin whose descriptor passed the checks: entry point present, ABI version
+/// and descriptor size equal to pemo's, name, version and every function present.
+class CostLibrary {
+ public:
+  /// Loads @p path; throws pemo::PluginError naming the file when it is missing, not a
+  /// loadable library, has no entry point, or its descriptor does not match.
+  static std::shared_ptr<const CostLibrary> load(const std::string& path);
+  ~CostLibrary();
+
+  const std::string& path() const;
+  const std::string& name() const { return name_; }
+  const std::string& version() const { return version_; }
+  const std::string& buildFingerprint() const { return fingerprint_; }
+  const pemo_cost_descriptor& descriptor() const { return *descriptor_; }
+  /// "cost plugin '<name>' (<path>)", the prefix of every message about it.
+  std::string label() const;
+
+ private:
+  CostLibrary(std::unique_ptr<SharedLibrary> library, const pemo_cost_descriptor* descriptor);
+
+  std::unique_ptr<SharedLibrary> library_;
+  const pemo_cost_descriptor* descriptor_;
+  std::string name_, version_, fingerprint_;
+};
+
+using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+/// The quantities at one sample time, host-side storage (make it with
+/// CostInstance::makeSample(), then fill it in place).
+struct CostSample {
+  double t = 0.0;              ///< [s]
+  Eigen::VectorXd q, qd, qdd;  ///< nq, [rad | m], [../s], [../s^2]
+  Eigen::VectorXd tau;         ///< nq, [N m | N]
+  WrenchMatrix wrench;         ///< 6 x wrenchJoints().size(): column k = (f [N], m [N m])
+};
+
+/// Partial derivatives of L or Phi with respect to CostSample's entries, same shapes.
+struct CostGradient {
+  double t = 0.0;
+  Eigen::VectorXd q, qd, qdd, tau;
+  WrenchMatrix wrench;
+};
+
+/// A cost object created by a plugin. It keeps its library loaded while it lives. Calls go
+/// through a preallocated error buffer: use one instance from one thread at a time.
+class CostInstance {
+ public:
+  /// Creates the cost with parameters @p paramsJson (a JSON object text; empty = none).
+  /// Throws pemo::PluginError with the plugin's own reason if create fails, or if it asks for
+  /// the wrench of a joint the model does not have.
+  static std::unique_ptr<CostInstance> create(std::shared_ptr<const CostLibrary> library,
+                                              const std::string& paramsJson,
+                                              const CostModelInfo& model);
+  ~CostInstance();
+  CostInstance(const CostInstance&) = delete;
+  CostInstance& operator=(const CostInstance&) = delete;
+
+  const CostLibrary& library() const { return *library_; }
+  int nq() const { return nq_; }
+  /// Joints whose wrenches the cost reads, in CostSample::wrench column order.
+  const std::vector<std::string>& wrenchJoints() const { return wrenchJoints_; }
+  /// Model indices of wrenchJoints().
+  const std::vector<int>& wrenchJointIndices() const { return wrenchIndices_; }
+  bool hasTerminal() const { return hasTerminal_; }
+
+  /// Zero sample / gradient of the sizes this cost expects.
+  CostSample makeSample() const;
+  CostGradient makeGradient() const;
+
+  /// L at @p sample; @p grad is overwritten with dL/d(entries). Throws pemo::InputError on
+  /// wrong sizes and pemo::PluginError if the plugin fails or returns a non-finite number.
+  /// Allocates nothing unless it throws.
+  double running(const CostSample& sample, CostGradient& grad);
+  /// Phi at the final sample (t = t_f), like running(). Zero (and a zero gradient) if
+  /// !hasTerminal().
+  double terminal(const CostSample& finalSample, CostGradient& grad);
+
+ private:
+  CostInstance(std::shared_ptr<const CostLibrary> library, void* object, int nq);
+  using Function = decltype(pemo_cost_descriptor::running);
+  void resetGradient(CostGradient& grad) const;
+  double evaluate(Function function, const char* what, const CostSample& sample,
+                  CostGradient& grad);
+
+  std::shared_ptr<const CostLibrary> library_;
+  void* object_;
+  int nq_;
+  std::vector<std::string> wrenchJoints_;
+  std::vector<int> wrenchIndices_;
+  bool hasTerminal_ = false;
+  std::array<char, 1024> error_{};
+};
+
+/// Finds (findCostPlugin), loads and creates the cost @p nameOrPath; throws pemo::PluginError
+/// listing the folders searched when a bare name is not found.
+std::unique_ptr<CostInstance> loadCost(const std::string& nameOrPath,
+                                       const PluginSearchPaths& paths,
+                                       const std::string& paramsJson, const CostModelInfo& model);
+
+}  // namespace pemo::tasks

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "pemo/multibody/model.hpp"
+
+namespace pemo::tasks {
+
+/// What pemo tells a cost plugin about the model when creating it (cost_abi.h's
+/// pemo_cost_model_info, in C++ types).
+struct CostModelInfo {
+  std::vector<std::string> jointNames;         ///< model joint order
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};    ///< [m/s^2], root frame
+  std::vector<Eigen::Matrix3d> jointRotation;  ///< pre-motion frame in root, at q = 0
+  std::vector<bool> jointFrameFixed;           ///< true: parent is the fixed root
+
+  int nq() const { return static_cast<int>(jointNames.size()); }
+};
+
+/// The cost's view of @p model: names, gravity, and each joint's pre-motion frame orientation
+/// composed along the chain at q = 0 (exact for every q where the parent is the root).
+CostModelInfo costModelInfo(const multibody::Model& model);
+
+}  // namespace pemo::tasks

@@ -1,0 +1,212 @@
+#include <cmath>
+#include <sstream>
+
+#include "pemo/core/error.hpp"
+#include "pemo/tasks/cost_plugin.hpp"
+
+namespace pemo::tasks {
+namespace {
+
+std::string formatTime(double t) {
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+void checkSize(const char* what, Eigen::Index actual, Eigen::Index expected) {
+  if (actual != expected)
+    throw InputError(std::string("cost sample: ") + what + " has " + std::to_string(actual) +
+                     " entries, the cost expects " + std::to_string(expected));
+}
+
+// Index of the first non-finite of the @p n values at @p v, or -1.
+Eigen::Index firstNonFinite(const double* v, Eigen::Index n) {
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return i;
+  return -1;
+}
+
+}  // namespace
+
+std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLibrary> library,
+                                                   const std::string& paramsJson,
+                                                   const CostModelInfo& model) {
+  if (!library) throw PluginError("cost plugin: no library given");
+  const int nq = model.nq();
+  if (static_cast<int>(model.jointRotation.size()) != nq ||
+      static_cast<int>(model.jointFrameFixed.size()) != nq)
+    throw InputError("cost model info: " + std::to_string(nq) + " joints but " +
+                     std::to_string(model.jointRotation.size()) + " rotations and " +
+                     std::to_string(model.jointFrameFixed.size()) + " frame flags");
+
+  // C views of the model info, alive only for the create call (the plugin copies them).
+  std::vector<const char*> names;
+  std::vector<double> rotations;
+  std::vector<int32_t> fixed;
+  for (int j = 0; j < nq; ++j) {
+    names.push_back(model.jointNames[j].c_str());
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) rotations.push_back(model.jointRotation[j](a, b));
+    fixed.push_back(model.jointFrameFixed[j] ? 1 : 0);
+  }
+  pemo_cost_model_info info{};
+  info.nq = static_cast<uint32_t>(nq);
+  info.joint_names = names.data();
+  for (int a = 0; a < 3; ++a) info.gravity[a] = model.gravity[a];
+  info.joint_rotation = rotations.data();
+  info.joint_frame_fixed = fixed.data();
+
+  const pemo_cost_descriptor& d = library->descriptor();
+  std::array<char, 1024> err{};
+  void* object = nullptr;
+  if (d.create(paramsJson.c_str(), &info, &object, err.data(), err.size()) != PEMO_COST_OK)
+    throw PluginError(library->label() + ": create failed: " + err.data());
+  if (!object) throw PluginError(library->label() + ": create returned no object");
+  // From here the instance owns the object, so every later throw destroys it.
+  std::unique_ptr<CostInstance> self(new CostInstance(library, object, nq));
+
+  uint32_t count = 0;
+  const char* const* wrenchNames = nullptr;
+  if (d.wrench_joints(object, &count, &wrenchNames, err.data(), err.size()) != PEMO_COST_OK)
+    throw PluginError(library->label() + ": wrench_joints failed: " + err.data());
+  for (uint32_t k = 0; k < count; ++k) {
+    const std::string name = wrenchNames && wrenchNames[k] ? wrenchNames[k] : "";
+    int index = -1;
+    for (int j = 0; j < nq; ++j)
+      if (model.jointNames[j] == name) index = j;
+    if (index < 0)
+      throw PluginError(library->label() + ": asks for the wrench of joint '" + name +
+                        "', which the model does not have");
+    self->wrenchJoints_.push_back(name);
+    self->wrenchIndices_.push_back(index);
+  }
+
+  int32_t terminal = 0;
+  if (d.has_terminal(object, &terminal, err.data(), err.size()) != PEMO_COST_OK)
+    throw PluginError(library->label() + ": has_terminal failed: " + err.data());
+  self->hasTerminal_ = terminal != 0;
+  return self;
+}
+
+CostInstance::CostInstance(std::shared_ptr<const CostLibrary> library, void* object, int nq)
+    : library_(std::move(library)), object_(object), nq_(nq) {}
+
+CostInstance::~CostInstance() {
+  library_->descriptor().destroy(object_);
+}
+
+CostSample CostInstance::makeSample() const {
+  CostSample s;
+  s.q = s.qd = s.qdd = s.tau = Eigen::VectorXd::Zero(nq_);
+  s.wrench = WrenchMatrix::Zero(6, static_cast<Eigen::Index>(wrenchJoints_.size()));
+  return s;
+}
+
+CostGradient CostInstance::makeGradient() const {
+  CostGradient g;
+  g.q = g.qd = g.qdd = g.tau = Eigen::VectorXd::Zero(nq_);
+  g.wrench = WrenchMatrix::Zero(6, static_cast<Eigen::Index>(wrenchJoints_.size()));
+  return g;
+}
+
+double CostInstance::running(const CostSample& sample, CostGradient& grad) {
+  return evaluate(library_->descriptor().running, "running", sample, grad);
+}
+
+double CostInstance::terminal(const CostSample& finalSample, CostGradient& grad) {
+  if (!hasTerminal_) {
+    resetGradient(grad);
+    return 0.0;
+  }
+  return evaluate(library_->descriptor().terminal, "terminal", finalSample, grad);
+}
+
+void CostInstance::resetGradient(CostGradient& grad) const {
+  checkSize("gradient q", grad.q.size(), nq_);
+  checkSize("gradient qd", grad.qd.size(), nq_);
+  checkSize("gradient qdd", grad.qdd.size(), nq_);
+  checkSize("gradient tau", grad.tau.size(), nq_);
+  checkSize("gradient wrench columns", grad.wrench.cols(),
+            static_cast<Eigen::Index>(wrenchJoints_.size()));
+  grad.t = 0.0;
+  grad.q.setZero();
+  grad.qd.setZero();
+  grad.qdd.setZero();
+  grad.tau.setZero();
+  grad.wrench.setZero();
+}
+
+double CostInstance::evaluate(Function function, const char* what, const CostSample& sample,
+                              CostGradient& grad) {
+  const Eigen::Index nw = static_cast<Eigen::Index>(wrenchJoints_.size());
+  checkSize("q", sample.q.size(), nq_);
+  checkSize("qd", sample.qd.size(), nq_);
+  checkSize("qdd", sample.qdd.size(), nq_);
+  checkSize("tau", sample.tau.size(), nq_);
+  checkSize("wrench columns", sample.wrench.cols(), nw);
+  resetGradient(grad);
+
+  pemo_cost_sample s{};
+  s.t = sample.t;
+  s.nq = static_cast<uint32_t>(nq_);
+  s.q = sample.q.data();
+  s.qd = sample.qd.data();
+  s.qdd = sample.qdd.data();
+  s.tau = sample.tau.data();
+  s.n_wrench = static_cast<uint32_t>(nw);
+  s.wrench = sample.wrench.data();
+
+  pemo_cost_sample_grad g{};
+  g.q = grad.q.data();
+  g.qd = grad.qd.data();
+  g.qdd = grad.qdd.data();
+  g.tau = grad.tau.data();
+  g.wrench = grad.wrench.data();
+
+  double value = 0.0;
+  error_[0] = '\0';
+  if (function(object_, &s, &value, &g, error_.data(), error_.size()) != PEMO_COST_OK)
+    throw PluginError(library_->label() + ": " + what + " failed at t = " + formatTime(sample.t) +
+                      " s: " + error_.data());
+  grad.t = g.t;
+  if (!std::isfinite(value))
+    throw PluginError(library_->label() + ": " + what + " returned " + formatTime(value) +
+                      " at t = " + formatTime(sample.t) + " s");
+  struct Part {
+    const char* name;
+    const double* data;
+    Eigen::Index size;
+  };
+  const Part parts[] = {{"t", &grad.t, 1},
+                        {"q", grad.q.data(), grad.q.size()},
+                        {"qd", grad.qd.data(), grad.qd.size()},
+                        {"qdd", grad.qdd.data(), grad.qdd.size()},
+                        {"tau", grad.tau.data(), grad.tau.size()},
+                        {"wrench", grad.wrench.data(), grad.wrench.size()}};
+  for (const Part& part : parts) {
+    const Eigen::Index bad = firstNonFinite(part.data, part.size);
+    if (bad >= 0)
+      throw PluginError(library_->label() + ": " + what + " returned a non-finite derivative " +
+                        "with respect to " + part.name + "[" + std::to_string(bad) +
+                        "] at t = " + formatTime(sample.t) + " s");
+  }
+  return value;
+}
+
+std::unique_ptr<CostInstance> loadCost(const std::string& nameOrPath,
+                                       const PluginSearchPaths& paths,
+                                       const std::string& paramsJson, const CostModelInfo& model) {
+  const auto file = findCostPlugin(nameOrPath, paths);
+  if (!file) {
+    std::string searched;
+    for (const auto& dir : costPluginSearchDirs(paths))
+      searched += (searched.empty() ? "" : ", ") + dir;
+    throw PluginError("cost plugin '" + nameOrPath + "' not found: no " +
+                      costPluginFileName(nameOrPath) + " in " +
+                      (searched.empty() ? std::string("any search folder") : searched) +
+                      " (add a folder with --plugin-path or PEMO_PLUGIN_PATH)");
+  }
+  return CostInstance::create(CostLibrary::load(*file), paramsJson, model);
+}
+
+}  // namespace pemo::tasks
