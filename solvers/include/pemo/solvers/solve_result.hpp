@@ -25,11 +25,11 @@ const char* toString(SolveStatus status);
 /// How often the backend asked for each quantity, and how often the problem's hooks actually
 /// ran (the difference is what the per-x cache saved).
 struct EvaluationCounts {
-  int objective = 0;    ///< requests for f
-  int gradient = 0;     ///< requests for grad f
-  int constraints = 0;  ///< requests for c
-  int jacobian = 0;     ///< requests for the Jacobian values
-  int hessian = 0;      ///< calls of evalHessian
+  int objective = 0;        ///< requests for f
+  int gradient = 0;         ///< requests for grad f
+  int constraints = 0;      ///< requests for c
+  int jacobian = 0;         ///< requests for the Jacobian values
+  int hessian = 0;          ///< calls of evalHessian
   int valueCalls = 0;       ///< calls of NlpProblem::evalValues
   int derivativeCalls = 0;  ///< calls of NlpProblem::evalDerivatives
 };
@@ -46,7 +46,7 @@ struct SolveResult {
   double maxViolation = 0.0;   ///< absolute max violation of bounds and constraints at x
   int iterations = 0;          ///< backend iterations (NLopt: objective evaluations)
   EvaluationCounts evaluations;
-  double wallTime = 0.0;       ///< [s]
+  double wallTime = 0.0;  ///< [s]
 
   /// Solved or Acceptable.
   bool success() const {

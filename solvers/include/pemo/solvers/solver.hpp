@@ -62,8 +62,7 @@ class Solver {
   /// Run the backend. Set result.status (the mapped backend status), backendCode,
   /// backendMessage, x (size n) and iterations; the rest is filled in by solve(). Evaluations
   /// go through `evaluator`; when it returns false the backend must stop as soon as it can.
-  virtual void doSolve(Evaluator& evaluator, const SolverOptions& options,
-                       SolveResult& result) = 0;
+  virtual void doSolve(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) = 0;
 
   std::string name_;
 };

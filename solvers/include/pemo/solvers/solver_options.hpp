@@ -21,10 +21,10 @@ inline constexpr const char* kNloptPrefix = "nlopt.";
 
 /// What the iteration callback sees.
 struct IterationInfo {
-  int iteration = 0;         ///< backend iteration (SLSQP/MMA/CCSAQ: objective evaluations)
-  double objective = 0.0;    ///< f at the latest evaluated point
-  double maxViolation = 0.0; ///< absolute max violation of bounds and constraints there
-  double elapsed = 0.0;      ///< wall time since the solve started [s]
+  int iteration = 0;          ///< backend iteration (SLSQP/MMA/CCSAQ: objective evaluations)
+  double objective = 0.0;     ///< f at the latest evaluated point
+  double maxViolation = 0.0;  ///< absolute max violation of bounds and constraints there
+  double elapsed = 0.0;       ///< wall time since the solve started [s]
 };
 
 /// Options every backend understands, plus checked backend-specific pass-through.

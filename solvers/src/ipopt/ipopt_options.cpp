@@ -1,0 +1,137 @@
+#include "ipopt_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+#include <sstream>
+
+#include <IpRegOptions.hpp>
+
+#include "pemo/core/error.hpp"
+
+namespace pemo::solvers::detail {
+
+namespace {
+
+Ipopt::SmartPtr<Ipopt::RegisteredOptions> registeredOptions() {
+  static const Ipopt::SmartPtr<Ipopt::RegisteredOptions> options = [] {
+    std::lock_guard<std::mutex> lock(ipoptMutex());
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false, false);
+    return app->RegOptions();
+  }();
+  return options;
+}
+
+Ipopt::SmartPtr<const Ipopt::RegisteredOption> lookup(Ipopt::RegisteredOptions& registered,
+                                                      const std::string& name) {
+  Ipopt::SmartPtr<const Ipopt::RegisteredOption> option = registered.GetOption(name);
+  if (!Ipopt::IsValid(option)) {
+    throw InputError("unknown solver option 'ipopt." + name +
+                     "' (not an Ipopt 3.11 option; 'pemo solvers ipopt' lists them)");
+  }
+  return option;
+}
+
+void bad(const std::string& name, const std::string& value, const std::string& why) {
+  throw InputError("solver option 'ipopt." + name + "': '" + value + "' " + why);
+}
+
+double toNumber(const std::string& name, const std::string& value) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || errno == ERANGE || std::isnan(v)) {
+    bad(name, value, "is not a number");
+  }
+  return v;
+}
+
+Ipopt::Index toInteger(const std::string& name, const std::string& value) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || errno == ERANGE || v < -2147483647L || v > 2147483647L) {
+    bad(name, value, "is not an integer");
+  }
+  return static_cast<Ipopt::Index>(v);
+}
+
+}  // namespace
+
+std::mutex& ipoptMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+std::vector<OptionInfo> ipoptOptionList() {
+  std::vector<OptionInfo> list;
+  for (const auto& [name, option] : registeredOptions()->RegisteredOptionsList()) {
+    OptionInfo info;
+    info.name = "ipopt." + name;
+    info.description = option->ShortDescription();
+    std::ostringstream value;
+    switch (option->Type()) {
+      case Ipopt::OT_Number:
+        info.type = "number";
+        value << option->DefaultNumber();
+        break;
+      case Ipopt::OT_Integer:
+        info.type = "integer";
+        value << option->DefaultInteger();
+        break;
+      case Ipopt::OT_String:
+        info.type = "string";
+        value << option->DefaultString();
+        break;
+      case Ipopt::OT_Unknown:
+        info.type = "unknown";
+        break;
+    }
+    info.defaultValue = value.str();
+    list.push_back(info);
+  }
+  return list;
+}
+
+void checkIpoptOption(const std::string& name, const std::string& value) {
+  const auto option = lookup(*registeredOptions(), name);
+  switch (option->Type()) {
+    case Ipopt::OT_Number:
+      if (!option->IsValidNumberSetting(toNumber(name, value))) bad(name, value, "is out of range");
+      return;
+    case Ipopt::OT_Integer:
+      if (!option->IsValidIntegerSetting(toInteger(name, value))) {
+        bad(name, value, "is out of range");
+      }
+      return;
+    case Ipopt::OT_String:
+      if (!option->IsValidStringSetting(value)) bad(name, value, "is not an accepted value");
+      return;
+    case Ipopt::OT_Unknown:
+      bad(name, value, "has an option type pemo cannot set");
+  }
+}
+
+void setIpoptOption(Ipopt::IpoptApplication& app, const std::string& name,
+                    const std::string& value) {
+  // The application's own registry: the shared one may need ipoptMutex(), which the caller holds.
+  const auto option = lookup(*app.RegOptions(), name);
+  bool ok = false;
+  switch (option->Type()) {
+    case Ipopt::OT_Number:
+      ok = app.Options()->SetNumericValue(name, toNumber(name, value));
+      break;
+    case Ipopt::OT_Integer:
+      ok = app.Options()->SetIntegerValue(name, toInteger(name, value));
+      break;
+    case Ipopt::OT_String:
+      ok = app.Options()->SetStringValue(name, value);
+      break;
+    case Ipopt::OT_Unknown:
+      break;
+  }
+  if (!ok) bad(name, value, "was refused by Ipopt");
+}
+
+}  // namespace pemo::solvers::detail

@@ -1,0 +1,147 @@
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <IpIpoptApplication.hpp>
+#include <IpOptionsList.hpp>
+
+#include "builtin_solvers.hpp"
+#include "ipopt_options.hpp"
+#include "pemo/core/error.hpp"
+#include "pemo_tnlp.hpp"
+
+namespace pemo::solvers::detail {
+
+namespace {
+
+const char* returnName(Ipopt::ApplicationReturnStatus code) {
+  switch (code) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
+  }
+  return "unknown Ipopt return status";
+}
+
+SolveStatus mapStatus(Ipopt::ApplicationReturnStatus code, bool feasible) {
+  switch (code) {
+    case Ipopt::Solve_Succeeded:
+      return SolveStatus::Solved;
+    case Ipopt::Solved_To_Acceptable_Level:
+    case Ipopt::Feasible_Point_Found:
+      return SolveStatus::Acceptable;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolveStatus::Infeasible;
+    // Restoration fails both on locally infeasible problems and on numerical trouble; the
+    // final point's violation tells them apart.
+    case Ipopt::Restoration_Failed:
+      return feasible ? SolveStatus::NumericalError : SolveStatus::Infeasible;
+    case Ipopt::User_Requested_Stop:
+      return SolveStatus::UserStop;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return SolveStatus::IterationLimit;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveStatus::TimeLimit;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+    case Ipopt::Invalid_Problem_Definition:
+    case Ipopt::Invalid_Option:
+      return SolveStatus::InvalidProblem;
+    default:
+      return SolveStatus::NumericalError;
+  }
+}
+
+class IpoptSolver final : public Solver {
+ public:
+  IpoptSolver() : Solver("ipopt") {}
+
+ private:
+  const char* doOptionPrefix() const override { return options::kIpoptPrefix; }
+  bool doSupportsEqualities() const override { return true; }
+  std::vector<OptionInfo> doBackendOptions() const override { return ipoptOptionList(); }
+  void doCheckBackendOption(const std::string& key, const std::string& value) const override {
+    checkIpoptOption(key, value);
+  }
+
+  void doSolve(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) override {
+    std::lock_guard<std::mutex> lock(ipoptMutex());
+    // A fresh application per solve: nothing of a previous solve (options, warm start,
+    // journals) can leak into this one.
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+        new Ipopt::IpoptApplication(options.printLevel > 0, false);
+    Ipopt::OptionsList& list = *app->Options();
+    list.SetNumericValue("tol", options.tolerance);
+    list.SetNumericValue("constr_viol_tol", options.constraintTolerance);
+    list.SetIntegerValue("max_iter", options.maxIterations);
+    list.SetIntegerValue("print_level", options.printLevel);
+    if (options.printLevel == 0) list.SetStringValue("sb", "yes");
+    list.SetStringValue("hessian_approximation",
+                        evaluator.hasHessian() ? "exact" : "limited-memory");
+    // Pass-through last, so a user's ipopt.* overrides pemo's choices above.
+    const std::size_t prefix = std::string(options::kIpoptPrefix).size();
+    for (const auto& [key, value] : options.backendOptions) {
+      if (key.compare(0, prefix, options::kIpoptPrefix) == 0) {
+        setIpoptOption(*app, key.substr(prefix), value);
+      }
+    }
+    // "" skips reading an ipopt.opt file from the working directory.
+    const Ipopt::ApplicationReturnStatus init = app->Initialize("");
+    if (init != Ipopt::Solve_Succeeded) {
+      throw SolverError(std::string("ipopt: initialization failed (") + returnName(init) + ")");
+    }
+
+    Ipopt::SmartPtr<PemoTnlp> tnlp = new PemoTnlp(evaluator);
+    const Ipopt::ApplicationReturnStatus code =
+        app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
+
+    result.backendCode = static_cast<int>(code);
+    result.backendMessage = returnName(code);
+    result.status = mapStatus(code, tnlp->finalViolation() <= options.constraintTolerance);
+    result.x = tnlp->x();
+    result.iterations = tnlp->iterations();
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Solver> makeIpoptSolver() {
+  return std::make_unique<IpoptSolver>();
+}
+
+}  // namespace pemo::solvers::detail

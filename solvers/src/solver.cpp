@@ -1,0 +1,116 @@
+#include "pemo/solvers/solver.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "pemo/core/error.hpp"
+#include "pemo/solvers/evaluator.hpp"
+#include "problem_check.hpp"
+
+namespace pemo::solvers {
+
+namespace {
+
+bool startsWith(const std::string& text, const char* prefix) {
+  return text.compare(0, std::strlen(prefix), prefix) == 0;
+}
+
+void require(bool ok, const char* option, const std::string& what) {
+  if (!ok) throw InputError(std::string("solver option '") + option + "' " + what);
+}
+
+// The backend's status is provisional: pemo's own evaluation at the final point decides
+// feasibility, and the Evaluator's stop reason overrides whatever the backend made of the stop.
+void settle(const Evaluator& evaluator, const SolverOptions& options, SolveResult& result) {
+  switch (evaluator.stopReason()) {
+    case StopReason::NonFinite:
+      result.status = SolveStatus::NumericalError;
+      result.message = evaluator.stopMessage();
+      return;
+    case StopReason::UserStop:
+      result.status = SolveStatus::UserStop;
+      result.message = evaluator.stopMessage();
+      return;
+    case StopReason::TimeLimit:
+      result.status = SolveStatus::TimeLimit;
+      result.message = evaluator.stopMessage();
+      return;
+    case StopReason::Exception:
+    case StopReason::None:
+      break;
+  }
+  if (!std::isfinite(result.objective) || !std::isfinite(result.maxViolation)) {
+    result.status = SolveStatus::NumericalError;
+    result.message = "objective or constraints are not finite at the final point";
+  } else if (result.success() && result.maxViolation > options.constraintTolerance) {
+    std::ostringstream out;
+    out << "backend reported '" << result.backendMessage << "' but the max violation "
+        << result.maxViolation << " exceeds the constraint tolerance "
+        << options.constraintTolerance;
+    result.status = SolveStatus::Infeasible;
+    result.message = out.str();
+  }
+}
+
+}  // namespace
+
+void Solver::checkOptions(const SolverOptions& options) const {
+  require(std::isfinite(options.tolerance) && options.tolerance > 0, options::kTolerance,
+          "must be a positive number");
+  require(std::isfinite(options.constraintTolerance) && options.constraintTolerance > 0,
+          options::kConstraintTolerance, "must be a positive number");
+  require(options.maxIterations >= 1, options::kMaxIterations, "must be at least 1");
+  require(options.maxWallTime > 0, options::kMaxWallTime, "must be positive (seconds)");
+  require(options.printLevel >= 0 && options.printLevel <= 12, options::kPrintLevel,
+          "must be in 0..12");
+  for (const auto& [key, value] : options.backendOptions) {
+    if (startsWith(key, doOptionPrefix())) {
+      doCheckBackendOption(key.substr(std::strlen(doOptionPrefix())), value);
+    } else if (!startsWith(key, options::kIpoptPrefix) && !startsWith(key, options::kNloptPrefix)) {
+      throw InputError("unknown solver option '" + key + "' (backend options are named '" +
+                       options::kIpoptPrefix + "<name>' or '" + options::kNloptPrefix + "<name>')");
+    }
+  }
+}
+
+SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options) {
+  checkOptions(options);
+  SolveResult result;
+  result.solver = name_;
+  const std::string defect = detail::findProblemDefect(problem);
+  if (!defect.empty()) {
+    result.status = SolveStatus::InvalidProblem;
+    result.message = defect;
+    result.x = problem.numVariables() > 0 ? problem.initialGuess() : Eigen::VectorXd();
+    return result;
+  }
+
+  Evaluator evaluator(problem, options);
+  result.x = evaluator.initialGuess();
+  if (!supportsEqualities()) {
+    for (int j = 0; j < evaluator.numConstraints(); ++j) {
+      if (evaluator.constraintLower()[j] == evaluator.constraintUpper()[j]) {
+        result.status = SolveStatus::InvalidProblem;
+        result.message =
+            name_ + " does not support equality constraints (row " + std::to_string(j) + ")";
+        return result;
+      }
+    }
+  }
+
+  doSolve(evaluator, options, result);
+  if (evaluator.stopReason() == StopReason::Exception)
+    std::rethrow_exception(evaluator.exception());
+  if (result.x.size() != evaluator.numVariables()) {
+    throw SolverError(name_ + ": backend returned a point of size " +
+                      std::to_string(result.x.size()));
+  }
+  evaluator.finalValues(result.x, result.objective, result.maxViolation);
+  settle(evaluator, options, result);
+  result.evaluations = evaluator.counts();
+  result.wallTime = evaluator.elapsed();
+  return result;
+}
+
+}  // namespace pemo::solvers

@@ -1,0 +1,85 @@
+// The problems every registered backend must solve (or, for backends without equality rows,
+// reject before running).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+#include "pemo/solvers/registry.hpp"
+#include "solvers_test_problems.hpp"
+
+namespace pemo::solvers {
+namespace {
+
+using test::KnownProblem;
+using test::SpecProblem;
+
+std::vector<std::string> problemNames() {
+  std::vector<std::string> names;
+  for (const KnownProblem& p : test::knownProblems()) names.push_back(p.name);
+  return names;
+}
+
+KnownProblem problemNamed(const std::string& name) {
+  for (KnownProblem& p : test::knownProblems()) {
+    if (p.name == name) return p;
+  }
+  throw std::runtime_error("no test problem " + name);
+}
+
+class SolversShared : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(SolversShared, ReachesKnownOptimum) {
+  const auto& [solverName, problemName] = GetParam();
+  const KnownProblem known = problemNamed(problemName);
+  SpecProblem problem(known.spec);
+  auto solver = makeSolver(solverName);
+  SolverOptions options;
+  const SolveResult result = solver->solve(problem, options);
+
+  if (known.hasEqualities && !solver->supportsEqualities()) {
+    EXPECT_EQ(result.status, SolveStatus::InvalidProblem);
+    EXPECT_NE(result.message.find("equality"), std::string::npos) << result.message;
+    EXPECT_EQ(problem.valueCalls, 0);
+    return;
+  }
+  ASSERT_TRUE(result.success()) << toString(result.status) << ": " << result.backendMessage << " "
+                                << result.message;
+  EXPECT_EQ(result.solver, solverName);
+  EXPECT_LE(result.maxViolation, options.constraintTolerance);
+  EXPECT_NEAR(result.objective, known.fStar, 1e-6 * std::max(1.0, std::abs(known.fStar)));
+  ASSERT_EQ(result.x.size(), known.spec.n);
+  for (Eigen::Index i = 0; i < known.xStar.size(); ++i) {
+    EXPECT_NEAR(result.x[i], known.xStar[i], 1e-4) << "x[" << i << "]";
+  }
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_GT(result.evaluations.valueCalls, 0);
+  EXPECT_GT(result.evaluations.derivativeCalls, 0);
+  EXPECT_GT(result.wallTime, 0.0);
+}
+
+TEST_P(SolversShared, InfeasibleProblemIsNotReportedSolved) {
+  const auto& [solverName, problemName] = GetParam();
+  if (problemName != problemNames().front()) GTEST_SKIP() << "runs once per backend";
+  SpecProblem problem(test::infeasible());
+  SolverOptions options;
+  const SolveResult result = makeSolver(solverName)->solve(problem, options);
+  EXPECT_FALSE(result.success()) << toString(result.status) << " " << result.backendMessage;
+  EXPECT_GT(result.maxViolation, options.constraintTolerance);
+  EXPECT_TRUE(result.status == SolveStatus::Infeasible ||
+              result.status == SolveStatus::NumericalError ||
+              result.status == SolveStatus::IterationLimit)
+      << toString(result.status) << " " << result.backendMessage;
+}
+
+std::string caseName(const ::testing::TestParamInfo<SolversShared::ParamType>& info) {
+  return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, SolversShared,
+                         ::testing::Combine(::testing::ValuesIn(solverNames()),
+                                            ::testing::ValuesIn(problemNames())),
+                         caseName);
+
+}  // namespace
+}  // namespace pemo::solvers
