@@ -1,0 +1,79 @@
+#pragma once
+/// @file data.hpp
+/// Workspace of the multibody algorithms: every buffer an evaluation writes is allocated here,
+/// once, from the Model, so evaluations in the optimizer's hot loop never touch the heap.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <vector>
+
+#include "pemo/multibody/model.hpp"
+
+namespace pemo::multibody {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Vector7d = Eigen::Matrix<double, 7, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Matrix7d = Eigen::Matrix<double, 7, 7>;
+using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using Matrix7Xd = Eigen::Matrix<double, 7, Eigen::Dynamic>;
+
+/// Preallocated inputs/outputs of the algorithms for one Model (N = model.nq()).
+/// Outputs are valid after the function that documents them has run.
+struct Data {
+  /// Allocates every buffer for @p model and caches per-body constants derived from it.
+  explicit Data(const Model& model);
+
+  /// Preallocates the wrench-derivative blocks for @p joints (indices into Model::joints);
+  /// computeInverseDynamicsDerivatives() with the same list then does not allocate.
+  void requestWrenchDerivatives(const std::vector<int>& joints);
+
+  // ---- outputs -------------------------------------------------------------------------
+  Eigen::VectorXd tau;  ///< joint forces [N m | N], N
+  /// W_J per joint: (fx, fy, fz [N], mx, my, mz [N m]) that the parent exerts on the subtree,
+  /// moment about J's origin, resolved in J's frame before its motion (URDF origin frame).
+  std::vector<Vector6d> wrench;
+  std::vector<Vector7d> Qc;                  ///< _nQ^c of eq. (5): (W_J, tau_J)
+  Eigen::MatrixXd massMatrix;                ///< M(q) [kg m^2 | kg | kg m], N x N
+  Eigen::VectorXd nonlinear;                 ///< g(q, qd) of eq. (15), gravity included, N
+  std::vector<Eigen::Isometry3d> framePose;  ///< subsystem (child link) frames in the root frame
+  Eigen::MatrixXd dtau_dq, dtau_dqd, dtau_dqdd;  ///< N x N; dtau_dqdd = M
+  std::vector<int> wrenchJoints;  ///< joints whose wrench derivatives are filled, in this order
+  std::vector<Matrix6Xd> dwrench_dq, dwrench_dqd, dwrench_dqdd;  ///< per wrenchJoints, 6 x N
+
+  // ---- workspace (implementation detail; layout may change) -----------------------------
+  /// Per-subsystem state of the projection-equation recursion, resolved in the subsystem frame.
+  struct Subsystem {
+    Eigen::Matrix3d Rnp;      ///< rotation parent frame -> this frame
+    Eigen::Vector3d rpn;      ///< this frame's origin in the parent frame [m]
+    Eigen::Vector3d v, w;     ///< body velocity of the origin, angular velocity
+    Eigen::Vector3d a, dw;    ///< absolute acceleration of the origin, angular acceleration
+    Eigen::Vector3d wF, dwF;  ///< guidance (parent) angular velocity / acceleration
+    Vector7d Q;               ///< accumulated _nQ^c, this frame, moment about this origin
+  };
+  std::vector<Subsystem> sub;
+  /// Body constants in the subsystem frame: mass * com, inertia about the frame origin.
+  std::vector<Eigen::Vector3d> mc;
+  std::vector<Eigen::Matrix3d> inertiaOrigin;
+  std::vector<Matrix7Xd> Fn;  ///< dy_n/dqd (7 x N) for the mass matrix
+  std::vector<Matrix7d> Mn;   ///< subsystem mass matrices (constant)
+  Matrix7Xd MnFn;             ///< M_n F_n scratch
+
+  /// Node of the world-frame derivative pass: a body (one per joint) or a rotor.
+  struct Node {
+    int joint = 0;              ///< generalized coordinate it moves with
+    int parent = -1;            ///< parent node (always a body node), -1 = root
+    double gain = 1.0;          ///< node coordinate = gain * q_joint (gear ratio for rotors)
+    Vector6d S, v, a, cv, ca;   ///< motion subspace, velocity, acceleration (world, at origin)
+    Matrix6d I, Ic, Bc;         ///< spatial inertia, composite inertia, composite B
+    Vector6d h, Hc, f, F;       ///< momentum, composite momentum, force, composite force
+    Vector6d Y, Z, Dq, Dv, Da;  ///< per-node projections used by the pair terms
+  };
+  std::vector<Node> nodes;
+  std::vector<int> rotorNode;        ///< per joint: index of its rotor node, -1 if none
+  std::vector<char> ancestorOrSelf;  ///< nodes x nodes: [m * nodes + n] = m is n or above n
+  std::vector<Eigen::Isometry3d> jointFramePose;  ///< joint frames before motion, in the root
+};
+
+}  // namespace pemo::multibody

@@ -1,0 +1,76 @@
+#include "pemo/multibody/data.hpp"
+
+#include <pemo/core/error.hpp>
+
+#include "pemo/multibody/dynamics.hpp"
+
+namespace pemo::multibody {
+
+Data::Data(const Model& model) {
+  const int n = model.nq();
+  tau = Eigen::VectorXd::Zero(n);
+  wrench.assign(n, Vector6d::Zero());
+  Qc.assign(n, Vector7d::Zero());
+  massMatrix = Eigen::MatrixXd::Zero(n, n);
+  nonlinear = Eigen::VectorXd::Zero(n);
+  framePose.assign(n, Eigen::Isometry3d::Identity());
+  jointFramePose.assign(n, Eigen::Isometry3d::Identity());
+  dtau_dq = Eigen::MatrixXd::Zero(n, n);
+  dtau_dqd = Eigen::MatrixXd::Zero(n, n);
+  dtau_dqdd = Eigen::MatrixXd::Zero(n, n);
+  sub.resize(n);
+  Fn.assign(n, Matrix7Xd::Zero(7, n));
+  MnFn = Matrix7Xd::Zero(7, n);
+  Mn.resize(n);
+  for (int j = 0; j < n; ++j) Mn[j] = subsystemMassMatrix(model, j);
+  mc.resize(n);
+  inertiaOrigin.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const Body& b = model.joints[j].body;
+    mc[j] = b.mass * b.com;
+    // Parallel-axis theorem: the recursion takes moments about the frame origin.
+    inertiaOrigin[j] = b.inertia + b.mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                             b.com * b.com.transpose());
+  }
+
+  // Derivative pass: one node per body, then one per rotor (a rotor hangs on its joint's
+  // parent body and turns with gain = gear ratio times the joint's coordinate).
+  nodes.resize(n);
+  rotorNode.assign(n, -1);
+  for (int j = 0; j < n; ++j) {
+    nodes[j].joint = j;
+    nodes[j].parent = model.joints[j].parent;
+  }
+  for (int j = 0; j < n; ++j) {
+    const Actuator& act = model.joints[j].actuator;
+    if (act.rotorInertia == 0.0) continue;
+    Node rotor;
+    rotor.joint = j;
+    rotor.parent = model.joints[j].parent;
+    rotor.gain = act.gearRatio;
+    rotorNode[j] = static_cast<int>(nodes.size());
+    nodes.push_back(rotor);
+  }
+  const std::size_t nn = nodes.size();
+  ancestorOrSelf.assign(nn * nn, 0);
+  for (std::size_t k = 0; k < nn; ++k) {
+    ancestorOrSelf[k * nn + k] = 1;
+    for (int a = nodes[k].parent; a >= 0; a = nodes[a].parent) ancestorOrSelf[a * nn + k] = 1;
+  }
+}
+
+void Data::requestWrenchDerivatives(const std::vector<int>& joints) {
+  const int n = static_cast<int>(tau.size());
+  for (int k : joints) {
+    if (k < 0 || k >= n) {
+      throw InputError("requestWrenchDerivatives: joint index " + std::to_string(k) +
+                       " is outside [0, " + std::to_string(n) + ")");
+    }
+  }
+  wrenchJoints = joints;
+  dwrench_dq.assign(joints.size(), Matrix6Xd::Zero(6, n));
+  dwrench_dqd.assign(joints.size(), Matrix6Xd::Zero(6, n));
+  dwrench_dqdd.assign(joints.size(), Matrix6Xd::Zero(6, n));
+}
+
+}  // namespace pemo::multibody

@@ -1,0 +1,234 @@
+// Analytic derivatives of inverse dynamics. Everything is expressed in the root frame, where a
+// change dq_j moves the whole subtree of j rigidly along its motion subspace S_j. Seen from
+// that moving subtree, bodies, axes and inertias stay put and only the parent's velocity and
+// acceleration appear to change, by the same c_v = v_p × S_j and c_a for every body below.
+// Summing the resulting force changes over a subtree needs only composite quantities
+// (inertia Ic, momentum Hc, force F and the velocity-product matrix Bc), so every entry of
+// dtau/dq, dtau/dqd, dtau/dqdd costs a couple of 6-vector dot products.
+
+#include "pemo/multibody/derivatives.hpp"
+
+#include <pemo/core/error.hpp>
+
+#include "check.hpp"
+#include "joint_motion.hpp"
+#include "spatial.hpp"
+
+namespace pemo::multibody {
+
+namespace {
+
+using detail::crossForce;
+using detail::crossMotion;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// Spatial inertia at the world origin of mass m with first moment h = m c and rotational
+// inertia theta about the origin.
+Matrix6d spatialInertia(double m, const Vector3d& h, const Matrix3d& theta) {
+  Matrix6d inertia;
+  const Matrix3d hs = detail::skew(h);
+  inertia << m * Matrix3d::Identity(), -hs, hs, theta;
+  return inertia;
+}
+
+// Velocity, acceleration, force and B = (v×*) I - I (v×) of one node; B is symmetric because
+// (v×*) = -(v×)^T, and it is what a velocity change contributes to the force through
+// both factors of v ×* (I v).
+void nodeDynamics(Data::Node& node, const Vector6d& vp, const Vector6d& ap, double qd, double qdd) {
+  node.v = vp + node.S * qd;
+  node.a = ap + node.S * qdd + crossMotion(vp, node.S) * qd;
+  node.cv = crossMotion(vp, node.S);
+  node.ca = crossMotion(ap, node.S) - crossMotion(node.cv, vp);
+  node.h.noalias() = node.I * node.v;
+  node.f.noalias() = node.I * node.a;
+  node.f += crossForce(node.v, node.h);
+  const Matrix6d p = node.I * detail::crossMotionMatrix(node.v);
+  node.Bc = -(p + p.transpose());
+  node.Ic = node.I;
+  node.Hc = node.h;
+  node.F = node.f;
+}
+
+// Root-frame force change -> change of the wrench in a joint frame (R, p) fixed in the root.
+Vector6d toJointFrame(const Eigen::Isometry3d& frame, const Vector6d& f) {
+  Vector6d local;
+  local.head<3>().noalias() = frame.linear().transpose() * f.head<3>();
+  local.tail<3>().noalias() =
+      frame.linear().transpose() * (f.tail<3>() - frame.translation().cross(f.head<3>()));
+  return local;
+}
+
+}  // namespace
+
+void computeInverseDynamicsDerivatives(const Model& model, Data& data,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                       const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                                       const std::vector<int>& wrenchJoints) {
+  const char* fn = "computeInverseDynamicsDerivatives";
+  detail::checkData(model, data, fn);
+  detail::checkVector(model, q, "q", fn);
+  detail::checkVector(model, qd, "qd", fn);
+  detail::checkVector(model, qdd, "qdd", fn);
+  if (wrenchJoints != data.wrenchJoints) data.requestWrenchDerivatives(wrenchJoints);
+
+  const int nq = model.nq();
+  const int nn = static_cast<int>(data.nodes.size());
+  Vector6d rootAcc;
+  rootAcc << -model.gravity, Vector3d::Zero();
+
+  // Forward pass: poses, motion subspaces, velocities, accelerations, forces per node.
+  for (int j = 0; j < nq; ++j) {
+    const Joint& joint = model.joints[j];
+    Eigen::Isometry3d& frame = data.jointFramePose[j];
+    frame = joint.parent < 0 ? joint.origin : data.framePose[joint.parent] * joint.origin;
+    Eigen::Isometry3d& pose = data.framePose[j];
+    pose.linear().noalias() = frame.linear() * detail::motionRotation(joint, q[j]);
+    pose.translation() =
+        frame.translation() + frame.linear() * detail::motionTranslation(joint, q[j]);
+
+    const Vector3d axis = frame.linear() * joint.axis;
+    const Vector3d at = frame.translation();
+    Vector6d rotation;  // rotation about the axis through the joint origin
+    rotation << at.cross(axis), axis;
+    Data::Node& body = data.nodes[j];
+    if (joint.type == JointType::Revolute) {
+      body.S = rotation;
+    } else {
+      body.S << axis, Vector3d::Zero();
+    }
+    const Body& b = joint.body;
+    const Vector3d com = pose * b.com;
+    const Matrix3d rot = pose.linear() * b.inertia * pose.linear().transpose();
+    body.I = spatialInertia(
+        b.mass, b.mass * com,
+        rot + b.mass * (com.squaredNorm() * Matrix3d::Identity() - com * com.transpose()));
+    const Vector6d& vp = joint.parent < 0 ? Vector6d::Zero().eval() : data.nodes[joint.parent].v;
+    const Vector6d& ap = joint.parent < 0 ? rootAcc : data.nodes[joint.parent].a;
+    nodeDynamics(body, vp, ap, qd[j], qdd[j]);
+
+    const int r = data.rotorNode[j];
+    if (r >= 0) {
+      Data::Node& rotor = data.nodes[r];
+      rotor.S = rotation;
+      rotor.I.setZero();
+      rotor.I.bottomRightCorner<3, 3>() = joint.actuator.rotorInertia * axis * axis.transpose();
+      nodeDynamics(rotor, vp, ap, rotor.gain * qd[j], rotor.gain * qdd[j]);
+    }
+  }
+
+  // Backward pass: composites of every body subtree (rotors hang on their joint's parent).
+  for (int j = nq - 1; j >= 0; --j) {
+    const int p = model.joints[j].parent;
+    if (p < 0) continue;
+    Data::Node& parent = data.nodes[p];
+    for (int k : {j, data.rotorNode[j]}) {
+      if (k < 0) continue;
+      const Data::Node& child = data.nodes[k];
+      parent.Ic += child.Ic;
+      parent.Hc += child.Hc;
+      parent.F += child.F;
+      parent.Bc += child.Bc;
+    }
+  }
+
+  for (Data::Node& n : data.nodes) {
+    n.Y.noalias() = n.Ic * n.S;
+    n.Z.noalias() = n.Bc * n.S;
+    n.Z -= crossForce(n.S, n.Hc);
+    // World-frame change of F when the node's own coordinate (or its rate) moves.
+    n.Dq.noalias() = n.Ic * n.ca + n.Bc * n.cv;
+    n.Dq += crossForce(n.cv, n.Hc) + crossForce(n.S, n.F);
+    n.Dv.noalias() = 2.0 * (n.Ic * n.cv) + n.Bc * n.S;
+    n.Dv += crossForce(n.S, n.Hc);
+    n.Da = n.Y;
+  }
+
+  // Values: tau_j = sum over the joint's nodes of gain * S . F; W_J in J's frame.
+  for (int j = 0; j < nq; ++j) {
+    const Data::Node& body = data.nodes[j];
+    Vector6d total = body.F;
+    double tau = body.S.dot(body.F);
+    const int r = data.rotorNode[j];
+    if (r >= 0) {
+      total += data.nodes[r].F;
+      tau += data.nodes[r].gain * data.nodes[r].S.dot(data.nodes[r].F);
+    }
+    data.tau[j] = tau;
+    data.wrench[j] = toJointFrame(data.jointFramePose[j], total);
+    data.Qc[j] << data.wrench[j], tau;
+  }
+
+  // dtau: node pairs. Above-or-self m of n sees n's subtree moved rigidly (pulled-back
+  // change); n strictly above m sees m's subtree force change in the root frame.
+  data.dtau_dq.setZero();
+  data.dtau_dqd.setZero();
+  data.dtau_dqdd.setZero();
+  for (int n = 0; n < nn; ++n) {
+    const Data::Node& a = data.nodes[n];
+    for (int m = 0; m < nn; ++m) {
+      const Data::Node& b = data.nodes[m];
+      double tq, tv, ta;
+      if (data.ancestorOrSelf[m * nn + n]) {
+        tq = a.Y.dot(b.ca) + a.Z.dot(b.cv);
+        tv = 2.0 * a.Y.dot(b.cv) + a.Z.dot(b.S);
+        ta = a.Y.dot(b.S);
+      } else if (data.ancestorOrSelf[n * nn + m]) {
+        tq = a.S.dot(b.Dq);
+        tv = a.S.dot(b.Dv);
+        ta = a.S.dot(b.Da);
+      } else {
+        continue;
+      }
+      const double g = a.gain * b.gain;
+      data.dtau_dq(a.joint, b.joint) += g * tq;
+      data.dtau_dqd(a.joint, b.joint) += g * tv;
+      data.dtau_dqdd(a.joint, b.joint) += g * ta;
+    }
+  }
+
+  // Wrench derivatives: the subsystem of k = body subtree of k plus k's rotor.
+  for (std::size_t t = 0; t < wrenchJoints.size(); ++t) {
+    const int k = wrenchJoints[t];
+    const int rk = data.rotorNode[k];
+    Matrix6d ic = data.nodes[k].Ic;
+    Matrix6d bc = data.nodes[k].Bc;
+    Vector6d hc = data.nodes[k].Hc;
+    if (rk >= 0) {
+      ic += data.nodes[rk].Ic;
+      bc += data.nodes[rk].Bc;
+      hc += data.nodes[rk].Hc;
+    }
+    Matrix6Xd& dq = data.dwrench_dq[t];
+    Matrix6Xd& dv = data.dwrench_dqd[t];
+    Matrix6Xd& da = data.dwrench_dqdd[t];
+    dq.setZero();
+    dv.setZero();
+    da.setZero();
+    const Eigen::Isometry3d& frame = data.jointFramePose[k];
+    for (int m = 0; m < nn; ++m) {
+      const Data::Node& b = data.nodes[m];
+      Vector6d cq, cv, ca;
+      if (m != k && data.ancestorOrSelf[m * nn + k]) {
+        // m above k: the joint frame moves with the subsystem, only the pulled-back change.
+        cq.noalias() = ic * b.ca + bc * b.cv;
+        cq += crossForce(b.cv, hc);
+        cv.noalias() = 2.0 * (ic * b.cv) + bc * b.S;
+        cv += crossForce(b.S, hc);
+        ca.noalias() = ic * b.S;
+      } else if (m == rk || data.ancestorOrSelf[k * nn + m]) {
+        cq = b.Dq;
+        cv = b.Dv;
+        ca = b.Da;
+      } else {
+        continue;
+      }
+      dq.col(b.joint) += b.gain * toJointFrame(frame, cq);
+      dv.col(b.joint) += b.gain * toJointFrame(frame, cv);
+      da.col(b.joint) += b.gain * toJointFrame(frame, ca);
+    }
+  }
+}
+
+}  // namespace pemo::multibody
