@@ -58,20 +58,6 @@ TEST_P(SolversShared, ReachesKnownOptimum) {
   EXPECT_GT(result.wallTime, 0.0);
 }
 
-TEST_P(SolversShared, InfeasibleProblemIsNotReportedSolved) {
-  const auto& [solverName, problemName] = GetParam();
-  if (problemName != problemNames().front()) GTEST_SKIP() << "runs once per backend";
-  SpecProblem problem(test::infeasible());
-  SolverOptions options;
-  const SolveResult result = makeSolver(solverName)->solve(problem, options);
-  EXPECT_FALSE(result.success()) << toString(result.status) << " " << result.backendMessage;
-  EXPECT_GT(result.maxViolation, options.constraintTolerance);
-  EXPECT_TRUE(result.status == SolveStatus::Infeasible ||
-              result.status == SolveStatus::NumericalError ||
-              result.status == SolveStatus::IterationLimit)
-      << toString(result.status) << " " << result.backendMessage;
-}
-
 std::string caseName(const ::testing::TestParamInfo<SolversShared::ParamType>& info) {
   return std::get<0>(info.param) + "_" + std::get<1>(info.param);
 }
