@@ -1,0 +1,15 @@
+# Multibody suites. The dynamics tests need Orocos KDL as the independent reference.
+set(_mb_support mb_random_model.cpp)
+if(TARGET orocos-kdl OR orocos_kdl_FOUND)
+  pemo_add_gtest(test_mb_kdl
+    SOURCES test_mb_kdl.cpp mb_kdl_reference.cpp ${_mb_support}
+    LIBS pemo::multibody ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+  target_include_directories(test_mb_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+else()
+  message(WARNING "Orocos KDL not found: test_mb_kdl disabled")
+endif()
+
+# URDF loader ("urdf" helper): urdfdom is linked for independent walks of the same files.
+pemo_add_gtest(test_urdf
+  SOURCES test_urdf_robots.cpp test_urdf_merge.cpp test_urdf_actuators.cpp test_urdf_invalid.cpp
+  LIBS pemo::multibody urdfdom::urdfdom_model)

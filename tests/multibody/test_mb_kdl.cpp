@@ -1,0 +1,121 @@
+// Torques and reaction wrenches against Orocos KDL, an independent Newton-Euler implementation.
+
+#include <gtest/gtest.h>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mb_kdl_reference.hpp"
+#include "mb_random_model.hpp"
+#include "mb_test_util.hpp"
+#include "pemo/multibody/derivatives.hpp"
+#include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/urdf.hpp"
+
+namespace pemo::multibody::test {
+namespace {
+
+constexpr double kRel = 1e-9;
+
+struct State {
+  Eigen::VectorXd q, qd, qdd;
+};
+
+State randomState(std::mt19937& rng, int n) {
+  return {randomVector(rng, n, 3.0), randomVector(rng, n, 2.0), randomVector(rng, n, 5.0)};
+}
+
+// Every joint's wrench and all torques, from all three evaluation paths, against KDL.
+void compareWithKdl(const Model& model, const State& s,
+                    const std::function<KdlReference(int)>& reference) {
+  Data data(model);
+  computeInverseDynamics(model, data, s.q, s.qd, s.qdd);
+  Data fast(model);
+  computeTorques(model, fast, s.q, s.qd, s.qdd);
+  Data deriv(model);
+  computeInverseDynamicsDerivatives(model, deriv, s.q, s.qd, s.qdd, {});
+  const KdlReference::Result plain = reference(-1).inverseDynamics(s.q, s.qd, s.qdd);
+  EXPECT_TRUE(nearRelative(data.tau, plain.tau, kRel));
+  EXPECT_TRUE(nearRelative(fast.tau, plain.tau, kRel));
+  EXPECT_TRUE(nearRelative(deriv.tau, plain.tau, kRel));
+  for (int k = 0; k < model.nq(); ++k) {
+    const KdlReference::Result r = reference(k).inverseDynamics(s.q, s.qd, s.qdd);
+    EXPECT_TRUE(nearRelative(r.tau, plain.tau, kRel)) << "virtual joints changed the torques";
+    EXPECT_TRUE(nearRelative(data.wrench[k], r.wrench, kRel)) << "joint " << model.joints[k].name;
+    EXPECT_TRUE(nearRelative(deriv.wrench[k], r.wrench, kRel)) << "joint " << model.joints[k].name;
+    EXPECT_TRUE(nearRelative(data.Qc[k].head<6>(), r.wrench, kRel));
+    EXPECT_DOUBLE_EQ(data.Qc[k][6], data.tau[k]);
+  }
+}
+
+TEST(MultibodyKdl, RandomTreesMatchKdl) {
+  std::mt19937 rng(12345);
+  for (int trial = 0; trial < 40; ++trial) {
+    RandomTreeOptions options;
+    options.joints = 1 + trial % 8;
+    options.chain = trial % 3 == 0;
+    const Model model = randomModel(rng, options);
+    const State s = randomState(rng, model.nq());
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    compareWithKdl(model, s, [&](int k) { return KdlReference(model, k); });
+  }
+}
+
+TEST(MultibodyKdl, RandomUrdfTreesWithFixedJointsMatchKdl) {
+  std::mt19937 rng(777);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::string xml = randomUrdf(rng, 1 + trial % 7);
+    const Model model = loadUrdfString(xml, "random.urdf");
+    const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+    ASSERT_TRUE(urdf);
+    const State s = randomState(rng, model.nq());
+    SCOPED_TRACE("trial " + std::to_string(trial) + "\n" + xml);
+    compareWithKdl(model, s, [&](int k) { return KdlReference(*urdf, model, k); });
+  }
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(MultibodyKdl, SharedRobotsMatchKdl) {
+  const std::string dir = PEMO_SHARED_ROBOTS_DIR;
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no robots folder at " << dir;
+  std::mt19937 rng(4242);
+  for (const char* name :
+       {"ur5_robot", "panda", "talos_left_arm", "romeo_small", "double_pendulum"}) {
+    const std::string path = dir + "/" + name + ".urdf";
+    SCOPED_TRACE(path);
+    const std::string xml = readFile(path);
+    const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+    ASSERT_TRUE(urdf);
+    LoadOptions options;
+    for (const auto& [jn, joint] : urdf->joints_) {
+      if (!joint->mimic || joint->type == urdf::Joint::FIXED) continue;
+      double hold = 0.0;
+      if (joint->limits) hold = std::clamp(0.0, joint->limits->lower, joint->limits->upper);
+      options.locked[jn] = hold;
+    }
+    if (std::string(name) == "romeo_small") {
+      // The full humanoid has arm links whose inertias break the triangle inequality (the
+      // loader rightly refuses them); the trunk and left arm are valid and form a 8-joint tree.
+      options.activeJoints = {"TrunkYaw",  "LShoulderPitch", "LShoulderYaw", "LElbowRoll",
+                              "LElbowYaw", "LWristRoll",     "LWristYaw",    "LWristPitch"};
+    }
+    const Model model = loadUrdf(path, options);
+    ASSERT_GT(model.nq(), 0);
+    for (int trial = 0; trial < 3; ++trial) {
+      const State s = randomState(rng, model.nq());
+      compareWithKdl(model, s, [&](int k) { return KdlReference(*urdf, model, k); });
+    }
+  }
+}
+
+}  // namespace
+}  // namespace pemo::multibody::test
