@@ -69,6 +69,9 @@ bool Evaluator::allFinite(const Eigen::VectorXd& v, const char* what) {
 bool Evaluator::ensureValues(const double* x) {
   if (stop_ != StopReason::None) return false;
   if (valuesValid_ && samePoint(xValues_, x)) return true;
+  // Checked here too, not only per iteration: one Ipopt iteration (restoration, long line
+  // search) can evaluate many times.
+  if (timeLimitReached()) return false;
   valuesValid_ = false;
   load(xValues_, x);
   ++counts_.valueCalls;
