@@ -13,3 +13,7 @@ endif()
 pemo_add_gtest(test_urdf
   SOURCES test_urdf_robots.cpp test_urdf_merge.cpp test_urdf_actuators.cpp test_urdf_invalid.cpp
   LIBS pemo::multibody urdfdom::urdfdom_model)
+
+pemo_add_gtest(test_mb_derivatives
+  SOURCES test_mb_derivatives.cpp ${_mb_support}
+  LIBS pemo::multibody)
