@@ -1,0 +1,9 @@
+# A cost plugin built outside pemo's source tree, against an installed pemo:
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<pemo prefix> && cmake --build build
+#   cmake --install build --prefix <prefix>   # -> <prefix>/lib/pemo/plugins/
+cmake_minimum_required(VERSION 3.22)
+project(pemo_min_effort LANGUAGES CXX)
+
+find_package(pemo CONFIG REQUIRED)  # brings pemo::cost_sdk and pemo_add_cost_plugin()
+
+pemo_add_cost_plugin(min_effort SOURCES min_effort.cpp)

@@ -1,0 +1,65 @@
+# Plugins for the loader's error cases go to their own folder, never the real plugin folder, so
+# discovery and `pemo plugins` in the build tree do not see them; they are never installed.
+set(bad_dir "${CMAKE_CURRENT_BINARY_DIR}/bad")
+foreach(bad abi_version struct_size no_entry null_descriptor missing_function misbehaving
+            terminal_cost)
+  pemo_add_cost_plugin(test_${bad} SOURCES bad/${bad}.cpp OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+  list(APPEND bad_targets pemo_cost_test_${bad})
+endforeach()
+# Has the plugin file name, but is text: the dynamic loader must reject it.
+file(WRITE "${bad_dir}/pemo_cost_test_not_a_library.so" "this is not a shared object\n")
+
+set(plugin_defs
+  PEMO_TEST_BAD_PLUGIN_DIR="${bad_dir}"
+  PEMO_TEST_PLUGIN_DIR="${PEMO_BUILD_PLUGIN_DIR}")
+
+pemo_add_gtest(test_plugin_loader SOURCES test_plugin_loader.cpp LIBS pemo::tasks pemo::core)
+target_compile_definitions(test_plugin_loader PRIVATE ${plugin_defs})
+add_dependencies(test_plugin_loader ${bad_targets} pemo_cost_plugins)
+
+pemo_add_gtest(test_plugin_costs SOURCES test_plugin_costs.cpp test_plugin_model_info.cpp
+               LIBS pemo::tasks pemo::multibody)
+target_compile_definitions(test_plugin_costs PRIVATE ${plugin_defs})
+add_dependencies(test_plugin_costs pemo_cost_plugins)
+
+pemo_add_gtest(test_plugin_discovery SOURCES test_plugin_discovery.cpp LIBS pemo::tasks)
+target_compile_definitions(test_plugin_discovery PRIVATE ${plugin_defs})
+add_dependencies(test_plugin_discovery ${bad_targets} pemo_cost_plugins)
+
+# `pemo plugins` run as a user would, with the CLI tests' command runner.
+if(TARGET pemo)
+  pemo_add_gtest(test_plugin_cli SOURCES test_plugin_cli.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/apps/run_command.cpp
+                 LIBS pemo::core nlohmann_json::nlohmann_json)
+  target_include_directories(test_plugin_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/apps)
+  target_compile_definitions(test_plugin_cli PRIVATE ${plugin_defs}
+                             PEMO_EXECUTABLE="$<TARGET_FILE:pemo>")
+  add_dependencies(test_plugin_cli pemo ${bad_targets} pemo_cost_plugins)
+endif()
+
+# The out-of-tree example, built against the installed package (the consumer tests' install
+# fixture) and then loaded and evaluated by pemo's loader.
+# tests/consumer/ comes later in tests/CMakeLists.txt, so its prefix variable is not set yet;
+# the fixture itself is resolved by ctest at run time.
+if(EXISTS "${PROJECT_SOURCE_DIR}/tests/consumer/CMakeLists.txt")
+  set(example_build "${CMAKE_CURRENT_BINARY_DIR}/min_effort-build")
+  add_test(NAME plugins.example_build
+           COMMAND ${CMAKE_COMMAND}
+                   -DPREFIX=${PROJECT_BINARY_DIR}/test-install
+                   -DSOURCE=${PROJECT_SOURCE_DIR}/examples/plugins/min_effort
+                   -DBINARY=${example_build}
+                   -DGENERATOR=${CMAKE_GENERATOR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
+  set_tests_properties(plugins.example_build PROPERTIES
+                       FIXTURES_REQUIRED pemo_installed FIXTURES_SETUP plugin_example)
+
+  add_executable(plugin_example_check example_check.cpp)
+  target_link_libraries(plugin_example_check PRIVATE pemo::tasks)
+  set_target_properties(plugin_example_check PROPERTIES
+                        RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  pemo_set_warnings(plugin_example_check)
+  add_test(NAME plugins.example_load
+           COMMAND plugin_example_check "${example_build}/prefix/lib/pemo/plugins/pemo_cost_min_effort.so")
+  set_tests_properties(plugins.example_load PROPERTIES
+                       FIXTURES_REQUIRED plugin_example PASS_REGULAR_EXPRESSION "min_effort ok")
+endif()

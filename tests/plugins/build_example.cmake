@@ -1,0 +1,31 @@
+# cmake -P script: build examples/plugins/min_effort as a user would, against an installed pemo,
+# install it into BINARY/prefix, and check that the installed `pemo plugins` lists it.
+file(REMOVE_RECURSE "${BINARY}")
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BINARY} -G ${GENERATOR}
+                        -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
+                        -DCMAKE_INSTALL_PREFIX=${BINARY}/prefix
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "min_effort configure failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY} -j2 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "min_effort build failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BINARY} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "min_effort install failed (${rc})")
+endif()
+set(plugin "${BINARY}/prefix/lib/pemo/plugins/pemo_cost_min_effort.so")
+if(NOT EXISTS "${plugin}")
+  message(FATAL_ERROR "min_effort was not installed to ${plugin}")
+endif()
+
+if(EXISTS "${PREFIX}/bin/pemo")
+  execute_process(COMMAND ${PREFIX}/bin/pemo --plugin-path ${BINARY}/prefix/lib/pemo/plugins plugins
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "min_effort +1\\.0\\.0 +ok")
+    message(FATAL_ERROR "installed 'pemo plugins' does not list min_effort as ok (${rc}):\n${out}${err}")
+  endif()
+endif()
+message(STATUS "min_effort built and installed: ${plugin}")
