@@ -120,7 +120,8 @@ void JointTrajectory::checkGrid(const SampledBasis& samples, int order) const {
                      std::to_string(samples.maxOrder()) + ", " + std::to_string(order) +
                      " requested");
   }
-  if (samples.degree != basis_.degree() || samples.N[0].cols() != basis_.numControlPoints()) {
+  if (samples.degree != basis_.degree() || samples.N[0].cols() != basis_.numControlPoints() ||
+      !samples.N[order].isCompressed()) {
     throw InputError("spline: sampled basis does not belong to this trajectory's basis");
   }
 }
@@ -131,14 +132,21 @@ void JointTrajectory::derivative(const SampledBasis& samples, int order,
   checkSize("output", out.rows(), out.cols(), numJoints(), samples.numSamples());
   const double scale = 1.0 / std::pow(finalTime_, order);
   const SampledBasis::Matrix& matrix = samples.N[order];
-  // Column k of D Nᵀ is Σ_j N(k, j) D.col(j): a walk over row k's p + 1 entries.
+  const int joints = numJoints();
+  const double* values = matrix.valuePtr();
+  const int* columns = matrix.innerIndexPtr();
+  const int* rowStart = matrix.outerIndexPtr();
+  // Column k of D Nᵀ is Σ_j N(k, j) D.col(j) over row k's p + 1 entries. Plain loops over the
+  // compressed arrays: with J ≈ 3, Eigen's dynamic-size column expressions cost more than the
+  // arithmetic.
   for (int k = 0; k < matrix.outerSize(); ++k) {
-    auto column = out.col(k);
-    column.setZero();
-    for (SampledBasis::Matrix::InnerIterator it(matrix, k); it; ++it) {
-      column += it.value() * controlPoints_.col(it.col());
+    double* column = out.col(k).data();
+    for (int i = 0; i < joints; ++i) column[i] = 0.0;
+    for (int e = rowStart[k]; e < rowStart[k + 1]; ++e) {
+      const double weight = values[e] * scale;
+      const double* point = controlPoints_.col(columns[e]).data();
+      for (int i = 0; i < joints; ++i) column[i] += weight * point[i];
     }
-    column *= scale;
   }
 }
 

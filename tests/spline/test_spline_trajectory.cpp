@@ -66,6 +66,11 @@ TEST(SplineTrajectory, GridEvaluationEqualsPointwise) {
     Eigen::MatrixXd Q(3, 57), Qd(3, 57), Qdd(3, 57), jerk(3, 57);
     trajectory.evaluate(sampled, Q, Qd, Qdd);
     trajectory.derivative(sampled, 3, jerk);
+    // Writing into a block of a larger matrix (outer stride ≠ rows) gives the same numbers.
+    Eigen::MatrixXd stacked = Eigen::MatrixXd::Constant(9, 57, 7.0);
+    trajectory.derivative(sampled, 1, stacked.middleRows(3, 3));
+    EXPECT_EQ(stacked.middleRows(3, 3), Qd);
+    EXPECT_TRUE((stacked.topRows(3).array() == 7.0).all());
     Eigen::VectorXd point(3);
     for (int k = 0; k < 57; ++k) {
       const Eigen::MatrixXd* grids[] = {&Q, &Qd, &Qdd, &jerk};
