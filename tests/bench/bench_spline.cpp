@@ -50,7 +50,9 @@ BENCHMARK(BM_SplineEvaluateGrid)
     ->ArgsProduct({{100, 1000, 10000}, {4}})
     ->ArgsProduct({{1000}, {2, 7}});
 
-// Building the grid matrices: done once per problem, reported for scale.
+// Building the grid matrices: done once per problem, reported for scale. Large K looks slower
+// per sample only because each iteration's fresh multi-MB allocation is page-faulted in by the
+// allocator (with MALLOC_MMAP_THRESHOLD_=100000000 the rate is the same for every K).
 void BM_SplineSampleBasis(benchmark::State& state) {
   const int samples = static_cast<int>(state.range(0));
   const BSplineBasis basis(4, 20);
