@@ -17,3 +17,11 @@ pemo_add_gtest(test_urdf
 pemo_add_gtest(test_mb_derivatives
   SOURCES test_mb_derivatives.cpp ${_mb_support}
   LIBS pemo::multibody)
+
+pemo_add_gtest(test_mb_identities
+  SOURCES test_mb_identities.cpp ${_mb_support}
+  LIBS pemo::multibody)
+
+pemo_add_gtest(test_mb_allocation
+  SOURCES test_mb_allocation.cpp ${_mb_support}
+  LIBS pemo::multibody)
