@@ -9,3 +9,10 @@ function(pemo_add_cli_test name)
 endfunction()
 
 pemo_add_cli_test(test_cli_basics SOURCES test_cli_basics.cpp)
+
+# Output writers of `pemo solve/paper/bench`, compiled from apps/src and tested on synthetic data.
+set(pemo_app_writers trajectory_csv figures bench_stats solution_metrics paper_claims report)
+list(TRANSFORM pemo_app_writers PREPEND ${PROJECT_SOURCE_DIR}/apps/src/)
+list(TRANSFORM pemo_app_writers APPEND .cpp)
+pemo_add_gtest(test_outputs SOURCES test_outputs.cpp ${pemo_app_writers} LIBS pemo::tasks)
+target_include_directories(test_outputs PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)

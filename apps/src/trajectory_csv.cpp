@@ -1,0 +1,64 @@
+#include "trajectory_csv.hpp"
+
+#include <cstdio>
+
+#include "pemo/core/error.hpp"
+
+namespace pemo::app {
+namespace {
+
+constexpr const char* kWrenchComponents[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+
+void appendNumber(std::string& out, double value) {
+  char buffer[32];
+  const int n = std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  out.append(buffer, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints) {
+  std::vector<std::string> columns{"t"};
+  for (const char* prefix : {"q.", "qd.", "qdd.", "tau."})
+    for (const auto& joint : joints) columns.push_back(prefix + joint);
+  for (const auto& joint : joints)
+    for (const char* component : kWrenchComponents)
+      columns.push_back("wrench." + joint + "." + component);
+  return columns;
+}
+
+std::string trajectoryCsv(const tasks::SolutionSamples& samples,
+                          const std::vector<std::string>& joints) {
+  const int nj = static_cast<int>(joints.size());
+  const int m = samples.numPoints();
+  const auto shapeOk = [&](const Eigen::MatrixXd& x) { return x.rows() == nj && x.cols() == m; };
+  if (!shapeOk(samples.q) || !shapeOk(samples.qd) || !shapeOk(samples.qdd) ||
+      !shapeOk(samples.tau) || static_cast<int>(samples.wrench.size()) != nj)
+    throw InputError("trajectory.csv: samples do not match the " + std::to_string(nj) +
+                     " joints named");
+  for (const auto& w : samples.wrench)
+    if (w.cols() != m) throw InputError("trajectory.csv: wrench samples do not match the grid");
+
+  std::string out;
+  const auto columns = trajectoryColumns(joints);
+  out.reserve(static_cast<std::size_t>(m + 1) * columns.size() * 24);
+  for (std::size_t c = 0; c < columns.size(); ++c) out += (c ? "," : "") + columns[c];
+  out += '\n';
+  for (int k = 0; k < m; ++k) {
+    appendNumber(out, samples.t(k));
+    for (const Eigen::MatrixXd* block : {&samples.q, &samples.qd, &samples.qdd, &samples.tau})
+      for (int j = 0; j < nj; ++j) {
+        out += ',';
+        appendNumber(out, (*block)(j, k));
+      }
+    for (int j = 0; j < nj; ++j)
+      for (int c = 0; c < 6; ++c) {
+        out += ',';
+        appendNumber(out, samples.wrench[static_cast<std::size_t>(j)](c, k));
+      }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace pemo::app

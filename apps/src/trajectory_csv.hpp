@@ -1,0 +1,23 @@
+#pragma once
+
+/// @file trajectory_csv.hpp
+/// trajectory.csv as DESIGN.md defines it: the solution and its dynamics on the dense grid.
+
+#include <string>
+#include <vector>
+
+#include "pemo/tasks/solution_samples.hpp"
+
+namespace pemo::app {
+
+/// Column names in file order: t, q.<j>..., qd.<j>..., qdd.<j>..., tau.<j>..., then
+/// wrench.<j>.fx, .fy, .fz, .mx, .my, .mz for every joint.
+std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints);
+
+/// The whole file: one header row, one row per sample time, SI units, every number with 17
+/// significant digits so that reading it back gives the same doubles.
+/// @throws pemo::InputError if `joints` does not match the sample matrices.
+std::string trajectoryCsv(const tasks::SolutionSamples& samples,
+                          const std::vector<std::string>& joints);
+
+}  // namespace pemo::app
