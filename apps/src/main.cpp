@@ -11,7 +11,10 @@
 namespace {
 
 // Every subcommand of the tool; `pemo --help` lists them in this order.
-const std::vector<pemo::app::RegisterCommand> kCommands = {};
+const std::vector<pemo::app::RegisterCommand> kCommands = {
+    pemo::app::register_dynamics,
+    pemo::app::register_inspect,
+};
 
 int usageError(const std::string& message) {
   std::cerr << "error: " << message << " (see 'pemo --help')\n";
