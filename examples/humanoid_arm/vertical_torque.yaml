@@ -1,0 +1,17 @@
+# Paper §3.3 / §5.3: maximize the squared vertical torque on the torso, (_1Q^c_6)^2 (eq. 17),
+# t_f = 2 s (minimizes its negative).
+name: vertical_torque
+model:
+  urdf: humanoid_arm.urdf
+trajectory:
+  degree: 4
+  control_points: 20
+  samples: 100
+  final_time: 2.0
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: vertical_torque
+  parameters: {joint: shoulder_flexion}
+solver:
+  backend: slsqp

@@ -1,0 +1,122 @@
+#pragma once
+
+/// @file point_to_point.hpp
+/// The paper's point-to-point problem (eqs. (7)-(17)) as a nonlinear program: B-spline control
+/// points (and t_f) as variables, boundary conditions through the spline map, joint position,
+/// velocity and torque limits at sample times, a plugin cost integrated over the samples.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pemo/multibody/data.hpp"
+#include "pemo/multibody/model.hpp"
+#include "pemo/solvers/nlp_problem.hpp"
+#include "pemo/spline/boundary_map.hpp"
+#include "pemo/spline/bspline_basis.hpp"
+#include "pemo/spline/joint_trajectory.hpp"
+#include "pemo/spline/sampled_basis.hpp"
+#include "pemo/tasks/cost_plugin.hpp"
+#include "pemo/tasks/task_spec.hpp"
+
+namespace pemo::tasks {
+
+/// Variables x = (free control points, joint-major; t_f when free). Constraint rows, per
+/// sample τ_k (the uniform grid of spec.trajectory.samples plus `extraTaus`): q_i (positions,
+/// interior samples, finite limits only), q̇_i / q̇_max,i (interior samples), τ_i / τ_max,i (all
+/// samples), then the velocity hodograph rows when asked. Cost
+/// J = Φ(t_f, final sample) + t_f Σ_k w_k L(sample k), trapezoid weights w on the uniform grid
+/// only, so refinement samples constrain without changing J. Every derivative is exact.
+class PointToPointProblem final : public solvers::NlpProblem {
+ public:
+  /// `model`, `spec` and `cost` must outlive the problem. `x0` (numVariables()) starts the
+  /// solve; use initialVariables() for the paper's guess. `extraTaus` in (0, 1).
+  PointToPointProblem(const multibody::Model& model, const TaskSpec& spec, CostInstance& cost,
+                      const std::vector<double>& extraTaus = {});
+
+  int numVariables() const override { return numVariables_; }
+  int numConstraints() const override { return static_cast<int>(rows_.size()); }
+  Eigen::VectorXd variableLower() const override { return xLower_; }
+  Eigen::VectorXd variableUpper() const override { return xUpper_; }
+  Eigen::VectorXd constraintLower() const override { return cLower_; }
+  Eigen::VectorXd constraintUpper() const override { return cUpper_; }
+  Eigen::VectorXd initialGuess() const override { return x0_; }
+  std::vector<solvers::SparseEntry> jacobianStructure() const override { return structure_; }
+  void evalValues(const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) override;
+  void evalDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
+                       Eigen::Ref<Eigen::VectorXd> jacValues) override;
+
+  /// Replaces the starting point (size numVariables()).
+  void setInitialGuess(const Eigen::VectorXd& x0);
+  /// The paper's initial guess (interpolated start, supports, goal; perturbed if the spec
+  /// says so) as variables.
+  Eigen::VectorXd initialVariables() const;
+  /// The trajectory that variables `x` describe.
+  spline::JointTrajectory trajectory(const Eigen::VectorXd& x) const;
+  /// Variables of a trajectory on the same basis (the boundary entries are ignored).
+  Eigen::VectorXd variables(const spline::JointTrajectory& trajectory) const;
+  /// Sample times (normalized) of the constraints, sorted.
+  const Eigen::VectorXd& sampleTaus() const { return samples_.taus; }
+  /// The NLP minimizes objectiveScale() * J, with the scale 1 / max(1, |J(x0)|) at the paper's
+  /// initial guess: a cost of thousands (N^2 s) then weighs like the normalized constraints,
+  /// while small costs, whose optimum may be far larger than their start, are left alone.
+  /// J = NLP objective / objectiveScale().
+  double objectiveScale() const { return objectiveScale_; }
+  /// Wall time spent in evalValues / evalDerivatives so far [s].
+  double evaluationTime() const { return evaluationTime_; }
+
+ private:
+  enum class RowKind { Position, Velocity, Torque, VelocityHull };
+  struct Row {
+    RowKind kind;
+    int sample;  ///< sample index, or hodograph point for VelocityHull
+    int joint;
+  };
+  /// What a Jacobian entry differentiates by: control point (joint, r) where r is the offset in
+  /// the sample's basis row (the hodograph column for VelocityHull), or t_f when r < 0.
+  struct Entry {
+    int joint;
+    int r;
+  };
+
+  double finalTime(const Eigen::VectorXd& x) const;
+  void expand(const Eigen::VectorXd& x);
+  /// q, q̇, q̈ at sample k into q_, qd_, qdd_.
+  void stateAt(int k, double tf);
+  void fillCostSample(int k, double tf);
+  void buildRows();
+  void buildStructure();
+  void finiteDifferenceDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
+                                   Eigen::Ref<Eigen::VectorXd> jacValues);
+  void exactDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
+                        Eigen::Ref<Eigen::VectorXd> jacValues);
+
+  const multibody::Model& model_;
+  const TaskSpec& spec_;
+  CostInstance& cost_;
+  spline::BSplineBasis basis_;
+  spline::BoundaryMap boundary_;
+  spline::SampledBasis samples_;
+  Eigen::VectorXd weights_;  ///< quadrature weight per sample (0 for refinement samples)
+  Eigen::SparseMatrix<double, Eigen::RowMajor> hodograph_;  ///< q̇ control points = map * d
+  int numVariables_ = 0;
+  int finalTimeIndex_ = -1;
+  Eigen::VectorXd xLower_, xUpper_, cLower_, cUpper_, x0_;
+  std::vector<Row> rows_;
+  std::vector<solvers::SparseEntry> structure_;
+  std::vector<Entry> entries_;  ///< parallel to structure_
+  // workspace, sized once
+  multibody::Data data_;
+  Eigen::MatrixXd D_;
+  Eigen::VectorXd q_, qd_, qdd_;
+  Eigen::VectorXd gq_, gqd_, gqdd_;
+  Eigen::MatrixXd stateQ_, stateQd_, stateQdd_, stateTau_;  ///< J x samples
+  std::vector<Eigen::MatrixXd> dtau_;  ///< per sample J x 3J: [dτ/dq, dτ/dq̇, dτ/dq̈]
+  CostSample costSample_;
+  CostGradient costGradient_;
+  Eigen::VectorXd fdValues_, fdPlus_, fdMinus_;
+  double evaluationTime_ = 0.0;
+  double objectiveScale_ = 1.0;
+};
+
+}  // namespace pemo::tasks

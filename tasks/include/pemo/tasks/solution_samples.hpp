@@ -1,0 +1,30 @@
+#pragma once
+
+/// @file solution_samples.hpp
+/// A trajectory and its dynamics on a uniform time grid: what verification checks and what
+/// trajectory.csv holds.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pemo/multibody/model.hpp"
+#include "pemo/spline/joint_trajectory.hpp"
+
+namespace pemo::tasks {
+
+/// Column m is time t(m); rows are joints in model order. SI units.
+struct SolutionSamples {
+  Eigen::VectorXd t;                ///< M times [s], uniform, t(0) = 0, t(M-1) = t_f
+  Eigen::MatrixXd q, qd, qdd, tau;  ///< J x M
+  /// Per joint j: 6 x M, column m = W_j(t_m) = (f [N], m [N m]) in j's pre-motion frame.
+  std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> wrench;
+  int numPoints() const { return static_cast<int>(t.size()); }
+};
+
+/// Evaluates `trajectory` and the inverse dynamics of `model` at `points` >= 2 uniform times
+/// in [0, t_f]. Throws pemo::InputError if the trajectory's joint count differs from the model's.
+SolutionSamples sampleSolution(const multibody::Model& model,
+                               const spline::JointTrajectory& trajectory, int points);
+
+}  // namespace pemo::tasks

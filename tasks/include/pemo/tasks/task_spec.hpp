@@ -1,0 +1,100 @@
+#pragma once
+
+/// @file task_spec.hpp
+/// A point-to-point task as the user specified it, after validation: what a problem file says,
+/// in model joint order and SI units.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pemo/multibody/load_options.hpp"
+#include "pemo/solvers/solver_options.hpp"
+
+namespace pemo::tasks {
+
+/// The final time t_f: fixed, or a variable of the optimization with bounds.
+struct FinalTime {
+  bool free = false;
+  double value = 1.0;    ///< [s] the fixed t_f, or the initial guess when free
+  double lower = 0.01;   ///< [s] bound when free
+  double upper = 100.0;  ///< [s] bound when free
+};
+
+/// B-spline parameterization and constraint sampling.
+struct TrajectorySpec {
+  int degree = 4;
+  int controlPoints = 20;            ///< per joint
+  int samples = 100;                 ///< K, constraint and quadrature samples incl. both ends
+  bool zeroEndAcceleration = false;  ///< also q̈(0) = q̈(t_f) = 0
+  FinalTime finalTime;
+  /// Standard deviation [rad | m] of Gaussian noise added to the free control points of the
+  /// initial guess (0 = the paper's guess as is); for `pemo bench --starts`.
+  double initialPerturbation = 0.0;
+  unsigned seed = 1;  ///< of that noise
+};
+
+/// Which limits become constraints (eqs. (12)-(14)) and how. By default positions and
+/// velocities are bounded through the convex hull of the control points of q (variable bounds)
+/// and of q̇'s hodograph (linear rows): the limits then hold everywhere, not only at samples,
+/// with far fewer rows than sampling, which SLSQP's dense subproblem pays for per row. The hull
+/// is conservative (on the paper arm it gives up part of the vertical torque); the paper's
+/// sampled form of (12)-(13) is available. Torques (14) have no hull form: always sampled, and
+/// refinement takes care of the stretches between samples.
+struct ConstraintSpec {
+  bool position = false;     ///< q_min <= q <= q_max at the samples
+  bool velocity = false;     ///< |q̇| <= q̇_max at the samples
+  bool torque = true;        ///< |τ| <= τ_max at the samples
+  bool positionHull = true;  ///< control points of q within [q_min, q_max]
+  bool velocityHull = true;  ///< control points of q̇ within [-q̇_max, q̇_max]
+};
+
+/// Limits actually used, model joint order (URDF `<limit>` unless overridden).
+struct LimitSet {
+  Eigen::VectorXd lower, upper;  ///< [rad | m]; ±inf for continuous joints
+  Eigen::VectorXd velocity;      ///< [rad/s | m/s] > 0
+  Eigen::VectorXd effort;        ///< [N m | N] > 0
+};
+
+/// A point the initial guess passes through at normalized time `time` in (0, 1).
+struct SupportPoint {
+  double time = 0.5;
+  Eigen::VectorXd q;  ///< model joint order
+};
+
+/// The cost: a plugin name or path and its parameters (a JSON object).
+struct CostSpec {
+  std::string plugin;
+  std::string parametersJson = "{}";
+};
+
+/// Dense-grid verification after a solve and optional refinement.
+struct VerifySpec {
+  int density = 10;         ///< dense grid has density * (samples - 1) + 1 points
+  bool refine = true;       ///< add violated times as samples and solve again
+  int maxRounds = 8;        ///< refinement rounds at most
+  double tolerance = 1e-6;  ///< normalized violation accepted on the dense grid
+};
+
+/// Everything needed to build and solve the task except the model itself.
+struct TaskSpec {
+  std::string file;             ///< the problem file (for messages and relative paths)
+  std::string name;             ///< problem name (file stem unless `name:` is given)
+  std::string urdf;             ///< absolute path of the URDF
+  multibody::LoadOptions load;  ///< active/locked joints, gravity, actuator overrides
+  TrajectorySpec trajectory;
+  Eigen::VectorXd start, goal;  ///< q0, q_tf, model joint order
+  std::vector<SupportPoint> supports;
+  LimitSet limits;
+  ConstraintSpec constraints;
+  CostSpec cost;
+  std::string solver = "slsqp";          ///< backend name
+  solvers::SolverOptions solverOptions;  ///< without callback
+  /// Central finite differences instead of the exact derivatives; kept only so `pemo bench`
+  /// can show what exact derivatives buy.
+  bool finiteDifferences = false;
+  VerifySpec verify;
+};
+
+}  // namespace pemo::tasks

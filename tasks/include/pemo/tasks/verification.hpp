@@ -1,0 +1,40 @@
+#pragma once
+
+/// @file verification.hpp
+/// The check after every solve: the worst normalized violation of each kind of limit on a dense
+/// grid, never the backend's word.
+
+#include <string>
+#include <vector>
+
+#include "pemo/tasks/solution_samples.hpp"
+#include "pemo/tasks/task_spec.hpp"
+
+namespace pemo::tasks {
+
+/// The worst point of one kind of limit. `value` is the normalized violation, <= 0 when the
+/// limit holds everywhere (then it is the smallest margin, e.g. -0.2 = 20 % below the limit):
+/// position (q - q_max or q_min - q) / (q_max - q_min), velocity |q̇| / q̇_max - 1,
+/// torque |τ| / τ_max - 1.
+struct Violation {
+  std::string kind;  ///< "position", "velocity" or "torque"
+  double value = 0.0;
+  double time = 0.0;  ///< [s]
+  int joint = -1;     ///< model joint index (-1: no limit of this kind is finite)
+};
+
+/// Worst violations of the three kinds on the grid of `samples`.
+struct Verification {
+  Violation position, velocity, torque;
+  int gridPoints = 0;
+  /// max(0, largest of the three values).
+  double worst() const;
+  /// Sample times (normalized, in [0, 1]) where some limit is violated by more than
+  /// `tolerance` (interior points only), for refinement.
+  std::vector<double> violatedTaus;
+};
+
+/// Checks `samples` against `limits`; collects violatedTaus above `tolerance`.
+Verification verify(const SolutionSamples& samples, const LimitSet& limits, double tolerance);
+
+}  // namespace pemo::tasks

@@ -1,0 +1,380 @@
+#include "pemo/tasks/problem_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "pemo/core/atomic_file.hpp"
+#include "pemo/core/error.hpp"
+#include "pemo/multibody/urdf.hpp"
+#include "pemo/solvers/registry.hpp"
+#include "yaml_view.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pemo::tasks {
+namespace {
+
+constexpr int kMaxSamples = 100000;
+constexpr int kMaxControlPoints = 1000;
+
+// Joint values given as {joint: value} (any order, all joints) or as a list in model order.
+Eigen::VectorXd jointVector(const YamlView& v, const multibody::Model& model) {
+  const int n = model.nq();
+  Eigen::VectorXd out(n);
+  if (v.isSequence()) {
+    if (static_cast<int>(v.size()) != n)
+      v.fail("expected " + std::to_string(n) + " values (joints: " +
+             [&] {
+               std::string s;
+               for (const auto& j : model.jointNames()) s += (s.empty() ? "" : ", ") + j;
+               return s;
+             }() +
+             "), got " + std::to_string(v.size()));
+    for (int i = 0; i < n; ++i) out[i] = v.at(i).number();
+    return out;
+  }
+  v.expectMap();
+  std::vector<bool> seen(n, false);
+  for (const auto& key : v.keys()) {
+    int index = -1;
+    try {
+      index = model.jointIndex(key);
+    } catch (const Error&) {
+      v[key].fail("unknown joint '" + key + "'");
+    }
+    out[index] = v[key].number();
+    seen[index] = true;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!seen[i]) v.fail("missing joint '" + model.joints[i].name + "'");
+  return out;
+}
+
+std::map<std::string, double> jointMap(const YamlView& v) {
+  std::map<std::string, double> out;
+  v.expectMap();
+  for (const auto& key : v.keys()) out[key] = v[key].number();
+  return out;
+}
+
+Eigen::Vector3d vector3(const YamlView& v) {
+  if (!v.isSequence() || v.size() != 3) v.fail("expected a list of 3 numbers");
+  return {v.at(0).number(), v.at(1).number(), v.at(2).number()};
+}
+
+multibody::LoadOptions modelOptions(const YamlView& m) {
+  m.expectMap({"urdf", "active", "locked", "gravity", "actuators"});
+  multibody::LoadOptions load;
+  load.requireLimits = true;
+  if (m.has("active")) {
+    const auto a = m["active"];
+    if (!a.isSequence()) a.fail("expected a list of joint names");
+    for (std::size_t i = 0; i < a.size(); ++i) load.activeJoints.push_back(a.at(i).string());
+  }
+  if (m.has("locked")) load.locked = jointMap(m["locked"]);
+  if (m.has("gravity")) load.gravity = vector3(m["gravity"]);
+  if (m.has("actuators")) {
+    const auto acts = m["actuators"];
+    acts.expectMap();
+    for (const auto& joint : acts.keys()) {
+      const auto a = acts[joint];
+      a.expectMap({"rotor_inertia", "gear_ratio"});
+      multibody::Actuator actuator;
+      if (a.has("rotor_inertia")) actuator.rotorInertia = a["rotor_inertia"].number();
+      if (a.has("gear_ratio")) actuator.gearRatio = a["gear_ratio"].number();
+      if (actuator.rotorInertia < 0) a["rotor_inertia"].fail("must be >= 0");
+      load.actuators[joint] = actuator;
+    }
+  }
+  return load;
+}
+
+void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
+  t.expectMap({"degree", "control_points", "samples", "final_time", "zero_end_acceleration",
+               "initial_perturbation", "seed"});
+  if (t.has("degree")) spec.degree = t["degree"].integer();
+  if (spec.degree < 1 || spec.degree > 7) t["degree"].fail("must be between 1 and 7");
+  if (t.has("control_points")) spec.controlPoints = t["control_points"].integer();
+  if (t.has("zero_end_acceleration"))
+    spec.zeroEndAcceleration = t["zero_end_acceleration"].boolean();
+  const int fixed = spec.zeroEndAcceleration ? 6 : 4;
+  if (spec.controlPoints < std::max(spec.degree + 1, fixed + 1) ||
+      spec.controlPoints > kMaxControlPoints)
+    (t.has("control_points") ? t["control_points"] : t)
+        .fail("control_points must be between " +
+              std::to_string(std::max(spec.degree + 1, fixed + 1)) + " (degree " +
+              std::to_string(spec.degree) + ", " + std::to_string(fixed) +
+              " fixed by the boundary conditions) and " + std::to_string(kMaxControlPoints));
+  if (t.has("samples")) spec.samples = t["samples"].integer();
+  if (spec.samples < 3 || spec.samples > kMaxSamples)
+    t["samples"].fail("must be between 3 and " + std::to_string(kMaxSamples) + " (resource cap)");
+  if (t.has("final_time")) {
+    const auto f = t["final_time"];
+    if (f.isScalar()) {
+      spec.finalTime.free = false;
+      spec.finalTime.value = f.positive();
+    } else {
+      f.expectMap({"free", "value", "initial", "min", "max"});
+      spec.finalTime.free = f.has("free") && f["free"].boolean();
+      if (spec.finalTime.free) {
+        if (f.has("value")) f["value"].fail("a free final time has 'initial', 'min', 'max'");
+        if (f.has("initial")) spec.finalTime.value = f["initial"].positive();
+        if (f.has("min")) spec.finalTime.lower = f["min"].positive();
+        if (f.has("max")) spec.finalTime.upper = f["max"].positive();
+        if (!(spec.finalTime.lower < spec.finalTime.upper)) f.fail("min must be below max");
+        if (spec.finalTime.value < spec.finalTime.lower ||
+            spec.finalTime.value > spec.finalTime.upper)
+          f.fail("initial must lie within [min, max]");
+      } else {
+        if (!f.has("value")) f.fail("a fixed final time needs 'value' (or write final_time: 2.0)");
+        spec.finalTime.value = f["value"].positive();
+      }
+    }
+  }
+  if (t.has("initial_perturbation")) {
+    spec.initialPerturbation = t["initial_perturbation"].number();
+    if (spec.initialPerturbation < 0) t["initial_perturbation"].fail("must be >= 0");
+  }
+  if (t.has("seed")) spec.seed = static_cast<unsigned>(t["seed"].integer());
+}
+
+LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
+  const int n = model.nq();
+  LimitSet limits{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  for (int i = 0; i < n; ++i) {
+    const auto& l = model.joints[i].limits;
+    limits.lower[i] = l.lower;
+    limits.upper[i] = l.upper;
+    limits.velocity[i] = l.velocity;
+    limits.effort[i] = l.effort;
+  }
+  if (overrides != nullptr) {
+    overrides->expectMap();
+    for (const auto& joint : overrides->keys()) {
+      const auto o = (*overrides)[joint];
+      int i = -1;
+      try {
+        i = model.jointIndex(joint);
+      } catch (const Error&) {
+        o.fail("unknown joint '" + joint + "'");
+      }
+      o.expectMap({"lower", "upper", "velocity", "effort"});
+      if (o.has("lower")) limits.lower[i] = o["lower"].number();
+      if (o.has("upper")) limits.upper[i] = o["upper"].number();
+      if (o.has("velocity")) limits.velocity[i] = o["velocity"].positive();
+      if (o.has("effort")) limits.effort[i] = o["effort"].positive();
+      if (!(limits.lower[i] <= limits.upper[i]))
+        o.fail("lower limit above upper limit: the feasible set is empty");
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::string& name = model.joints[i].name;
+    if (!std::isfinite(limits.velocity[i]) || !std::isfinite(limits.effort[i]))
+      throw InputError(model.source + ": joint '" + name +
+                       "': an optimized joint needs finite velocity and effort limits (set them "
+                       "in the URDF <limit> or under limits." +
+                       name + ")");
+  }
+  return limits;
+}
+
+void checkInside(const YamlView& where, const Eigen::VectorXd& q, const LimitSet& limits,
+                 const multibody::Model& model) {
+  for (int i = 0; i < q.size(); ++i)
+    if (q[i] < limits.lower[i] || q[i] > limits.upper[i])
+      where.fail("joint '" + model.joints[i].name + "' = " + std::to_string(q[i]) +
+                 " is outside its limits [" + std::to_string(limits.lower[i]) + ", " +
+                 std::to_string(limits.upper[i]) + "]");
+}
+
+std::string toJson(const YAML::Node& node) {
+  // Scalars become numbers when they read as one (pi expressions included) so plugins get
+  // typed parameters; everything else keeps its YAML shape.
+  nlohmann::json out;
+  if (node.IsMap()) {
+    out = nlohmann::json::object();
+    for (const auto& item : node)
+      out[item.first.Scalar()] = nlohmann::json::parse(toJson(item.second));
+  } else if (node.IsSequence()) {
+    out = nlohmann::json::array();
+    for (const auto& item : node) out.push_back(nlohmann::json::parse(toJson(item)));
+  } else if (node.IsScalar()) {
+    double value = 0.0;
+    const std::string& s = node.Scalar();
+    if (node.Tag() != "!" && parseNumberExpression(s, value)) {
+      out = value;
+      if (std::floor(value) == value && s.find_first_of(".eE") == std::string::npos &&
+          s.find("pi") == std::string::npos && std::abs(value) < 1e15)
+        out = static_cast<long long>(value);
+    } else if (s == "true" || s == "false") {
+      out = s == "true";
+    } else {
+      out = s;
+    }
+  }
+  return out.dump();
+}
+
+void readSolver(const YamlView& s, TaskSpec& spec) {
+  s.expectMap({"backend", "options", "derivatives"});
+  if (s.has("backend")) spec.solver = s["backend"].string();
+  const auto names = solvers::solverNames();
+  if (std::find(names.begin(), names.end(), spec.solver) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    (s.has("backend") ? s["backend"] : s)
+        .fail("unknown backend '" + spec.solver + "' (known: " + list + ")");
+  }
+  if (s.has("derivatives")) {
+    const std::string d = s["derivatives"].string();
+    if (d != "exact" && d != "finite_difference")
+      s["derivatives"].fail("expected 'exact' or 'finite_difference'");
+    spec.finiteDifferences = d == "finite_difference";
+  }
+  auto& o = spec.solverOptions;
+  if (!s.has("options")) return;
+  const auto opts = s["options"];
+  opts.expectMap();
+  for (const auto& key : opts.keys()) {
+    const auto v = opts[key];
+    namespace k = solvers::options;
+    if (key == k::kTolerance)
+      o.tolerance = v.positive();
+    else if (key == k::kConstraintTolerance)
+      o.constraintTolerance = v.positive();
+    else if (key == k::kMaxIterations)
+      o.maxIterations = v.integer();
+    else if (key == k::kMaxWallTime)
+      o.maxWallTime = v.positive();
+    else if (key == k::kPrintLevel)
+      o.printLevel = v.integer();
+    else if (key.rfind(k::kIpoptPrefix, 0) == 0 || key.rfind(k::kNloptPrefix, 0) == 0)
+      o.backendOptions[key] = v.string();
+    else
+      v.fail(std::string("unknown solver option (known: ") + k::kTolerance + ", " +
+             k::kConstraintTolerance + ", " + k::kMaxIterations + ", " + k::kMaxWallTime + ", " +
+             k::kPrintLevel + ", ipopt.<name>, nlopt.<name>)");
+  }
+  try {
+    solvers::makeSolver(spec.solver)->checkOptions(o);
+  } catch (const InputError& e) {
+    opts.fail(e.what());
+  }
+}
+
+}  // namespace
+
+ParsedProblem parseProblemText(const std::string& text, const std::string& path,
+                               const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  for (const auto& o : overrides) applyOverride(root, o, path);
+  const YamlView top(root, path, "");
+  if (!root.IsMap())
+    top.fail("a problem file is a mapping with keys model, trajectory, start, goal, cost");
+  top.expectMap({"name", "model", "trajectory", "start", "goal", "support_points", "limits",
+                 "constraints", "cost", "solver", "verify"});
+
+  ParsedProblem out;
+  TaskSpec& spec = out.spec;
+  spec.file = path;
+  spec.name = top.has("name") ? top["name"].string() : fs::path(path).stem().string();
+
+  const auto m = top["model"];
+  spec.load = modelOptions(m);
+  const fs::path base = fs::absolute(fs::path(path)).parent_path();
+  fs::path urdf = m["urdf"].string();
+  if (urdf.is_relative()) urdf = base / urdf;
+  spec.urdf = fs::weakly_canonical(urdf).string();
+  if (!fs::is_regular_file(spec.urdf)) m["urdf"].fail("no such file: " + spec.urdf);
+  out.model = multibody::loadUrdf(spec.urdf, spec.load);
+  const auto& model = out.model;
+
+  if (top.has("trajectory")) readTrajectory(top["trajectory"], spec.trajectory);
+  if (top.has("limits")) {
+    const auto l = top["limits"];
+    spec.limits = readLimits(model, &l);
+  } else {
+    spec.limits = readLimits(model, nullptr);
+  }
+  spec.start = jointVector(top["start"], model);
+  spec.goal = jointVector(top["goal"], model);
+  checkInside(top["start"], spec.start, spec.limits, model);
+  checkInside(top["goal"], spec.goal, spec.limits, model);
+
+  if (top.has("support_points")) {
+    const auto sp = top["support_points"];
+    if (!sp.isSequence()) sp.fail("expected a list of {time, q}");
+    for (std::size_t i = 0; i < sp.size(); ++i) {
+      const auto p = sp.at(i);
+      p.expectMap({"time", "q"});
+      SupportPoint point;
+      point.time = p["time"].number();
+      if (!(point.time > 0.0 && point.time < 1.0))
+        p["time"].fail("normalized time must lie in (0, 1)");
+      if (!spec.supports.empty() && point.time <= spec.supports.back().time)
+        p["time"].fail("support times must increase");
+      point.q = jointVector(p["q"], model);
+      checkInside(p["q"], point.q, spec.limits, model);
+      spec.supports.push_back(point);
+    }
+    const int room = spec.trajectory.controlPoints - 6;
+    if (static_cast<int>(spec.supports.size()) > room)
+      sp.fail(std::to_string(spec.supports.size()) + " support points, but " +
+              std::to_string(spec.trajectory.controlPoints) + " control points take at most " +
+              std::to_string(room));
+  }
+
+  if (top.has("constraints")) {
+    const auto c = top["constraints"];
+    c.expectMap({"position", "velocity", "torque", "position_hull", "velocity_hull"});
+    auto& cs = spec.constraints;
+    if (c.has("position")) cs.position = c["position"].boolean();
+    if (c.has("velocity")) cs.velocity = c["velocity"].boolean();
+    if (c.has("torque")) cs.torque = c["torque"].boolean();
+    if (c.has("position_hull")) cs.positionHull = c["position_hull"].boolean();
+    if (c.has("velocity_hull")) cs.velocityHull = c["velocity_hull"].boolean();
+  }
+
+  const auto c = top["cost"];
+  c.expectMap({"plugin", "parameters"});
+  spec.cost.plugin = c["plugin"].string();
+  if (c.has("parameters")) {
+    const auto p = c["parameters"];
+    if (!p.isMap() && !p.node().IsNull()) p.fail("expected a mapping of parameter names to values");
+    spec.cost.parametersJson = p.isMap() ? toJson(p.node()) : "{}";
+  }
+
+  if (top.has("solver"))
+    readSolver(top["solver"], spec);
+  else
+    readSolver(YamlView(YAML::Node(YAML::NodeType::Map), path, "solver"), spec);
+
+  if (top.has("verify")) {
+    const auto v = top["verify"];
+    v.expectMap({"density", "refine", "max_rounds", "tolerance"});
+    auto& vs = spec.verify;
+    if (v.has("density")) vs.density = v["density"].integer();
+    if (vs.density < 10 ||
+        static_cast<long>(vs.density) * spec.trajectory.samples > 10L * kMaxSamples)
+      v["density"].fail("must be at least 10, and density x samples at most " +
+                        std::to_string(10 * kMaxSamples));
+    if (v.has("refine")) vs.refine = v["refine"].boolean();
+    if (v.has("max_rounds")) vs.maxRounds = v["max_rounds"].integer();
+    if (vs.maxRounds < 0 || vs.maxRounds > 20) v["max_rounds"].fail("must be between 0 and 20");
+    if (v.has("tolerance")) vs.tolerance = v["tolerance"].positive();
+  }
+  return out;
+}
+
+ParsedProblem parseProblemFile(const std::string& path, const std::vector<std::string>& overrides) {
+  return parseProblemText(readTextFile(path, 1u << 20), path, overrides);
+}
+
+}  // namespace pemo::tasks

@@ -1,0 +1,51 @@
+#include "pemo/tasks/verification.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pemo::tasks {
+
+double Verification::worst() const {
+  return std::max({0.0, position.value, velocity.value, torque.value});
+}
+
+Verification verify(const SolutionSamples& s, const LimitSet& limits, double tolerance) {
+  Verification v;
+  v.position.kind = "position";
+  v.velocity.kind = "velocity";
+  v.torque.kind = "torque";
+  const double lowest = -std::numeric_limits<double>::infinity();
+  v.position.value = v.velocity.value = v.torque.value = lowest;
+  const int J = static_cast<int>(s.q.rows());
+  const int M = s.numPoints();
+  v.gridPoints = M;
+  // Normalized violation of every kind at every grid point, the largest over joints.
+  Eigen::VectorXd worstAt = Eigen::VectorXd::Constant(M, lowest);
+  auto consider = [&](Violation& kind, double value, int m, int j) {
+    if (value > kind.value) kind = {kind.kind, value, s.t[m], j};
+    worstAt[m] = std::max(worstAt[m], value);
+  };
+  for (int m = 0; m < M; ++m)
+    for (int j = 0; j < J; ++j) {
+      const double lo = limits.lower[j];
+      const double up = limits.upper[j];
+      if (std::isfinite(lo) && std::isfinite(up)) {
+        const double range = std::max(up - lo, 1e-12);
+        consider(v.position, std::max(s.q(j, m) - up, lo - s.q(j, m)) / range, m, j);
+      }
+      consider(v.velocity, std::abs(s.qd(j, m)) / limits.velocity[j] - 1.0, m, j);
+      consider(v.torque, std::abs(s.tau(j, m)) / limits.effort[j] - 1.0, m, j);
+    }
+  for (Violation* kind : {&v.position, &v.velocity, &v.torque})
+    if (kind->joint < 0) kind->value = 0.0;
+  const double tf = s.t[M - 1];
+  for (int m = 0; m < M; ++m) {
+    const bool peak =
+        (m == 0 || worstAt[m] >= worstAt[m - 1]) && (m == M - 1 || worstAt[m] >= worstAt[m + 1]);
+    if (peak && worstAt[m] > tolerance && m > 0 && m < M - 1) v.violatedTaus.push_back(s.t[m] / tf);
+  }
+  return v;
+}
+
+}  // namespace pemo::tasks

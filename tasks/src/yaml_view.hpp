@@ -1,0 +1,60 @@
+#pragma once
+
+// A YAML node that knows where it came from, so every error names the file, the line and the
+// key path ("problem.yaml:12: trajectory.samples: expected an integer").
+
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace pemo::tasks {
+
+class YamlView {
+ public:
+  YamlView(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+  bool has(const std::string& key) const;
+  YamlView operator[](const std::string& key) const;  ///< throws if missing
+  YamlView at(std::size_t index) const;
+  const std::string& path() const { return path_; }
+  const YAML::Node& node() const { return node_; }
+
+  bool isMap() const { return node_.IsMap(); }
+  bool isSequence() const { return node_.IsSequence(); }
+  bool isScalar() const { return node_.IsScalar(); }
+  std::size_t size() const { return node_.size(); }
+  /// Keys of a mapping, in file order.
+  std::vector<std::string> keys() const;
+
+  /// Throws naming the first key of this mapping that is not in `known` (listing them).
+  void expectMap(std::initializer_list<const char*> known) const;
+  void expectMap() const;
+
+  /// A finite number; also accepts "pi", "-pi/4", "3*pi/4" and the like.
+  double number() const;
+  double positive() const;
+  int integer() const;
+  bool boolean() const;
+  std::string string() const;
+
+  /// "file:line: path: what" as a pemo::InputError.
+  [[noreturn]] void fail(const std::string& what) const;
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+/// The value of a scalar written as a number or a product/quotient of numbers and `pi`.
+/// Returns false if the text is neither.
+bool parseNumberExpression(const std::string& text, double& value);
+
+/// Sets `root` at "a.b.c" to the YAML value `value` (creating mappings on the way).
+/// Throws InputError naming `file` when the override is malformed.
+void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file);
+
+}  // namespace pemo::tasks

@@ -1,0 +1,15 @@
+#include "task_fixtures.hpp"
+
+namespace pemo::test {
+
+std::string examplePath(const std::string& relative) {
+  return std::string(PEMO_EXAMPLES_DIR) + "/" + relative;
+}
+
+tasks::Task exampleTask(const std::string& relative, const std::vector<std::string>& overrides) {
+  tasks::PluginSearchPaths paths;
+  paths.useEnvironment = false;
+  return tasks::loadTask(examplePath(relative), overrides, paths);
+}
+
+}  // namespace pemo::test

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pemo/tasks/point_to_point.hpp"
+#include "task_fixtures.hpp"
+
+namespace {
+
+using pemo::tasks::PointToPointProblem;
+
+struct Case {
+  std::string problem;  ///< example problem file
+  std::vector<std::string> overrides;
+  std::string label;
+};
+
+// Central differences of evalValues; every entry of the exact Jacobian must match, and every
+// entry outside the declared structure must be zero (the structure is complete).
+void checkDerivatives(PointToPointProblem& problem, const Eigen::VectorXd& x) {
+  const int n = problem.numVariables();
+  const int m = problem.numConstraints();
+  const auto structure = problem.jacobianStructure();
+  Eigen::VectorXd grad(n), jac(static_cast<Eigen::Index>(structure.size()));
+  problem.evalDerivatives(x, grad, jac);
+  Eigen::MatrixXd exact = Eigen::MatrixXd::Zero(m, n);
+  for (std::size_t e = 0; e < structure.size(); ++e)
+    exact(structure[e].row, structure[e].col) = jac[static_cast<Eigen::Index>(e)];
+
+  Eigen::VectorXd gradFd(n);
+  Eigen::MatrixXd jacFd(m, n);
+  Eigen::VectorXd cp(m), cm(m);
+  for (int v = 0; v < n; ++v) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[v] += h;
+    xm[v] -= h;
+    double fp = 0, fm = 0;
+    problem.evalValues(xp, fp, cp);
+    problem.evalValues(xm, fm, cm);
+    gradFd[v] = (fp - fm) / (2 * h);
+    jacFd.col(v) = (cp - cm) / (2 * h);
+  }
+  const double gscale = std::max(1.0, grad.cwiseAbs().maxCoeff());
+  for (int v = 0; v < n; ++v)
+    EXPECT_NEAR(grad[v], gradFd[v], 1e-6 * gscale) << "gradient entry " << v;
+  const double jscale = std::max(1.0, exact.cwiseAbs().maxCoeff());
+  int bad = 0;
+  for (int r = 0; r < m && bad < 10; ++r)
+    for (int v = 0; v < n && bad < 10; ++v)
+      if (std::abs(exact(r, v) - jacFd(r, v)) > 1e-6 * jscale) {
+        ++bad;
+        ADD_FAILURE() << "jacobian (" << r << ", " << v << "): exact " << exact(r, v) << " fd "
+                      << jacFd(r, v);
+      }
+}
+
+class TasksDerivatives : public ::testing::TestWithParam<Case> {};
+
+TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoints) {
+  const auto& c = GetParam();
+  auto task = pemo::test::exampleTask(c.problem, c.overrides);
+  PointToPointProblem problem(task.model, task.spec, *task.cost, {0.123, 0.5005});
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  for (int trial = 0; trial < 2; ++trial) {
+    Eigen::VectorXd x = problem.initialGuess();
+    for (int v = 0; v < x.size(); ++v) x[v] += noise(rng);
+    if (task.spec.trajectory.finalTime.free) x[x.size() - 1] = 0.7 + 0.3 * trial;
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    checkDerivatives(problem, x);
+  }
+}
+
+const std::vector<std::string> kHull = {"constraints.position_hull=true",
+                                        "constraints.velocity_hull=true"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PaperArm, TasksDerivatives,
+    ::testing::Values(Case{"humanoid_arm/time_optimal.yaml", kHull, "time_optimal_free_tf"},
+                      Case{"humanoid_arm/time_optimal.yaml",
+                           {"trajectory.final_time=1.5"},
+                           "time_optimal_fixed_tf"},
+                      Case{"humanoid_arm/joint_load.yaml", {}, "joint_load_fixed_tf"},
+                      Case{"humanoid_arm/joint_load.yaml",
+                           with(kHull, {"trajectory.final_time={free: true, initial: 1.0}"}),
+                           "joint_load_free_tf"},
+                      Case{"humanoid_arm/vertical_torque.yaml", {}, "vertical_torque_fixed_tf"},
+                      Case{"humanoid_arm/vertical_torque.yaml",
+                           {"trajectory.final_time={free: true, initial: 1.0}",
+                            "trajectory.samples=30"},
+                           "vertical_torque_free_tf"}),
+    [](const auto& info) { return info.param.label; });
+
+}  // namespace
