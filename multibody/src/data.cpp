@@ -1,5 +1,7 @@
 #include "pemo/multibody/data.hpp"
 
+#include <Eigen/Geometry>
+
 #include <pemo/core/error.hpp>
 
 #include "pemo/multibody/dynamics.hpp"
@@ -25,12 +27,28 @@ Data::Data(const Model& model) {
   for (int j = 0; j < n; ++j) Mn[j] = subsystemMassMatrix(model, j);
   mc.resize(n);
   inertiaOrigin.resize(n);
+  axisFrame.resize(n);
+  originRotation.resize(n);
+  originOffset.resize(n);
   for (int j = 0; j < n; ++j) {
-    const Body& b = model.joints[j].body;
-    mc[j] = b.mass * b.com;
+    const Joint& joint = model.joints[j];
+    axisFrame[j] =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), joint.axis).toRotationMatrix();
+  }
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = model.joints[j];
+    const Eigen::Matrix3d& a = axisFrame[j];
+    const Eigen::Matrix3d ap =
+        joint.parent < 0 ? Eigen::Matrix3d::Identity() : axisFrame[joint.parent];
+    originRotation[j] = ap.transpose() * joint.origin.linear() * a;
+    originOffset[j] = ap.transpose() * joint.origin.translation();
+    const Body& b = joint.body;
+    const Eigen::Vector3d com = a.transpose() * b.com;
+    mc[j] = b.mass * com;
     // Parallel-axis theorem: the recursion takes moments about the frame origin.
-    inertiaOrigin[j] = b.inertia + b.mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                             b.com * b.com.transpose());
+    inertiaOrigin[j] =
+        a.transpose() * b.inertia * a +
+        b.mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
   }
 
   // Derivative pass: one node per body, then one per rotor (a rotor hangs on its joint's

@@ -2,6 +2,8 @@
 
 #include <pemo/core/error.hpp>
 
+#include <cmath>
+
 #include "check.hpp"
 #include "joint_motion.hpp"
 
@@ -26,10 +28,21 @@ void placeSubsystem(const Joint& joint, double q, Data::Subsystem& s) {
   s.rpn = joint.origin.translation() + ro * detail::motionTranslation(joint, q);
 }
 
+// Parent axis frame -> this axis frame: y = Rz(q)^T C^T x.
+Vector3d toChild(const Matrix3d& c, const Data::Subsystem& s, const Vector3d& x) {
+  const Vector3d y = c.transpose() * x;
+  return Vector3d(s.c * y.x() + s.s * y.y(), s.c * y.y() - s.s * y.x(), y.z());
+}
+
+// This axis frame -> parent axis frame: C Rz(q) x.
+Vector3d toParent(const Matrix3d& c, const Data::Subsystem& s, const Vector3d& x) {
+  return c * Vector3d(s.c * x.x() - s.s * x.y(), s.s * x.x() + s.c * x.y(), x.z());
+}
+
 // Forward pass (y_n = T_np y_p + e7 qd_n and its time derivative, evaluated in structured form
 // as absolute velocities/accelerations of the subsystem frame), the per-subsystem
 // Q_n^c = M_n ydd_n + G_n yd_n - Q_n (eq. 4) and the backward sum of eq. (5). Leaves the
-// accumulated _nQ^c in data.sub[n].Q (subsystem frame) and tau in data.tau.
+// accumulated _nQ^c in data.sub[n].Q (axis frame of n) and tau in data.tau.
 // qdd == nullptr means zero accelerations; withGravity = false drops the weight.
 void projectionRecursion(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                          const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qdd,
@@ -39,52 +52,65 @@ void projectionRecursion(const Model& model, Data& data, const Eigen::Ref<const 
   for (int n = 0; n < nq; ++n) {
     const Joint& joint = model.joints[n];
     Data::Subsystem& s = data.sub[n];
-    placeSubsystem(joint, q[n], s);
+    const Matrix3d& c = data.originRotation[n];
     const double qdn = qd[n];
     const double qddn = qdd ? qdd[n] : 0.0;
-    const Vector3d& e = joint.axis;
+    const bool revolute = joint.type == JointType::Revolute;
+    s.r = data.originOffset[n];
+    if (revolute) {
+      ::sincos(q[n], &s.s, &s.c);
+    } else {
+      s.c = 1.0;
+      s.s = 0.0;
+      s.r += c.col(2) * q[n];
+    }
 
-    Vector3d v0, a0;
+    // Guidance motion (v0, wF) of the parent point at this origin, and its acceleration.
+    Vector3d wF, dwF, v0, a0;
     if (joint.parent < 0) {
-      s.wF.setZero();
-      s.dwF.setZero();
+      wF.setZero();
+      dwF.setZero();
       v0.setZero();
-      a0.noalias() = s.Rnp * rootAcc;
+      a0 = toChild(c, s, rootAcc);
     } else {
       const Data::Subsystem& p = data.sub[joint.parent];
-      s.wF.noalias() = s.Rnp * p.w;
-      s.dwF.noalias() = s.Rnp * p.dw;
-      v0.noalias() = s.Rnp * (p.v + p.w.cross(s.rpn));
-      a0.noalias() = s.Rnp * (p.a + p.dw.cross(s.rpn) + p.w.cross(p.w.cross(s.rpn)));
+      const Vector3d wr = p.w.cross(s.r);
+      wF = toChild(c, s, p.w);
+      dwF = toChild(c, s, p.dw);
+      v0 = toChild(c, s, p.v + wr);
+      a0 = toChild(c, s, p.a + p.dw.cross(s.r) + p.w.cross(wr));
     }
-    if (joint.type == JointType::Revolute) {
-      s.w = s.wF + e * qdn;
-      s.dw = s.dwF + e * qddn + s.wF.cross(e) * qdn;
+    const Vector3d wFxE(wF.y(), -wF.x(), 0.0);  // wF × e with e = z
+    if (revolute) {
+      s.w = Vector3d(wF.x(), wF.y(), wF.z() + qdn);
+      s.dw = dwF + qdn * wFxE;
+      s.dw.z() += qddn;
       s.v = v0;
       s.a = a0;
     } else {
-      s.w = s.wF;
-      s.dw = s.dwF;
-      s.v = v0 + e * qdn;
-      s.a = a0 + e * qddn + 2.0 * qdn * s.wF.cross(e);
+      s.w = wF;
+      s.dw = dwF;
+      s.v = Vector3d(v0.x(), v0.y(), v0.z() + qdn);
+      s.a = a0 + 2.0 * qdn * wFxE;
+      s.a.z() += qddn;
     }
 
     // Rigid body: d/dt of momentum about the moving origin, projected on (v0, wF, qd_n).
-    const double m = joint.body.mass;
     const Vector3d& mc = data.mc[n];
     const Matrix3d& theta = data.inertiaOrigin[n];
-    const Vector3d f = m * s.a + s.dw.cross(mc) + s.w.cross(s.w.cross(mc));
+    const Vector3d wmc = s.w.cross(mc);
+    const Vector3d f = joint.body.mass * s.a + s.dw.cross(mc) + s.w.cross(wmc);
     Vector3d mo = theta * s.dw + s.w.cross(theta * s.w) + mc.cross(s.a);
-    double qn = joint.type == JointType::Revolute ? e.dot(mo) : e.dot(f);
+    double qn = revolute ? mo.z() : f.z();
 
     // Rotor on the parent: angular momentum J_r (e.wF + i qd) e, carried along at wF.
     const Actuator& act = joint.actuator;
     if (act.rotorInertia != 0.0) {
-      const double spin = e.dot(s.wF) + act.gearRatio * qdn;
-      const Vector3d mr =
-          act.rotorInertia * ((e.dot(s.dwF) + act.gearRatio * qddn) * e + spin * s.wF.cross(e));
+      const double spin = wF.z() + act.gearRatio * qdn;
+      Vector3d mr = (act.rotorInertia * spin) * wFxE;
+      mr.z() += act.rotorInertia * (dwF.z() + act.gearRatio * qddn);
       mo += mr;
-      qn += act.gearRatio * e.dot(mr);
+      qn += act.gearRatio * mr.z();
     }
     s.Q << f, mo, qn;
   }
@@ -96,12 +122,12 @@ void projectionRecursion(const Model& model, Data& data, const Eigen::Ref<const 
     if (joint.parent < 0) continue;
     // _pQ^c += T_np^T _nQ^c: the wrench moved to the parent's origin and axis.
     Data::Subsystem& p = data.sub[joint.parent];
-    const Vector3d fp = s.Rnp.transpose() * s.Q.head<3>();
-    const Vector3d mp = s.Rnp.transpose() * s.Q.segment<3>(3) + s.rpn.cross(fp);
+    const Matrix3d& c = data.originRotation[n];
+    const Vector3d fp = toParent(c, s, s.Q.head<3>());
+    const Vector3d mp = toParent(c, s, s.Q.segment<3>(3)) + s.r.cross(fp);
     p.Q.head<3>() += fp;
     p.Q.segment<3>(3) += mp;
-    const Joint& pj = model.joints[joint.parent];
-    p.Q[6] += pj.axis.dot(pj.type == JointType::Revolute ? mp : fp);
+    p.Q[6] += model.joints[joint.parent].type == JointType::Revolute ? mp.z() : fp.z();
   }
 }
 
@@ -129,18 +155,18 @@ void computeInverseDynamics(const Model& model, Data& data,
   checkAll(model, data, q, qd, "computeInverseDynamics");
   detail::checkVector(model, qdd, "qdd", "computeInverseDynamics");
   projectionRecursion(model, data, q, qd, qdd.data(), true);
-  // W_J is reported in J's frame before its motion, about J's origin: undo the joint motion.
+  // W_J is reported in J's frame before its motion, about J's origin: undo the joint motion
+  // (A Rz(q) maps the axis frame to the joint frame).
   for (int n = 0; n < model.nq(); ++n) {
     const Joint& joint = model.joints[n];
-    const Vector7d& local = data.sub[n].Q;
+    const Data::Subsystem& s = data.sub[n];
+    const Matrix3d& a = data.axisFrame[n];
+    const Vector7d& local = s.Q;
     Vector6d& w = data.wrench[n];
-    if (joint.type == JointType::Revolute) {
-      const Matrix3d r = detail::motionRotation(joint, q[n]);
-      w.head<3>().noalias() = r * local.head<3>();
-      w.tail<3>().noalias() = r * local.segment<3>(3);
-    } else {
-      w.head<3>() = local.head<3>();
-      w.tail<3>() = local.segment<3>(3) + (joint.axis * q[n]).cross(local.head<3>());
+    w.head<3>() = toParent(a, s, local.head<3>());
+    w.tail<3>() = toParent(a, s, local.segment<3>(3));
+    if (joint.type == JointType::Prismatic) {
+      w.tail<3>() += (joint.axis * q[n]).cross(w.head<3>().eval());
     }
     data.Qc[n] << w, local[6];
   }

@@ -43,17 +43,24 @@ struct Data {
   std::vector<Matrix6Xd> dwrench_dq, dwrench_dqd, dwrench_dqdd;  ///< per wrenchJoints, 6 x N
 
   // ---- workspace (implementation detail; layout may change) -----------------------------
-  /// Per-subsystem state of the projection-equation recursion, resolved in the subsystem frame.
+  /// Per-subsystem state of the projection-equation recursion. The recursion works in the
+  /// subsystem frame turned so that the joint axis is its z axis (an "axis frame"): the joint
+  /// motion is then a plain rotation about z or a shift along z.
   struct Subsystem {
-    Eigen::Matrix3d Rnp;      ///< rotation parent frame -> this frame
-    Eigen::Vector3d rpn;      ///< this frame's origin in the parent frame [m]
-    Eigen::Vector3d v, w;     ///< body velocity of the origin, angular velocity
-    Eigen::Vector3d a, dw;    ///< absolute acceleration of the origin, angular acceleration
-    Eigen::Vector3d wF, dwF;  ///< guidance (parent) angular velocity / acceleration
-    Vector7d Q;               ///< accumulated _nQ^c, this frame, moment about this origin
+    Eigen::Matrix3d Rnp;    ///< rotation parent frame -> this frame (mass matrix pass)
+    Eigen::Vector3d rpn;    ///< this frame's origin in the parent frame [m] (mass matrix pass)
+    double c = 1, s = 0;    ///< cos q, sin q of a revolute joint
+    Eigen::Vector3d r;      ///< origin in the parent's axis frame [m]
+    Eigen::Vector3d v, w;   ///< velocity of the origin, angular velocity (axis frame)
+    Eigen::Vector3d a, dw;  ///< absolute acceleration of the origin, angular acceleration
+    Vector7d Q;             ///< accumulated _nQ^c, axis frame, moment about the origin
   };
   std::vector<Subsystem> sub;
-  /// Body constants in the subsystem frame: mass * com, inertia about the frame origin.
+  /// Per-joint constants of the recursion: axis frame A (z -> joint axis, in the subsystem
+  /// frame), origin rotation C = A_parent^T R_origin A and offset A_parent^T t_origin, and the
+  /// body's first moment m c and inertia about the origin, in the axis frame.
+  std::vector<Eigen::Matrix3d> axisFrame, originRotation;
+  std::vector<Eigen::Vector3d> originOffset;
   std::vector<Eigen::Vector3d> mc;
   std::vector<Eigen::Matrix3d> inertiaOrigin;
   std::vector<Matrix7Xd> Fn;  ///< dy_n/dqd (7 x N) for the mass matrix

@@ -1,0 +1,146 @@
+// ns per call of the multibody evaluations the optimizer makes per sample, next to Orocos KDL's
+// ChainIdSolver_RNE on the same chain in the same run (KDL has no rotors: the paper arm's
+// rotors are dropped for KDL, which only makes KDL's job easier).
+
+#include <benchmark/benchmark.h>
+
+#include <kdl/chain.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "pemo/multibody/derivatives.hpp"
+#include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/urdf.hpp"
+
+namespace {
+
+using namespace pemo::multibody;
+
+struct Case {
+  std::string name;
+  Model model;
+};
+
+struct State {
+  Eigen::VectorXd q, qd, qdd;
+};
+
+State randomState(int n) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  State s{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  for (int i = 0; i < n; ++i) s.q[i] = u(rng), s.qd[i] = u(rng), s.qdd[i] = u(rng);
+  return s;
+}
+
+KDL::Frame toKdl(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d& r = t.linear();
+  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
+                                  r(2, 1), r(2, 2)),
+                    KDL::Vector(t.translation().x(), t.translation().y(), t.translation().z()));
+}
+
+KDL::Chain toKdlChain(const Model& model) {
+  KDL::Chain chain;
+  for (int j = 0; j < model.nq(); ++j) {
+    const Joint& joint = model.joints[j];
+    if (joint.parent != j - 1) throw std::runtime_error(model.source + " is not a chain");
+    const Eigen::Vector3d a = joint.origin.linear() * joint.axis;
+    const KDL::Frame origin = toKdl(joint.origin);
+    const KDL::Joint kj(
+        joint.name, origin.p, KDL::Vector(a.x(), a.y(), a.z()),
+        joint.type == JointType::Revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
+    const Body& b = joint.body;
+    const KDL::RigidBodyInertia inertia(
+        b.mass, KDL::Vector(b.com.x(), b.com.y(), b.com.z()),
+        KDL::RotationalInertia(b.inertia(0, 0), b.inertia(1, 1), b.inertia(2, 2), b.inertia(0, 1),
+                               b.inertia(0, 2), b.inertia(1, 2)));
+    chain.addSegment(KDL::Segment(joint.childLink, kj, origin, inertia));
+  }
+  return chain;
+}
+
+void torques(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  const State s = randomState(model->nq());
+  for (auto _ : st) {
+    computeTorques(*model, data, s.q, s.qd, s.qdd);
+    benchmark::DoNotOptimize(data.tau.data());
+  }
+}
+
+void torquesAndWrenches(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  const State s = randomState(model->nq());
+  for (auto _ : st) {
+    computeInverseDynamics(*model, data, s.q, s.qd, s.qdd);
+    benchmark::DoNotOptimize(data.wrench.data());
+  }
+}
+
+void derivatives(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  const std::vector<int> first{0};  // tau + the base joint's wrench, as the load costs need
+  data.requestWrenchDerivatives(first);
+  const State s = randomState(model->nq());
+  for (auto _ : st) {
+    computeInverseDynamicsDerivatives(*model, data, s.q, s.qd, s.qdd, first);
+    benchmark::DoNotOptimize(data.dwrench_dq[0].data());
+  }
+}
+
+void kdlRne(benchmark::State& st, const Model* model) {
+  const KDL::Chain chain = toKdlChain(*model);
+  const Eigen::Vector3d g = model->gravity;
+  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(g.x(), g.y(), g.z()));
+  const State s = randomState(model->nq());
+  const unsigned n = chain.getNrOfJoints();
+  KDL::JntArray q(n), qd(n), qdd(n), tau(n);
+  q.data = s.q;
+  qd.data = s.qd;
+  qdd.data = s.qdd;
+  const KDL::Wrenches external(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  for (auto _ : st) {
+    solver.CartToJnt(q, qd, qdd, external, tau);
+    benchmark::DoNotOptimize(tau.data.data());
+  }
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  const std::string arm = std::string(PEMO_SOURCE_DIR) + "/examples/humanoid_arm/humanoid_arm.urdf";
+  if (std::filesystem::exists(arm)) out.push_back({"paper_arm", loadUrdf(arm)});
+  const std::string dir = PEMO_SHARED_ROBOTS_DIR;
+  if (!std::filesystem::is_directory(dir)) return out;
+  out.push_back({"ur5_robot", loadUrdf(dir + "/ur5_robot.urdf")});
+  out.push_back({"talos_left_arm", loadUrdf(dir + "/talos_left_arm.urdf")});
+  // The full romeo has arm links whose inertias break the triangle inequality; its trunk and
+  // left arm (8 joints) are valid.
+  LoadOptions romeo;
+  romeo.activeJoints = {"TrunkYaw",  "LShoulderPitch", "LShoulderYaw", "LElbowRoll",
+                        "LElbowYaw", "LWristRoll",     "LWristYaw",    "LWristPitch"};
+  out.push_back({"romeo_small", loadUrdf(dir + "/romeo_small.urdf", romeo)});
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  static const std::vector<Case> all = cases();
+  for (const Case& c : all) {
+    const Model* m = &c.model;
+    const std::string tag = "/" + c.name + "/N=" + std::to_string(m->nq());
+    benchmark::RegisterBenchmark(("Torques" + tag).c_str(), torques, m);
+    benchmark::RegisterBenchmark(("TorquesAndWrenches" + tag).c_str(), torquesAndWrenches, m);
+    benchmark::RegisterBenchmark(("Derivatives_TauAndOneWrench" + tag).c_str(), derivatives, m);
+    benchmark::RegisterBenchmark(("KDL_ChainIdSolver_RNE" + tag).c_str(), kdlRne, m);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
