@@ -29,10 +29,11 @@ ordered_json bound(double value) {
   return std::isfinite(value) ? ordered_json(value) : ordered_json(nullptr);
 }
 
-// URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll).
+// URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll). Adding 0.0 turns -0 into 0 for printing.
 Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& r) {
   const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))) +
+         Eigen::Vector3d::Zero();
 }
 
 const char* typeName(const multibody::Joint& joint) {

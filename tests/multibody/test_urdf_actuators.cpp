@@ -151,3 +151,19 @@ TEST(UrdfActuators, InvalidOverrideIsAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(UrdfActuators, FixtureFileWithBothTagStyles) {
+  const auto model = pemo::multibody::loadUrdf(std::string(PEMO_SOURCE_DIR) +
+                                               "/tests/multibody/urdf/geared_arm.urdf");
+  ASSERT_EQ(model.jointNames(), (std::vector<std::string>{"yaw", "shoulder", "slide"}));
+  EXPECT_EQ(model.joints[0].actuator.gearRatio, 1.0);
+  EXPECT_EQ(model.joints[1].actuator.gearRatio, 120.0);
+  EXPECT_EQ(model.joints[1].actuator.rotorInertia, 0.0);
+  EXPECT_EQ(model.joints[2].actuator.gearRatio, 30.0);
+  EXPECT_EQ(model.joints[2].actuator.rotorInertia, 2.5e-5);
+  EXPECT_DOUBLE_EQ(model.joints[2].body.mass, 0.75);  // slider + tool on the fixed mount
+}
+
+}  // namespace
