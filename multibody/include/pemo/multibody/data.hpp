@@ -72,10 +72,17 @@ struct Data {
     int joint = 0;              ///< generalized coordinate it moves with
     int parent = -1;            ///< parent node (always a body node), -1 = root
     double gain = 1.0;          ///< node coordinate = gain * q_joint (gear ratio for rotors)
-    Vector6d S, v, a, cv, ca;   ///< motion subspace, velocity, acceleration (world, at origin)
-    Matrix6d I, Ic, Bc;         ///< spatial inertia, composite inertia, composite B
-    Vector6d h, Hc, f, F;       ///< momentum, composite momentum, force, composite force
-    Vector6d Y, Z, Dq, Dv, Da;  ///< per-node projections used by the pair terms
+    // Motion subspace, velocity, acceleration (world, at origin), parent-motion terms.
+    Vector6d S = Vector6d::Zero(), v = Vector6d::Zero(), a = Vector6d::Zero();
+    Vector6d cv = Vector6d::Zero(), ca = Vector6d::Zero();
+    // Spatial inertia, composite inertia, composite velocity-product matrix B.
+    Matrix6d I = Matrix6d::Zero(), Ic = Matrix6d::Zero(), Bc = Matrix6d::Zero();
+    // Momentum, composite momentum, force, composite force.
+    Vector6d h = Vector6d::Zero(), Hc = Vector6d::Zero(), f = Vector6d::Zero();
+    Vector6d F = Vector6d::Zero();
+    // Per-node projections used by the pair terms.
+    Vector6d Y = Vector6d::Zero(), Z = Vector6d::Zero(), Dq = Vector6d::Zero();
+    Vector6d Dv = Vector6d::Zero(), Da = Vector6d::Zero();
   };
   std::vector<Node> nodes;
   std::vector<int> rotorNode;        ///< per joint: index of its rotor node, -1 if none
