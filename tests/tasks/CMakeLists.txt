@@ -10,3 +10,11 @@ pemo_add_gtest(test_tasks_derivatives SOURCES test_tasks_derivatives.cpp task_fi
                LIBS pemo::tasks)
 target_compile_definitions(test_tasks_derivatives PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_derivatives pemo_cost_plugins)
+
+pemo_add_gtest(test_tasks_problem_file SOURCES test_tasks_problem_file.cpp task_fixtures.cpp
+               LIBS pemo::tasks)
+target_compile_definitions(test_tasks_problem_file PRIVATE ${tasks_defs})
+
+pemo_add_gtest(test_tasks_costs SOURCES test_tasks_costs.cpp task_fixtures.cpp LIBS pemo::tasks)
+target_compile_definitions(test_tasks_costs PRIVATE ${tasks_defs})
+add_dependencies(test_tasks_costs pemo_cost_plugins)

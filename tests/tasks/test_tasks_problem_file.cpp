@@ -1,0 +1,185 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "pemo/core/error.hpp"
+#include "pemo/tasks/problem_file.hpp"
+#include "task_fixtures.hpp"
+
+namespace {
+
+using pemo::tasks::parseProblemText;
+
+// A valid problem next to the example URDF; each test breaks one thing.
+const std::string kPath = pemo::test::examplePath("humanoid_arm/test_problem.yaml");
+const std::string kValid = R"(model:
+  urdf: humanoid_arm.urdf
+trajectory:
+  samples: 50
+  final_time: 2.0
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: joint_load
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The error must be an InputError whose message names the file and every `mentions` piece.
+void expectInputError(const std::string& text, const std::vector<std::string>& mentions,
+                      const std::vector<std::string>& overrides = {}) {
+  try {
+    parseProblemText(text, kPath, overrides);
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const pemo::InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("test_problem.yaml"), std::string::npos) << message;
+    for (const auto& m : mentions) EXPECT_NE(message.find(m), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+  }
+}
+
+TEST(TasksProblemFile, ValidFileParsesWithPiExpressionsAndDefaults) {
+  const auto parsed = parseProblemText(kValid, kPath);
+  const auto& spec = parsed.spec;
+  ASSERT_EQ(spec.start.size(), 3);
+  EXPECT_DOUBLE_EQ(spec.start[0], -M_PI / 4);
+  EXPECT_DOUBLE_EQ(spec.goal[2], M_PI / 4);
+  EXPECT_EQ(spec.trajectory.samples, 50);
+  EXPECT_EQ(spec.trajectory.degree, 4);
+  EXPECT_EQ(spec.trajectory.controlPoints, 20);
+  EXPECT_FALSE(spec.trajectory.finalTime.free);
+  EXPECT_DOUBLE_EQ(spec.trajectory.finalTime.value, 2.0);
+  EXPECT_EQ(spec.solver, "slsqp");
+  // Limits default to the URDF's <limit> tags.
+  EXPECT_DOUBLE_EQ(spec.limits.effort[1], 480.0);
+  EXPECT_DOUBLE_EQ(spec.limits.velocity[1], 6.3);
+  EXPECT_DOUBLE_EQ(spec.limits.upper[2], 3 * M_PI / 4);
+  EXPECT_EQ(spec.name, "test_problem");
+}
+
+TEST(TasksProblemFile, OverridesReplaceKeysBeforeValidation) {
+  const auto parsed =
+      parseProblemText(kValid, kPath,
+                       {"trajectory.samples=200", "solver.backend=ipopt",
+                        "solver.options.ipopt.mu_strategy=adaptive",
+                        "trajectory.final_time={free: true, initial: 1.0, min: 0.1, max: 3}"});
+  EXPECT_EQ(parsed.spec.trajectory.samples, 200);
+  EXPECT_EQ(parsed.spec.solver, "ipopt");
+  EXPECT_EQ(parsed.spec.solverOptions.backendOptions.at("ipopt.mu_strategy"), "adaptive");
+  EXPECT_TRUE(parsed.spec.trajectory.finalTime.free);
+  EXPECT_DOUBLE_EQ(parsed.spec.trajectory.finalTime.upper, 3.0);
+}
+
+TEST(TasksProblemFile, LimitOverridesApplyPerJoint) {
+  const auto parsed =
+      parseProblemText(kValid + "limits:\n  elbow: {effort: 100, velocity: 5}\n", kPath);
+  EXPECT_DOUBLE_EQ(parsed.spec.limits.effort[2], 100.0);
+  EXPECT_DOUBLE_EQ(parsed.spec.limits.velocity[2], 5.0);
+  EXPECT_DOUBLE_EQ(parsed.spec.limits.effort[0], 415.0);
+}
+
+TEST(TasksProblemFile, NotYamlNamesTheLine) {
+  expectInputError("model: [unclosed\n", {"not valid YAML"});
+}
+
+TEST(TasksProblemFile, UnknownTopLevelKey) {
+  expectInputError(kValid + "colour: blue\n", {"colour", "unknown key"});
+}
+
+TEST(TasksProblemFile, UnknownNestedKeyNamesThePath) {
+  expectInputError(replace(kValid, "  samples: 50", "  sample: 50"),
+                   {"trajectory.sample", "unknown key"});
+}
+
+TEST(TasksProblemFile, WrongTypeNamesThePath) {
+  expectInputError(replace(kValid, "samples: 50", "samples: many"),
+                   {"trajectory.samples", "integer"});
+  expectInputError(replace(kValid, "final_time: 2.0", "final_time: soon"),
+                   {"trajectory.final_time", "number"});
+}
+
+TEST(TasksProblemFile, WrongSizeOfAJointList) {
+  expectInputError(
+      replace(kValid, "start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}",
+              "start: [0, 0]"),
+      {"start", "expected 3 values"});
+}
+
+TEST(TasksProblemFile, UnknownJointName) {
+  expectInputError(replace(kValid, "elbow: pi/4}", "wrist: pi/4}"),
+                   {"goal.wrist", "unknown joint"});
+}
+
+TEST(TasksProblemFile, MissingJoint) {
+  expectInputError(replace(kValid, ", elbow: pi/4}", "}"), {"goal", "missing joint 'elbow'"});
+}
+
+TEST(TasksProblemFile, StartOutsideTheLimits) {
+  expectInputError(
+      replace(kValid, "start: {shoulder_flexion: -pi/4", "start: {shoulder_flexion: -2"),
+      {"start", "shoulder_flexion", "outside its limits"});
+}
+
+TEST(TasksProblemFile, EmptyFeasibleSetFromLimitOverrides) {
+  expectInputError(kValid + "limits:\n  elbow: {lower: 1.0, upper: 0.5}\n",
+                   {"limits.elbow", "empty"});
+}
+
+TEST(TasksProblemFile, ResourceCapOnSamples) {
+  expectInputError(replace(kValid, "samples: 50", "samples: 100000000"),
+                   {"trajectory.samples", "resource cap"});
+}
+
+TEST(TasksProblemFile, TooFewControlPoints) {
+  expectInputError(replace(kValid, "  samples: 50", "  samples: 50\n  control_points: 4"),
+                   {"trajectory.control_points"});
+}
+
+TEST(TasksProblemFile, UnknownBackendListsTheKnownOnes) {
+  expectInputError(kValid + "solver:\n  backend: snopt\n", {"solver.backend", "snopt", "slsqp"});
+}
+
+TEST(TasksProblemFile, UnknownSolverOption) {
+  expectInputError(kValid + "solver:\n  options: {tolernce: 1e-6}\n",
+                   {"solver.options.tolernce", "unknown solver option"});
+  expectInputError(kValid + "solver:\n  backend: ipopt\n  options: {ipopt.no_such_option: 1}\n",
+                   {"solver.options", "no_such_option"});
+}
+
+TEST(TasksProblemFile, MissingCost) {
+  expectInputError(replace(kValid, "cost:\n  plugin: joint_load\n", ""), {"missing key 'cost'"});
+}
+
+TEST(TasksProblemFile, SupportTimeOutsideTheOpenInterval) {
+  expectInputError(kValid + "support_points:\n  - {time: 1.0, q: [0, 0, 0]}\n",
+                   {"support_points[0].time", "(0, 1)"});
+}
+
+TEST(TasksProblemFile, MissingUrdfNamesThePath) {
+  expectInputError(replace(kValid, "urdf: humanoid_arm.urdf", "urdf: nowhere.urdf"),
+                   {"model.urdf", "nowhere.urdf"});
+}
+
+TEST(TasksProblemFile, MalformedOverride) {
+  expectInputError(kValid, {"override", "key.path=value"}, {"trajectory.samples"});
+}
+
+TEST(TasksProblemFile, CostParametersBecomeTypedJson) {
+  const auto parsed = parseProblemText(
+      replace(
+          kValid, "  plugin: joint_load\n",
+          "  plugin: joint_load\n  parameters: {joint: elbow, weights: [1, 2, 3, 4, 5, 6, pi]}\n"),
+      kPath);
+  EXPECT_NE(parsed.spec.cost.parametersJson.find("\"joint\":\"elbow\""), std::string::npos)
+      << parsed.spec.cost.parametersJson;
+  EXPECT_NE(parsed.spec.cost.parametersJson.find("3.14159"), std::string::npos)
+      << parsed.spec.cost.parametersJson;
+}
+
+}  // namespace
