@@ -14,4 +14,7 @@ std::string examplePath(const std::string& relative);
 tasks::Task exampleTask(const std::string& relative,
                         const std::vector<std::string>& overrides = {});
 
+/// The task of any problem file, plugins from the build tree only.
+tasks::Task taskFromFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
 }  // namespace pemo::test

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include "pemo/tasks/point_to_point.hpp"
@@ -59,7 +60,13 @@ class TasksDerivatives : public ::testing::TestWithParam<Case> {};
 
 TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoints) {
   const auto& c = GetParam();
-  auto task = pemo::test::exampleTask(c.problem, c.overrides);
+  const bool shared = c.problem.rfind("panda", 0) == 0;
+  if (shared && !std::filesystem::exists(PEMO_SHARED_ROBOTS_DIR "/panda.urdf"))
+    GTEST_SKIP() << "no " PEMO_SHARED_ROBOTS_DIR "/panda.urdf: skipping the 7-joint arm";
+  auto task =
+      shared ? pemo::test::taskFromFile(
+                   std::string(PEMO_SOURCE_DIR) + "/tests/tasks/panda_problem.yaml", c.overrides)
+             : pemo::test::exampleTask(c.problem, c.overrides);
   PointToPointProblem problem(task.model, task.spec, *task.cost, {0.123, 0.5005});
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.05);
@@ -94,6 +101,19 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"humanoid_arm/vertical_torque.yaml",
                            {"trajectory.final_time={free: true, initial: 1.0}",
                             "trajectory.samples=30"},
+                           "vertical_torque_free_tf"}),
+    [](const auto& info) { return info.param.label; });
+
+INSTANTIATE_TEST_SUITE_P(
+    Panda, TasksDerivatives,
+    ::testing::Values(Case{"panda", {}, "joint_load_fixed_tf"},
+                      Case{"panda",
+                           {"cost.plugin=time_optimal", "cost.parameters={}",
+                            "trajectory.final_time={free: true, initial: 2.0}"},
+                           "time_optimal_free_tf"},
+                      Case{"panda",
+                           {"cost.plugin=vertical_torque", "cost.parameters={joint: panda_joint1}",
+                            "trajectory.final_time={free: true, initial: 2.5}"},
                            "vertical_torque_free_tf"}),
     [](const auto& info) { return info.param.label; });
 
