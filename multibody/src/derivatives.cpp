@@ -43,8 +43,10 @@ void nodeDynamics(Data::Node& node, const Vector6d& vp, const Vector6d& ap, doub
   node.h.noalias() = node.I * node.v;
   node.f.noalias() = node.I * node.a;
   node.f += crossForce(node.v, node.h);
-  const Matrix6d p = node.I * detail::crossMotionMatrix(node.v);
-  node.Bc = -(p + p.transpose());
+  // First moment h from the lower-left block h~ of I.
+  const Vector3d h(node.I(5, 1), node.I(3, 2), node.I(4, 0));
+  node.Bc =
+      detail::velocityProductMatrix(node.I(0, 0), h, node.I.bottomRightCorner<3, 3>(), node.v);
   node.Ic = node.I;
   node.Hc = node.h;
   node.F = node.f;

@@ -9,7 +9,7 @@
 namespace pemo::multibody::detail {
 
 /// Motion cross product x × y (derivative of y carried along with velocity x).
-inline Vector6d crossMotion(const Vector6d& x, const Vector6d& y) {
+EIGEN_ALWAYS_INLINE Vector6d crossMotion(const Vector6d& x, const Vector6d& y) {
   Vector6d r;
   r.head<3>() = x.tail<3>().cross(y.head<3>()) + x.head<3>().cross(y.tail<3>());
   r.tail<3>() = x.tail<3>().cross(y.tail<3>());
@@ -17,7 +17,7 @@ inline Vector6d crossMotion(const Vector6d& x, const Vector6d& y) {
 }
 
 /// Force cross product x ×* f = -(x×)^T f.
-inline Vector6d crossForce(const Vector6d& x, const Vector6d& f) {
+EIGEN_ALWAYS_INLINE Vector6d crossForce(const Vector6d& x, const Vector6d& f) {
   Vector6d r;
   r.head<3>() = x.tail<3>().cross(f.head<3>());
   r.tail<3>() = x.tail<3>().cross(f.tail<3>()) + x.head<3>().cross(f.head<3>());
@@ -30,12 +30,19 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
   return s;
 }
 
-/// The 6 x 6 matrix of y -> x × y.
-inline Matrix6d crossMotionMatrix(const Vector6d& x) {
-  Matrix6d m;
-  const Eigen::Matrix3d w = skew(x.tail<3>());
-  m << w, skew(x.head<3>()), Eigen::Matrix3d::Zero(), w;
-  return m;
+/// B = (v×*) I - I (v×) for a spatial inertia I = [m E, -h~; h~, theta] at the origin.
+/// With P = I (v×) and (v×*) = -(v×)^T, B = -(P + P^T); written out in 3 x 3 blocks so that
+/// the zero upper-left block and the skew factors cost nothing.
+inline Matrix6d velocityProductMatrix(double m, const Eigen::Vector3d& h,
+                                      const Eigen::Matrix3d& theta, const Vector6d& v) {
+  const Eigen::Matrix3d hs = skew(h), w = skew(v.tail<3>()), vs = skew(v.head<3>());
+  const Eigen::Matrix3d hw = hs * w, hv = hs * vs, tw = theta * w;
+  Matrix6d b;
+  b.topLeftCorner<3, 3>().setZero();
+  b.topRightCorner<3, 3>() = hw - hw.transpose() - m * vs;
+  b.bottomLeftCorner<3, 3>() = b.topRightCorner<3, 3>().transpose();
+  b.bottomRightCorner<3, 3>() = -(tw + tw.transpose() + hv + hv.transpose());
+  return b;
 }
 
 }  // namespace pemo::multibody::detail
