@@ -14,6 +14,9 @@ namespace {
 const std::vector<pemo::app::RegisterCommand> kCommands = {
     pemo::app::register_dynamics,
     pemo::app::register_inspect,
+    pemo::app::register_solve,
+    pemo::app::register_paper,
+    pemo::app::register_bench,
 };
 
 int usageError(const std::string& message) {

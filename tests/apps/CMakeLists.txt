@@ -17,6 +17,13 @@ list(TRANSFORM pemo_app_writers APPEND .cpp)
 pemo_add_gtest(test_outputs SOURCES test_outputs.cpp ${pemo_app_writers} LIBS pemo::tasks)
 target_include_directories(test_outputs PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
 
+# `pemo solve` end to end (each paper problem x backend) and its invalid-input contract.
+pemo_add_cli_test(test_cli_solve SOURCES test_cli_solve.cpp
+                  LIBS pemo::multibody nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_solve pemo_cost_plugins)
+pemo_add_cli_test(test_cli_solve_errors SOURCES test_cli_solve_errors.cpp)
+add_dependencies(test_cli_solve_errors pemo_cost_plugins)
+
 # `pemo inspect` / `pemo dynamics` ("urdf" helper).
 pemo_add_cli_test(test_cli_multibody SOURCES test_cli_multibody.cpp
                   LIBS pemo::multibody nlohmann_json::nlohmann_json)

@@ -1,0 +1,60 @@
+// `pemo solve PROBLEM.yaml`: one problem file solved, verified and written out.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "pemo/core/exit_status.hpp"
+#include "solve_session.hpp"
+
+namespace pemo::app {
+namespace {
+
+struct SolveArgs {
+  std::string problem;
+  std::string solver;
+  std::string out;
+  std::vector<std::string> sets;
+  int every = 1;
+};
+
+void runSolve(const SolveArgs& args, Context& ctx) {
+  auto overrides = args.sets;
+  if (!args.solver.empty()) overrides.push_back("solver.backend=" + args.solver);
+  // Loading and solving validate everything before the output folder exists, so invalid input
+  // leaves nothing behind.
+  auto task = loadProblem(args.problem, overrides, ctx);
+  ctx.log.info("solving " + task.spec.name + " (" + task.spec.file + ") with " + task.spec.solver);
+  const auto options = progressOptions(task, ctx.log, args.every);
+  const auto result = tasks::solveTask(task, options, ctx.log);
+  const std::string dir = args.out.empty() ? "out/" + task.spec.name : args.out;
+  const auto outputs = writeSolveOutputs(dir, task, result, ctx.log);
+  ctx.log.info(solveSummaryText(task, result, outputs));
+  ctx.exitStatus = static_cast<int>(
+      result.success(task.spec.verify.tolerance) ? ExitStatus::Solved : ExitStatus::NotSolved);
+}
+
+}  // namespace
+
+void register_solve(CLI::App& app, Context& ctx) {
+  auto args = std::make_shared<SolveArgs>();
+  auto* cmd = app.add_subcommand(
+      "solve", "Solve a problem file; write summary.json, trajectory.csv and figures");
+  cmd->add_option("problem", args->problem, "Problem file (YAML)")->required()->type_name("FILE");
+  cmd->add_option("--solver", args->solver, "Backend, overriding solver.backend (slsqp, ipopt)")
+      ->type_name("NAME");
+  cmd->add_option("--out", args->out, "Output folder (default: out/<problem name>)")
+      ->type_name("DIR");
+  cmd->add_option("--set", args->sets,
+                  "Override a key of the problem file, e.g. trajectory.samples=200")
+      ->type_name("KEY=VALUE")
+      ->take_all();
+  cmd->add_option("--every", args->every, "Print a progress line every K iterations (0: none)")
+      ->type_name("K")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->callback([args, &ctx] { runSolve(*args, ctx); });
+}
+
+}  // namespace pemo::app

@@ -1,0 +1,108 @@
+#include "summary_json.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "pemo/core/version.hpp"
+
+namespace pemo::app {
+namespace {
+
+Json vectorJson(const Eigen::VectorXd& v) {
+  Json array = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) array.push_back(jsonNumber(v(i)));
+  return array;
+}
+
+Json violationJson(const tasks::Violation& v, const std::vector<std::string>& joints) {
+  const bool known = v.joint >= 0 && v.joint < static_cast<int>(joints.size());
+  return {{"value", jsonNumber(v.value)},
+          {"time", jsonNumber(v.time)},
+          {"joint", known ? Json(joints[static_cast<std::size_t>(v.joint)]) : Json(nullptr)}};
+}
+
+}  // namespace
+
+Json jsonNumber(double value) {
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+
+Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
+  const auto& spec = task.spec;
+  const auto joints = task.model.jointNames();
+  const auto& solve = result.solve;
+
+  Json locked = Json::object();
+  for (const auto& [name, value] : task.model.locked) locked[name] = jsonNumber(value);
+  Json actuators = Json::object();
+  for (const auto& joint : task.model.joints)
+    actuators[joint.name] = {{"rotor_inertia", jsonNumber(joint.actuator.rotorInertia)},
+                             {"gear_ratio", jsonNumber(joint.actuator.gearRatio)}};
+
+  const auto& trajectory = result.trajectory;
+  Json coefficients = Json::object();
+  for (int j = 0; j < trajectory.numJoints(); ++j)
+    coefficients[joints[static_cast<std::size_t>(j)]] =
+        vectorJson(trajectory.controlPoints().row(j).transpose());
+
+  Json cost = {{"name", nullptr}, {"version", nullptr}, {"value", jsonNumber(result.cost)}};
+  if (task.cost) {
+    cost["name"] = task.cost->library().name();
+    cost["version"] = task.cost->library().version();
+  }
+
+  const auto& ev = solve.evaluations;
+  return {
+      {"problem", spec.name},
+      {"problem_file", spec.file},
+      {"solver", spec.solver},
+      {"status", solvers::toString(solve.status)},
+      {"success", result.success(spec.verify.tolerance)},
+      {"message", solve.message},
+      {"backend_code", solve.backendCode},
+      {"backend_message", solve.backendMessage},
+      {"objective", jsonNumber(result.cost)},
+      {"final_time", jsonNumber(trajectory.finalTime())},
+      {"iterations", result.iterations},
+      {"evaluations", result.evaluations},
+      {"evaluation_counts",
+       {{"objective", ev.objective},
+        {"gradient", ev.gradient},
+        {"constraints", ev.constraints},
+        {"jacobian", ev.jacobian},
+        {"value_calls", ev.valueCalls},
+        {"derivative_calls", ev.derivativeCalls}}},
+      {"solve_time_s", jsonNumber(result.solveTime)},
+      {"evaluation_time_s", jsonNumber(result.evaluationTime)},
+      {"rounds", result.rounds},
+      {"joints", joints},
+      {"limits",
+       {{"position_min", vectorJson(spec.limits.lower)},
+        {"position_max", vectorJson(spec.limits.upper)},
+        {"velocity", vectorJson(spec.limits.velocity)},
+        {"torque", vectorJson(spec.limits.effort)}}},
+      {"max_violation",
+       {{"position", violationJson(result.verification.position, joints)},
+        {"velocity", violationJson(result.verification.velocity, joints)},
+        {"torque", violationJson(result.verification.torque, joints)},
+        {"worst", jsonNumber(result.verification.worst())},
+        {"grid_points", result.verification.gridPoints},
+        {"tolerance", jsonNumber(spec.verify.tolerance)}}},
+      {"cost", cost},
+      {"urdf", spec.urdf},
+      {"locked", locked},
+      {"gravity", vectorJson(task.model.gravity)},
+      {"actuators", actuators},
+      {"start", vectorJson(spec.start)},
+      {"goal", vectorJson(spec.goal)},
+      {"degree", trajectory.basis().degree()},
+      {"control_points", trajectory.basis().numControlPoints()},
+      {"samples", spec.trajectory.samples},
+      {"constraint_samples", result.constraintSamples},
+      {"spline",
+       {{"knots", vectorJson(trajectory.basis().knots())}, {"coefficients", coefficients}}},
+      {"pemo_version", PEMO_VERSION_STRING},
+  };
+}
+
+}  // namespace pemo::app
