@@ -12,6 +12,12 @@ option(PEMO_WERROR "Treat warnings in pemo's own code as errors" OFF)
 option(PEMO_BUILD_TESTS "Build the test suite" ON)
 option(BUILD_SHARED_LIBS "Build pemo's libraries as shared objects" ON)
 
+# Rebuilds of an unchanged tree (CI runs on the same machine as the developer) come from the cache.
+find_program(PEMO_CCACHE ccache)
+if(PEMO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PEMO_CCACHE})
+endif()
+
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(PemoDependencies)
