@@ -12,6 +12,7 @@ endif()
 # URDF loader ("urdf" helper): urdfdom is linked for independent walks of the same files.
 pemo_add_gtest(test_urdf
   SOURCES test_urdf_robots.cpp test_urdf_merge.cpp test_urdf_actuators.cpp test_urdf_invalid.cpp
+          test_urdf_invariants.cpp
   LIBS pemo::multibody urdfdom::urdfdom_model)
 
 pemo_add_gtest(test_mb_derivatives

@@ -110,6 +110,8 @@ TEST(UrdfActuators, UnusableTransmissionsAreIgnoredWithAWarning) {
   const std::string unusable = R"(
     <transmission name="cut"><joint name="gone"/><actuator name="m">
       <mechanicalReduction>5</mechanicalReduction></actuator></transmission>
+    <transmission name="onfixed"><joint name="tip"/><actuator name="m">
+      <mechanicalReduction>5</mechanicalReduction></actuator></transmission>
     <transmission name="diff"><joint name="j1"/><joint name="j2"/>
       <actuator name="a1"><mechanicalReduction>-1</mechanicalReduction></actuator>
       <actuator name="a2"><mechanicalReduction>1</mechanicalReduction></actuator></transmission>)";
@@ -117,11 +119,14 @@ TEST(UrdfActuators, UnusableTransmissionsAreIgnoredWithAWarning) {
   pemo::Log log(pemo::Verbosity::Normal, stream);
   LoadOptions options;
   options.log = &log;
-  const auto model = loadUrdfString(twoLinkArm(unusable), "a.urdf", options);
+  const auto model = loadUrdfString(
+      twoLinkArm(urdfFrame("tip") + urdfJoint("tip", "fixed", "l2", "tip") + unusable), "a.urdf",
+      options);
   EXPECT_EQ(model.joints[0].actuator.gearRatio, 1.0);
   EXPECT_EQ(model.joints[1].actuator.gearRatio, 1.0);
   EXPECT_NE(stream.str().find("'cut'"), std::string::npos) << stream.str();
   EXPECT_NE(stream.str().find("'diff'"), std::string::npos) << stream.str();
+  EXPECT_NE(stream.str().find("'onfixed'"), std::string::npos) << stream.str();
 }
 
 // A rotor of a held joint sits on the parent and turns with it: its axial inertia J_r a a^T

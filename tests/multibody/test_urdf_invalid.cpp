@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <limits>
 
 #include "pemo/core/error.hpp"
 #include "pemo/multibody/urdf.hpp"
@@ -323,6 +324,18 @@ TEST(UrdfInvalid, JointBothActiveAndLocked) {
   options.activeJoints = {"j1"};
   options.locked["j1"] = 0.0;
   expectRejected(twoLinkArm(), ErrorCategory::Input, {"joint 'j1'"}, options);
+}
+
+TEST(UrdfInvalid, ActiveJointListedTwice) {
+  LoadOptions options;
+  options.activeJoints = {"j1", "j2", "j1"};
+  expectRejected(twoLinkArm(), ErrorCategory::Input, {"joint 'j1'", "twice"}, options);
+}
+
+TEST(UrdfInvalid, LockedValueNotFinite) {
+  LoadOptions options;
+  options.locked["j2"] = std::numeric_limits<double>::infinity();
+  expectRejected(twoLinkArm(), ErrorCategory::Input, {"joint 'j2'"}, options);
 }
 
 TEST(UrdfInvalid, LockedOutsideLimits) {
