@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
+#include <string>
+
 #include <pemo/core/error.hpp>
 
 #include "pemo/multibody/dynamics.hpp"
@@ -10,6 +13,19 @@ namespace pemo::multibody {
 
 Data::Data(const Model& model) {
   const int n = model.nq();
+  // The recursions rely on parents coming first and on unit axes; a hand-built Model that
+  // breaks either would give silently wrong dynamics.
+  const std::string name = model.source.empty() ? std::string("model") : model.source;
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = model.joints[j];
+    if (joint.parent < -1 || joint.parent >= j) {
+      throw InputError(name + ": joint '" + joint.name + "': parent index " +
+                       std::to_string(joint.parent) + " does not come before it");
+    }
+    if (!(std::abs(joint.axis.norm() - 1.0) < 1e-9)) {
+      throw InputError(name + ": joint '" + joint.name + "': axis is not a unit vector");
+    }
+  }
   tau = Eigen::VectorXd::Zero(n);
   wrench.assign(n, Vector6d::Zero());
   Qc.assign(n, Vector7d::Zero());

@@ -149,5 +149,20 @@ TEST(MultibodyIdentities, SizesAreCheckedAtEntry) {
                InputError);
 }
 
+TEST(MultibodyIdentities, DataRejectsMalformedModels) {
+  std::mt19937 rng(6);
+  Model model = randomModel(rng, {3});
+  model.joints[1].parent = 2;
+  try {
+    Data data(model);
+    FAIL() << "accepted a child before its parent";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'j1'"), std::string::npos) << e.what();
+  }
+  model = randomModel(rng, {3});
+  model.joints[2].axis *= 2.0;
+  EXPECT_THROW(Data{model}, InputError);
+}
+
 }  // namespace
 }  // namespace pemo::multibody::test

@@ -23,6 +23,7 @@ using Matrix7Xd = Eigen::Matrix<double, 7, Eigen::Dynamic>;
 /// Outputs are valid after the function that documents them has run.
 struct Data {
   /// Allocates every buffer for @p model and caches per-body constants derived from it.
+  /// @throws pemo::InputError if a joint's parent does not precede it or an axis is not unit.
   explicit Data(const Model& model);
 
   /// Preallocates the wrench-derivative blocks for @p joints (indices into Model::joints);
@@ -69,9 +70,9 @@ struct Data {
 
   /// Node of the world-frame derivative pass: a body (one per joint) or a rotor.
   struct Node {
-    int joint = 0;              ///< generalized coordinate it moves with
-    int parent = -1;            ///< parent node (always a body node), -1 = root
-    double gain = 1.0;          ///< node coordinate = gain * q_joint (gear ratio for rotors)
+    int joint = 0;      ///< generalized coordinate it moves with
+    int parent = -1;    ///< parent node (always a body node), -1 = root
+    double gain = 1.0;  ///< node coordinate = gain * q_joint (gear ratio for rotors)
     // Motion subspace, velocity, acceleration (world, at origin), parent-motion terms.
     Vector6d S = Vector6d::Zero(), v = Vector6d::Zero(), a = Vector6d::Zero();
     Vector6d cv = Vector6d::Zero(), ca = Vector6d::Zero();

@@ -26,17 +26,17 @@ struct Actuator {
 
 /// Joint limits; absent values are +-infinity.
 struct JointLimits {
-  double lower = -std::numeric_limits<double>::infinity();  ///< [rad] or [m]
-  double upper = std::numeric_limits<double>::infinity();   ///< [rad] or [m]
+  double lower = -std::numeric_limits<double>::infinity();    ///< [rad] or [m]
+  double upper = std::numeric_limits<double>::infinity();     ///< [rad] or [m]
   double velocity = std::numeric_limits<double>::infinity();  ///< [rad/s] or [m/s]
   double effort = std::numeric_limits<double>::infinity();    ///< [N m] or [N]
 };
 
 /// Rigid body of a subsystem: the child link and everything rigidly attached to it.
 struct Body {
-  double mass = 0.0;                                    ///< [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();        ///< [m], in the subsystem frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< [kg m^2] about the COM, subsystem axes
+  double mass = 0.0;                                  ///< [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< [m], in the subsystem frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< [kg m^2] about the COM, subsystem axes
 };
 
 /// One subsystem: a movable joint with its rigid subtree and actuator.
@@ -57,11 +57,11 @@ struct Joint {
 /// Immutable model. Subsystem frame of joint n = its child link frame
 /// = origin * motion(q_n) (rotation about axis by q, or translation axis * q).
 struct Model {
-  std::string source;    ///< file the model came from (for messages)
-  std::string rootLink;  ///< name of the root link
-  std::vector<Joint> joints;                  ///< depth-first URDF order, parents before children
+  std::string source;                        ///< file the model came from (for messages)
+  std::string rootLink;                      ///< name of the root link
+  std::vector<Joint> joints;                 ///< depth-first URDF order, parents before children
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< [m/s^2], in the root frame
-  std::map<std::string, double> locked;       ///< joints held fixed, and their values
+  std::map<std::string, double> locked;      ///< joints held fixed, and their values
 
   /// Number of generalized coordinates (= joints.size()).
   int nq() const { return static_cast<int>(joints.size()); }
