@@ -138,6 +138,35 @@ void KdlReference::build(const std::vector<Element>& elements, const std::string
   }
 }
 
+KDL::JntArray KdlReference::positions(const Eigen::VectorXd& q) const {
+  KDL::JntArray kq(tree_.getNrOfJoints());
+  for (const auto& [name, value] : model_.locked) {
+    const auto it = qnr_.find(name);
+    if (it != qnr_.end()) kq(it->second) = value;
+  }
+  for (int j = 0; j < model_.nq(); ++j) kq(qnr_.at(model_.joints[j].name)) = q[j];
+  return kq;
+}
+
+Eigen::Isometry3d KdlReference::linkPose(const Eigen::VectorXd& q, const std::string& link) const {
+  // Walk up from the link composing Segment::pose(q), the same poses KDL's RNE uses.
+  const KDL::JntArray kq = positions(q);
+  KDL::Frame f = KDL::Frame::Identity();
+  for (auto it = tree_.getSegment(link); it != tree_.getRootSegment();
+       it = GetTreeElementParent(it->second)) {
+    const KDL::Segment& seg = GetTreeElementSegment(it->second);
+    const double qj =
+        seg.getJoint().getType() == KDL::Joint::None ? 0.0 : kq(GetTreeElementQNr(it->second));
+    f = seg.pose(qj) * f;
+  }
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) t.linear()(r, c) = f.M(r, c);
+    t.translation()[r] = f.p[r];
+  }
+  return t;
+}
+
 KdlReference::Result KdlReference::inverseDynamics(const Eigen::VectorXd& q,
                                                    const Eigen::VectorXd& qd,
                                                    const Eigen::VectorXd& qdd) const {

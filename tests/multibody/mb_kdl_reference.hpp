@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <urdf_model/model.h>
+#include <kdl/jntarray.hpp>
 #include <kdl/tree.hpp>
 
 #include <map>
@@ -31,6 +32,8 @@ class KdlReference {
   };
   Result inverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                          const Eigen::VectorXd& qdd) const;
+  /// Pose of the KDL segment (= link) @p link in the root frame at positions @p q.
+  Eigen::Isometry3d linkPose(const Eigen::VectorXd& q, const std::string& link) const;
 
  private:
   struct Element {
@@ -46,6 +49,7 @@ class KdlReference {
 
   const Model& model_;
   KDL::Tree tree_;
+  KDL::JntArray positions(const Eigen::VectorXd& q) const;
   std::map<std::string, int> qnr_;
   std::string wrenchJointName_;
 };

@@ -13,6 +13,7 @@
 #include "mb_test_util.hpp"
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/kinematics.hpp"
 #include "pemo/multibody/urdf.hpp"
 
 namespace pemo::multibody::test {
@@ -74,6 +75,25 @@ TEST(MultibodyKdl, RandomUrdfTreesWithFixedJointsMatchKdl) {
     const State s = randomState(rng, model.nq());
     SCOPED_TRACE("trial " + std::to_string(trial) + "\n" + xml);
     compareWithKdl(model, s, [&](int k) { return KdlReference(*urdf, model, k); });
+  }
+}
+
+TEST(MultibodyKdl, ForwardKinematicsMatchesKdl) {
+  std::mt19937 rng(2024);
+  for (int trial = 0; trial < 10; ++trial) {
+    const std::string xml = randomUrdf(rng, 2 + trial % 6);
+    const Model model = loadUrdfString(xml, "random.urdf");
+    const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+    ASSERT_TRUE(urdf);
+    const KdlReference reference(*urdf, model, -1);
+    const Eigen::VectorXd q = randomVector(rng, model.nq(), 3.0);
+    Data data(model);
+    computeForwardKinematics(model, data, q);
+    for (int j = 0; j < model.nq(); ++j) {
+      const Eigen::Isometry3d expected = reference.linkPose(q, model.joints[j].childLink);
+      EXPECT_TRUE(nearRelative(data.framePose[j].matrix(), expected.matrix(), 1e-12))
+          << model.joints[j].childLink;
+    }
   }
 }
 
