@@ -4,13 +4,27 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
+
 #include "pemo/multibody/model.hpp"
 
 namespace pemo::multibody::detail {
 
+/// Rodrigues' formula c E + s e~ + (1 - c) e e^T with one sincos (the axis is unit).
 inline Eigen::Matrix3d motionRotation(const Joint& joint, double q) {
-  if (joint.type == JointType::Revolute) return Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
-  return Eigen::Matrix3d::Identity();
+  if (joint.type != JointType::Revolute) return Eigen::Matrix3d::Identity();
+  double s, c;
+  ::sincos(q, &s, &c);
+  const Eigen::Vector3d& e = joint.axis;
+  Eigen::Matrix3d r = (1.0 - c) * e * e.transpose();
+  r.diagonal().array() += c;
+  r(0, 1) -= s * e.z();
+  r(1, 0) += s * e.z();
+  r(0, 2) += s * e.y();
+  r(2, 0) -= s * e.y();
+  r(1, 2) -= s * e.x();
+  r(2, 1) += s * e.x();
+  return r;
 }
 
 inline Eigen::Vector3d motionTranslation(const Joint& joint, double q) {
