@@ -28,6 +28,15 @@ bool endsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Folder of the file holding this code: libpemo_tasks.so, or the program in a static build.
+fs::path codeDir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&codeDir), &info) == 0 || !info.dli_fname) return {};
+  std::error_code ec;
+  const fs::path self = fs::absolute(info.dli_fname, ec);
+  return ec ? fs::path() : self.parent_path();
+}
+
 // Where pemo itself is installed: next to the running program, and next to this library (a
 // program linking an installed pemo need not live in pemo's prefix).
 std::vector<std::string> defaultInstallDirs() {
@@ -35,20 +44,21 @@ std::vector<std::string> defaultInstallDirs() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) dirs.push_back((exe.parent_path() / ".." / kInstallSubdir).lexically_normal().string());
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&defaultInstallDirs), &info) != 0 && info.dli_fname) {
-    const fs::path self = fs::absolute(info.dli_fname, ec);
-    if (!ec) dirs.push_back((self.parent_path() / "pemo" / "plugins").lexically_normal().string());
-  }
+  const fs::path lib = codeDir();
+  if (!lib.empty()) dirs.push_back((lib / "pemo" / "plugins").lexically_normal().string());
   return dirs;
 }
 
+// The build tree's plugin folder, but only for the pemo that runs from that build tree: an
+// installed copy must not pick up whatever a build folder holds now.
 std::string defaultBuildTreeDir() {
 #ifdef PEMO_BUILD_PLUGIN_DIR
-  return PEMO_BUILD_PLUGIN_DIR;
-#else
-  return "";
+  const fs::path plugins = PEMO_BUILD_PLUGIN_DIR;  // <build>/<libdir>/pemo/plugins
+  std::error_code ec;
+  if (fs::equivalent(codeDir(), plugins.parent_path().parent_path(), ec) && !ec)
+    return plugins.string();
 #endif
+  return "";
 }
 
 std::string nameFromFile(const fs::path& file) {

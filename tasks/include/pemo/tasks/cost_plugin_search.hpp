@@ -12,8 +12,8 @@ struct PluginSearchPaths {
   std::string problemDir;              ///< folder of the problem file; empty: none
   std::vector<std::string> extraDirs;  ///< `--plugin-path` folders, in order
   bool useEnvironment = true;          ///< PEMO_PLUGIN_PATH (colon-separated)
-  /// Build-tree plugin folder; nullopt: the one pemo was built with (PEMO_BUILD_PLUGIN_DIR),
-  /// empty: none.
+  /// Build-tree plugin folder; nullopt: the one pemo was built with (PEMO_BUILD_PLUGIN_DIR)
+  /// when this libpemo_tasks is the build tree's own, empty: none.
   std::optional<std::string> buildTreeDir;
   /// Installed plugin folders; nullopt: `<exe dir>/../lib/pemo/plugins` and
   /// `<dir of libpemo_tasks>/pemo/plugins`, empty: none.
