@@ -129,9 +129,9 @@ PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(void);
 #else
 #define PEMO_COST_CXX11_ABI "n/a"
 #endif
-#define PEMO_COST_BUILD_FINGERPRINT     \
-  PEMO_COST_COMPILER                    \
-      "; cxx11abi=" PEMO_COST_CXX11_ABI \
-      "; ptr=" PEMO_COST_STR(__SIZEOF_POINTER__) "; abi=" PEMO_COST_STR(PEMO_COST_ABI_VERSION)
+#define PEMO_COST_BUILD_FINGERPRINT \
+  PEMO_COST_COMPILER                \
+  "; cxx11abi=" PEMO_COST_CXX11_ABI \
+  "; ptr=" PEMO_COST_STR(__SIZEOF_POINTER__) "; abi=" PEMO_COST_STR(PEMO_COST_ABI_VERSION)
 
 #endif /* PEMO_TASKS_COST_ABI_H */
