@@ -3,6 +3,8 @@
 .PHONY: all deps build demo test bench debug asan test-asan install format clean
 
 OUT ?= out
+# ccache hits across clones in other folders (CI clones afresh): hash paths relative to here.
+export CCACHE_BASEDIR ?= $(CURDIR)
 PREFIX ?= $(CURDIR)/build/install
 
 all: build
