@@ -24,7 +24,9 @@ using RegisterCommand = void (*)(CLI::App& app, Context& ctx);
 // One declaration per subcommand, each defined in cmd_<name>.cpp.
 void register_dynamics(CLI::App& app, Context& ctx);  ///< pemo dynamics URDF --q ... --qd ...
 void register_inspect(CLI::App& app, Context& ctx);   ///< pemo inspect URDF
-void register_solve(CLI::App& app, Context& ctx);  ///< pemo solve PROBLEM.yaml
-void register_paper(CLI::App& app, Context& ctx);  ///< pemo paper [--out DIR]
-void register_bench(CLI::App& app, Context& ctx);  ///< pemo bench PROBLEM.yaml...
+void register_solve(CLI::App& app, Context& ctx);     ///< pemo solve PROBLEM.yaml
+void register_paper(CLI::App& app, Context& ctx);     ///< pemo paper [--out DIR]
+void register_bench(CLI::App& app, Context& ctx);     ///< pemo bench PROBLEM.yaml...
+void register_plugins(CLI::App& app, Context& ctx);   ///< pemo plugins [--json]
+void register_solvers(CLI::App& app, Context& ctx);   ///< pemo solvers
 }  // namespace pemo::app

@@ -12,11 +12,9 @@ namespace {
 
 // Every subcommand of the tool; `pemo --help` lists them in this order.
 const std::vector<pemo::app::RegisterCommand> kCommands = {
-    pemo::app::register_dynamics,
-    pemo::app::register_inspect,
-    pemo::app::register_solve,
-    pemo::app::register_paper,
-    pemo::app::register_bench,
+    pemo::app::register_dynamics, pemo::app::register_inspect, pemo::app::register_solve,
+    pemo::app::register_paper,    pemo::app::register_bench,   pemo::app::register_plugins,
+    pemo::app::register_solvers,
 };
 
 int usageError(const std::string& message) {
