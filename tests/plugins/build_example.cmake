@@ -33,3 +33,28 @@ if(EXISTS "${PREFIX}/bin/pemo")
   endif()
 endif()
 message(STATUS "min_effort built and installed: ${plugin}")
+
+# The newcomer's last step (docs/plugins.md): solve a problem with the new cost, by path, with the
+# installed pemo and the installed example arm.
+set(arm "${PREFIX}/share/pemo/examples/humanoid_arm/humanoid_arm.urdf")
+if(EXISTS "${PREFIX}/bin/pemo" AND EXISTS "${arm}")
+  file(WRITE "${BINARY}/min_effort.yaml" "model: {urdf: ${arm}}
+trajectory: {samples: 40, final_time: 2.0}
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost: {plugin: ${plugin}}
+")
+  execute_process(COMMAND ${PREFIX}/bin/pemo --quiet solve ${BINARY}/min_effort.yaml
+                          --out ${BINARY}/min_effort-solution
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "pemo solve with min_effort failed (${rc}):\n${out}${err}")
+  endif()
+  file(READ "${BINARY}/min_effort-solution/summary.json" summary)
+  if(NOT summary MATCHES "\"min_effort\"")
+    message(FATAL_ERROR "summary.json does not name the min_effort cost:\n${summary}")
+  endif()
+  message(STATUS "solved a problem with min_effort: ${BINARY}/min_effort-solution")
+else()
+  message(FATAL_ERROR "no installed pemo or example arm under ${PREFIX}")
+endif()
