@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -59,11 +60,19 @@ struct Config {
   std::string label() const { return backend + (finiteDifferences ? "/fd" : ""); }
 
   int successes = 0;
-  std::vector<double> wall, solve, evaluation, backendTime;
+  std::vector<double> wall, cpu, solve, evaluation, backendTime;
   std::vector<std::string> statuses;
   int iterations = 0, evaluations = 0;
   double objective = 0.0, violation = 0.0;
 };
+
+// CPU time of the whole process (every thread) [s]: on a shared machine the wall time also
+// counts other people's work, this does not.
+double processCpuTime() {
+  timespec now{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 std::string cpuName() {
   std::ifstream in("/proc/cpuinfo");
@@ -113,10 +122,12 @@ void runConfig(Config& c, int repeat, Context& ctx) {
     auto task = loadProblem(c.problemFile, c.overrides, ctx);
     c.problem = task.spec.name;
     const auto options = progressOptions(task, ctx.log, 0);
+    const double cpuBegin = processCpuTime();
     const auto begin = std::chrono::steady_clock::now();
     const auto result = tasks::solveTask(task, options, ctx.log);
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - begin;
     c.wall.push_back(wall.count());
+    c.cpu.push_back(processCpuTime() - cpuBegin);
     c.solve.push_back(result.solveTime);
     c.evaluation.push_back(result.evaluationTime);
     c.backendTime.push_back(result.solveTime - result.evaluationTime);
@@ -153,6 +164,7 @@ json configJson(const Config& c, int repeat) {
           {"success_rate", static_cast<double>(c.successes) / repeat},
           {"statuses", c.statuses},
           {"wall_time_s", spreadJson(spreadOf(c.wall))},
+          {"cpu_time_s", spreadJson(spreadOf(c.cpu))},
           {"solve_time_s", spreadJson(spreadOf(c.solve))},
           {"evaluation_time_s", spreadJson(spreadOf(c.evaluation))},
           {"backend_time_s", spreadJson(spreadOf(c.backendTime))},
@@ -172,9 +184,9 @@ void runBench(const BenchArgs& args, Context& ctx) {
 
   std::ostringstream table;
   char head[320];
-  std::snprintf(head, sizeof head, "%-18s %-9s %5s %7s %9s %9s %9s %6s %7s %14s %9s %9s %9s",
-                "problem", "solver", "start", "ok", "wall[ms]", "min[ms]", "max[ms]", "iter",
-                "evals", "objective", "violation", "eval[ms]", "backend");
+  std::snprintf(head, sizeof head, "%-18s %-9s %5s %7s %9s %9s %9s %9s %6s %7s %14s %9s %9s %9s",
+                "problem", "solver", "start", "ok", "wall[ms]", "min[ms]", "max[ms]", "cpu[ms]",
+                "iter", "evals", "objective", "violation", "eval[ms]", "backend");
   table << head << "\n";
   for (auto& c : configs) {
     ctx.log.progress("bench: " + c.problem + " with " + c.label() + " start " +

@@ -2,10 +2,12 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "pemo/core/atomic_file.hpp"
@@ -50,6 +52,13 @@ std::string column(const std::string& name) {
   return "column(" + gnuplotString(name) + ")";
 }
 
+// A horizontal dashed line at y = value across the whole plot; an arrow, not a function, so
+// it neither widens the x range nor takes a place in the key.
+std::string limitLine(double value, const std::string& style) {
+  return "set arrow from graph 0, first " + number(value) + " to graph 1, first " + number(value) +
+         " nohead dt 2 " + style + "\n";
+}
+
 // τ/τ_max or q̇/q̇_max of every joint with a finite limit, with the ±1 lines.
 FigureScript normalized(const std::string& stem, const std::string& title,
                         const std::string& ylabel, const std::string& prefix,
@@ -57,15 +66,19 @@ FigureScript normalized(const std::string& stem, const std::string& title,
                         const std::string& csv) {
   std::ostringstream s;
   s << header(stem, title, "t [s]", ylabel) << "set yrange [-1.15:1.15]\n"
+    << limitLine(1.0, "lc rgb 'black'") << limitLine(-1.0, "lc rgb 'black'")
     << "csv = " << gnuplotString(csv) << "\n"
-    << "plot 1 with lines dt 2 lc rgb 'black' title 'limit', \\\n"
-    << "     -1 with lines dt 2 lc rgb 'black' notitle";
+    << "plot ";
+  bool first = true;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const double max = limit(static_cast<Eigen::Index>(j));
     if (!std::isfinite(max) || max <= 0.0) continue;
-    s << ", \\\n     csv using (column('t')):(" << column(prefix + joints[j]) << " / "
-      << number(max) << ") with lines lw 2 lt " << j + 1 << " title " << gnuplotString(joints[j]);
+    s << (first ? "" : ", \\\n     ") << "csv using (column('t')):(" << column(prefix + joints[j])
+      << " / " << number(max) << ") with lines lw 2 lt " << j + 1 << " title "
+      << gnuplotString(joints[j]);
+    first = false;
   }
+  if (first) s << "NaN notitle";  // no finite limit of this kind: an empty frame
   s << "\n";
   return {stem, s.str()};
 }
@@ -89,16 +102,27 @@ FigureScript angles(const std::vector<std::string>& joints, const tasks::LimitSe
                     const std::string& csv) {
   const std::string stem = "joint_angles";
   std::ostringstream s;
-  s << header(stem, "Joint angles and their limits (dashed)", "t [s]", "q [rad]")
-    << "csv = " << gnuplotString(csv) << "\n"
-    << "plot ";
+  s << header(stem, "Joint angles and their limits (dashed)", "t [s]", "q [rad]");
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(j);
+    for (const double bound : {limits.lower(i), limits.upper(i)})
+      if (std::isfinite(bound)) s << limitLine(bound, "lt " + std::to_string(j + 1));
+  }
+  // Autoscaling ignores the limit lines; widen the range so every finite limit shows.
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (Eigen::Index i = 0; i < limits.lower.size(); ++i) {
+    if (std::isfinite(limits.lower(i))) low = std::min(low, limits.lower(i));
+    if (std::isfinite(limits.upper(i))) high = std::max(high, limits.upper(i));
+  }
+  if (std::isfinite(low) && std::isfinite(high) && high > low) {
+    const double pad = 0.05 * (high - low);
+    s << "set yrange [" << number(low - pad) << ":" << number(high + pad) << "]\n";
+  }
+  s << "csv = " << gnuplotString(csv) << "\n"
+    << "plot ";
+  for (std::size_t j = 0; j < joints.size(); ++j) {
     s << (j ? ", \\\n     " : "") << "csv using (column('t')):(" << column("q." + joints[j])
       << ") with lines lw 2 lt " << j + 1 << " title " << gnuplotString(joints[j]);
-    for (const double bound : {limits.lower(i), limits.upper(i)})
-      if (std::isfinite(bound))
-        s << ", \\\n     " << number(bound) << " with lines dt 2 lt " << j + 1 << " notitle";
   }
   s << "\n";
   return {stem, s.str()};

@@ -84,6 +84,10 @@ struct Case {
   std::string problem, backend;
 };
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.problem << " with " << c.backend;
+}
+
 class CliSolve : public ::testing::TestWithParam<Case> {
  protected:
   void SetUp() override {
@@ -235,8 +239,9 @@ TEST_P(CliSolve, WritesAVerifiedSolutionThatMatchesTheDynamics) {
   for (const char* stem : {"torque_normalized", "velocity_normalized", "wrench_forces",
                            "wrench_moments", "joint_angles"}) {
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(stem) + ".gp"))) << stem;
-    if (std::system("gnuplot --version >/dev/null 2>&1") == 0)
+    if (std::system("gnuplot --version >/dev/null 2>&1") == 0) {
       EXPECT_TRUE(fs::exists(out / "figures" / (std::string(stem) + ".svg"))) << stem;
+    }
   }
 }
 

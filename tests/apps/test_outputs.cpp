@@ -308,15 +308,18 @@ TEST(Figures, ScriptsReadOnlyColumnsTheCsvHasAndDrawTheLimits) {
   EXPECT_EQ(stems, (std::set<std::string>{"torque_normalized", "velocity_normalized",
                                           "wrench_forces", "wrench_moments", "joint_angles"}));
   const auto& torque = figures[0].script;
-  EXPECT_NE(torque.find("plot 1 with lines"), std::string::npos);
-  EXPECT_NE(torque.find("-1 with lines"), std::string::npos);
+  EXPECT_NE(torque.find("set arrow from graph 0, first 1 to graph 1, first 1 nohead"),
+            std::string::npos)
+      << torque;
+  EXPECT_NE(torque.find("set arrow from graph 0, first -1 to graph 1, first -1 nohead"),
+            std::string::npos);
   EXPECT_NE(torque.find("column('tau.elbow') / 165)"), std::string::npos) << torque;
   EXPECT_EQ(torque.find("tau.shoulder_abduction"), std::string::npos) << torque;
   const auto wrench = referencedColumns(figures[3].script);
   EXPECT_EQ(wrench,
             (std::set<std::string>{"t", "wrench.shoulder_flexion.mx", "wrench.shoulder_flexion.my",
                                    "wrench.shoulder_flexion.mz"}));
-  EXPECT_NE(figures[4].script.find("2.3561944901923448 with lines dt 2"), std::string::npos)
+  EXPECT_NE(figures[4].script.find("first 2.3561944901923448 nohead dt 2 lt 3"), std::string::npos)
       << figures[4].script;  // 3π/4, the elbow's upper limit
 }
 
