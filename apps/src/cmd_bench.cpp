@@ -146,10 +146,10 @@ std::string tableRow(const Config& c, int repeat) {
   const auto b = spreadOf(c.backendTime);
   char line[320];
   std::snprintf(line, sizeof line,
-                "%-18s %-9s %5d %3d/%-3d %9.2f %9.2f %9.2f %6d %7d %14.7g %9.1e %9.2f %9.2f",
+                "%-18s %-9s %5d %3d/%-3d %9.2f %9.2f %9.2f %9.2f %6d %7d %14.7g %9.1e %9.2f %9.2f",
                 c.problem.c_str(), c.label().c_str(), c.start, c.successes, repeat, 1e3 * w.median,
-                1e3 * w.min, 1e3 * w.max, c.iterations, c.evaluations, c.objective, c.violation,
-                1e3 * e.median, 1e3 * b.median);
+                1e3 * w.min, 1e3 * w.max, 1e3 * spreadOf(c.cpu).median, c.iterations, c.evaluations,
+                c.objective, c.violation, 1e3 * e.median, 1e3 * b.median);
   return line;
 }
 
