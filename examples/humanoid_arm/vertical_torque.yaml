@@ -10,6 +10,12 @@ trajectory:
   final_time: 2.0
 start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
 goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+# The maximization saturates the velocities for long stretches; the default convex-hull bound on
+# them is conservative there (it gave up half of the torque), so this task samples them as the
+# paper does (eq. 13) and lets refinement close the gaps between samples.
+constraints:
+  velocity: true
+  velocity_hull: false
 cost:
   plugin: vertical_torque
   parameters: {joint: shoulder_flexion}

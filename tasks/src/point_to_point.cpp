@@ -113,9 +113,8 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   x0_ = initialVariables();
   double f0 = 0.0;
   Eigen::VectorXd c0(numConstraints());
-  evalValues(x0_, f0, c0);
+  computeValues(x0_, f0, c0);
   objectiveScale_ = 1.0 / std::max(1.0, std::abs(f0));
-  evaluationTime_ = 0.0;
 }
 
 void PointToPointProblem::buildRows() {
@@ -235,6 +234,11 @@ void PointToPointProblem::fillCostSample(int k, double tf) {
 void PointToPointProblem::evalValues(const Eigen::VectorXd& x, double& f,
                                      Eigen::Ref<Eigen::VectorXd> c) {
   ScopedTimer timer(evaluationTime_);
+  computeValues(x, f, c);
+}
+
+void PointToPointProblem::computeValues(const Eigen::VectorXd& x, double& f,
+                                        Eigen::Ref<Eigen::VectorXd> c) {
   expand(x);
   const double tf = finalTime(x);
   const int S = samples_.numSamples();
@@ -397,9 +401,9 @@ void PointToPointProblem::finiteDifferenceDerivatives(const Eigen::VectorXd& x,
     double fp = 0.0;
     double fm = 0.0;
     xp[v] = x[v] + h;
-    evalValues(xp, fp, fdPlus_);
+    computeValues(xp, fp, fdPlus_);
     xp[v] = x[v] - h;
-    evalValues(xp, fm, fdMinus_);
+    computeValues(xp, fm, fdMinus_);
     xp[v] = x[v];
     grad[v] = (fp - fm) / (2 * h);
     for (const int e : byColumn[v])

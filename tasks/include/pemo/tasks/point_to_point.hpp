@@ -80,6 +80,8 @@ class PointToPointProblem final : public solvers::NlpProblem {
   };
 
   double finalTime(const Eigen::VectorXd& x) const;
+  /// evalValues without timing, for callers that are timed themselves.
+  void computeValues(const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c);
   void expand(const Eigen::VectorXd& x);
   /// q, q̇, q̈ at sample k into q_, qd_, qdd_.
   void stateAt(int k, double tf);
