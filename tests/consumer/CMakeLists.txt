@@ -12,7 +12,7 @@ add_test(NAME consumer.build_and_run
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/app
                  -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/app-build
                  -DGENERATOR=${CMAKE_GENERATOR}
-                 -DROBOTS=${PROJECT_SOURCE_DIR}/../shared/robots
+
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_and_run.cmake)
 set_tests_properties(consumer.build_and_run PROPERTIES FIXTURES_REQUIRED pemo_installed
                      PASS_REGULAR_EXPRESSION "consumer ok")

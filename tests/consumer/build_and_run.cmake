@@ -10,7 +10,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY} -j2 RESULT_VARIABLE r
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "consumer build failed (${rc})")
 endif()
-execute_process(COMMAND ${BINARY}/consumer ${ROBOTS} RESULT_VARIABLE rc)
+execute_process(COMMAND ${BINARY}/consumer ${PREFIX} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "consumer run failed (${rc})")
 endif()
