@@ -106,15 +106,21 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(
     Panda, TasksDerivatives,
-    ::testing::Values(Case{"panda", {}, "joint_load_fixed_tf"},
-                      Case{"panda",
-                           {"cost.plugin=time_optimal", "cost.parameters={}",
-                            "trajectory.final_time={free: true, initial: 2.0}"},
-                           "time_optimal_free_tf"},
-                      Case{"panda",
-                           {"cost.plugin=vertical_torque", "cost.parameters={joint: panda_joint1}",
-                            "trajectory.final_time={free: true, initial: 2.5}"},
-                           "vertical_torque_free_tf"}),
+    ::testing::Values(
+        Case{"panda", {}, "joint_load_fixed_tf"},
+        Case{"panda", {"trajectory.final_time={free: true, initial: 2.0}"}, "joint_load_free_tf"},
+        Case{"panda", {"cost.plugin=time_optimal", "cost.parameters={}"}, "time_optimal_fixed_tf"},
+        Case{"panda",
+             {"cost.plugin=vertical_torque", "cost.parameters={joint: panda_joint1}"},
+             "vertical_torque_fixed_tf"},
+        Case{"panda",
+             {"cost.plugin=time_optimal", "cost.parameters={}",
+              "trajectory.final_time={free: true, initial: 2.0}"},
+             "time_optimal_free_tf"},
+        Case{"panda",
+             {"cost.plugin=vertical_torque", "cost.parameters={joint: panda_joint1}",
+              "trajectory.final_time={free: true, initial: 2.5}"},
+             "vertical_torque_free_tf"}),
     [](const auto& info) { return info.param.label; });
 
 }  // namespace
