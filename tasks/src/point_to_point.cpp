@@ -318,9 +318,13 @@ void PointToPointProblem::exactDerivatives(const Eigen::VectorXd& x,
                                    : cost_.terminal(costSample_, costGradient_);
       const double factor = running ? tf * weights_[k] : 1.0;
       const auto& g = costGradient_;
-      gq_ = g.q + data_.dtau_dq.transpose() * g.tau;
-      gqd_ = g.qd + data_.dtau_dqd.transpose() * g.tau;
-      gqdd_ = g.qdd + data_.dtau_dqdd.transpose() * g.tau;
+      // noalias: products into preallocated vectors, no temporaries in the per-sample loop.
+      gq_ = g.q;
+      gqd_ = g.qd;
+      gqdd_ = g.qdd;
+      gq_.noalias() += data_.dtau_dq.transpose() * g.tau;
+      gqd_.noalias() += data_.dtau_dqd.transpose() * g.tau;
+      gqdd_.noalias() += data_.dtau_dqdd.transpose() * g.tau;
       for (std::size_t w = 0; w < indices.size(); ++w) {
         const auto gw = g.wrench.col(static_cast<Eigen::Index>(w));
         gq_.noalias() += data_.dwrench_dq[w].transpose() * gw;

@@ -24,5 +24,6 @@ pemo_add_gtest(test_mb_identities
   LIBS pemo::multibody)
 
 pemo_add_gtest(test_mb_allocation
-  SOURCES test_mb_allocation.cpp ${_mb_support}
+  SOURCES test_mb_allocation.cpp ${_mb_support} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS pemo::multibody)
+target_include_directories(test_mb_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

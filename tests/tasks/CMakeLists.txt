@@ -18,3 +18,11 @@ target_compile_definitions(test_tasks_problem_file PRIVATE ${tasks_defs})
 pemo_add_gtest(test_tasks_costs SOURCES test_tasks_costs.cpp task_fixtures.cpp LIBS pemo::tasks)
 target_compile_definitions(test_tasks_costs PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_costs pemo_cost_plugins)
+
+pemo_add_gtest(test_tasks_allocation
+               SOURCES test_tasks_allocation.cpp task_fixtures.cpp
+                       ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+               LIBS pemo::tasks)
+target_include_directories(test_tasks_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_tasks_allocation PRIVATE ${tasks_defs})
+add_dependencies(test_tasks_allocation pemo_cost_plugins)

@@ -1,0 +1,31 @@
+// One evaluation of the whole trajectory problem runs the dynamics, their derivatives and the
+// cost plugin at every sample: none of it may touch the heap (counted by tests/support).
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
+#include "pemo/tasks/point_to_point.hpp"
+#include "task_fixtures.hpp"
+
+namespace {
+
+TEST(TasksAllocation, EvaluationsDoNotAllocate) {
+  for (const char* problem : {"humanoid_arm/joint_load.yaml", "humanoid_arm/time_optimal.yaml"}) {
+    SCOPED_TRACE(problem);
+    auto task = pemo::test::exampleTask(problem);
+    pemo::tasks::PointToPointProblem nlp(task.model, task.spec, *task.cost);
+    const Eigen::VectorXd x = nlp.initialGuess();
+    double f = 0.0;
+    Eigen::VectorXd c(nlp.numConstraints()), grad(nlp.numVariables());
+    Eigen::VectorXd jac(static_cast<Eigen::Index>(nlp.jacobianStructure().size()));
+    nlp.evalDerivatives(x, grad, jac);  // first call may size what the cost asked for
+    const long before = pemo::test::heapAllocations();
+    for (int i = 0; i < 3; ++i) {
+      nlp.evalValues(x, f, c);
+      nlp.evalDerivatives(x, grad, jac);
+    }
+    EXPECT_EQ(pemo::test::heapAllocations() - before, 0);
+  }
+}
+
+}  // namespace
