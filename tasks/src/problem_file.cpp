@@ -18,6 +18,15 @@ namespace {
 
 constexpr int kMaxSamples = 100000;
 constexpr int kMaxControlPoints = 1000;
+constexpr double kMaxFinalTime = 1e4;  // [s]; beyond it t_f^2 scalings lose all precision
+
+double finalTimeValue(const YamlView& v) {
+  const double value = v.positive();
+  if (value > kMaxFinalTime)
+    v.fail("final time " + v.string() + " s is over the cap of " + std::to_string(kMaxFinalTime) +
+           " s");
+  return value;
+}
 
 // Joint values given as {joint: value} (any order, all joints) or as a list in model order.
 Eigen::VectorXd jointVector(const YamlView& v, const multibody::Model& model) {
@@ -114,22 +123,22 @@ void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
     const auto f = t["final_time"];
     if (f.isScalar()) {
       spec.finalTime.free = false;
-      spec.finalTime.value = f.positive();
+      spec.finalTime.value = finalTimeValue(f);
     } else {
       f.expectMap({"free", "value", "initial", "min", "max"});
       spec.finalTime.free = f.has("free") && f["free"].boolean();
       if (spec.finalTime.free) {
         if (f.has("value")) f["value"].fail("a free final time has 'initial', 'min', 'max'");
-        if (f.has("initial")) spec.finalTime.value = f["initial"].positive();
-        if (f.has("min")) spec.finalTime.lower = f["min"].positive();
-        if (f.has("max")) spec.finalTime.upper = f["max"].positive();
+        if (f.has("initial")) spec.finalTime.value = finalTimeValue(f["initial"]);
+        if (f.has("min")) spec.finalTime.lower = finalTimeValue(f["min"]);
+        if (f.has("max")) spec.finalTime.upper = finalTimeValue(f["max"]);
         if (!(spec.finalTime.lower < spec.finalTime.upper)) f.fail("min must be below max");
         if (spec.finalTime.value < spec.finalTime.lower ||
             spec.finalTime.value > spec.finalTime.upper)
           f.fail("initial must lie within [min, max]");
       } else {
         if (!f.has("value")) f.fail("a fixed final time needs 'value' (or write final_time: 2.0)");
-        spec.finalTime.value = f["value"].positive();
+        spec.finalTime.value = finalTimeValue(f["value"]);
       }
     }
   }

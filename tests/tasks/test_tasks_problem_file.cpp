@@ -136,6 +136,11 @@ TEST(TasksProblemFile, ResourceCapOnSamples) {
                    {"trajectory.samples", "resource cap"});
 }
 
+TEST(TasksProblemFile, FinalTimeOverTheCap) {
+  expectInputError(replace(kValid, "final_time: 2.0", "final_time: 1e308"),
+                   {"trajectory.final_time", "cap"});
+}
+
 TEST(TasksProblemFile, TooFewControlPoints) {
   expectInputError(replace(kValid, "  samples: 50", "  samples: 50\n  control_points: 4"),
                    {"trajectory.control_points"});
