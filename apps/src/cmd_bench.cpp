@@ -243,7 +243,8 @@ void runBench(const BenchArgs& args, Context& ctx) {
   if (error)
     throw InputError(args.out + ": cannot create the output folder (" + error.message() + ")");
   const auto jsonPath = (fs::path(args.out) / "bench.json").string();
-  writeFileAtomically(jsonPath, bench.dump(2) + "\n");
+  writeFileAtomically(jsonPath,
+                      bench.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   writeFileAtomically((fs::path(args.out) / "performance_profile.csv").string(),
                       performanceProfileCsv(profile));
   renderFigures(args.out, {performanceProfileFigure(labels, "performance_profile.csv")}, ctx.log);

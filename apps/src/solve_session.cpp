@@ -63,7 +63,10 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
   out.samples = tasks::sampleSolution(task.model, result.trajectory, denseGridPoints(task.spec));
 
   const auto summary = (root / "summary.json").string();
-  writeFileAtomically(summary, summaryJson(task, result).dump(2) + "\n");
+  writeFileAtomically(
+      summary,
+      summaryJson(task, result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+          "\n");
   out.files.push_back(summary);
   const auto csv = (root / "trajectory.csv").string();
   writeFileAtomically(csv, trajectoryCsv(out.samples, joints));

@@ -34,10 +34,11 @@ std::string trajectoryCsv(const tasks::SolutionSamples& samples,
   const auto shapeOk = [&](const Eigen::MatrixXd& x) { return x.rows() == nj && x.cols() == m; };
   if (!shapeOk(samples.q) || !shapeOk(samples.qd) || !shapeOk(samples.qdd) ||
       !shapeOk(samples.tau) || static_cast<int>(samples.wrench.size()) != nj)
-    throw InputError("trajectory.csv: samples do not match the " + std::to_string(nj) +
-                     " joints named");
+    throw Error(ErrorCategory::Internal,
+                "trajectory.csv: samples do not match the " + std::to_string(nj) + " joints named");
   for (const auto& w : samples.wrench)
-    if (w.cols() != m) throw InputError("trajectory.csv: wrench samples do not match the grid");
+    if (w.cols() != m)
+      throw Error(ErrorCategory::Internal, "trajectory.csv: wrench samples do not match the grid");
 
   std::string out;
   const auto columns = trajectoryColumns(joints);

@@ -18,7 +18,8 @@ namespace {
 
 constexpr int kMaxSamples = 100000;
 constexpr int kMaxControlPoints = 1000;
-constexpr double kMaxFinalTime = 1e4;  // [s]; beyond it t_f^2 scalings lose all precision
+constexpr double kMaxJacobianEntries = 2e7;  // ~ 320 MB of Jacobian values and structure
+constexpr double kMaxFinalTime = 1e4;        // [s]; beyond it t_f^2 scalings lose all precision
 
 double finalTimeValue(const YamlView& v) {
   const double value = v.positive();
@@ -104,18 +105,20 @@ void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
   t.expectMap({"degree", "control_points", "samples", "final_time", "zero_end_acceleration",
                "initial_perturbation", "seed"});
   if (t.has("degree")) spec.degree = t["degree"].integer();
-  if (spec.degree < 1 || spec.degree > 7) t["degree"].fail("must be between 1 and 7");
+  // The initial guess has zero end velocity and acceleration, which needs degree 2 or more.
+  if (spec.degree < 2 || spec.degree > 7) t["degree"].fail("must be between 2 and 7");
   if (t.has("control_points")) spec.controlPoints = t["control_points"].integer();
   if (t.has("zero_end_acceleration"))
     spec.zeroEndAcceleration = t["zero_end_acceleration"].boolean();
-  const int fixed = spec.zeroEndAcceleration ? 6 : 4;
+  // The initial guess fixes three control points at each end, the boundary map two (three).
+  const int fixed = 6;
   if (spec.controlPoints < std::max(spec.degree + 1, fixed + 1) ||
       spec.controlPoints > kMaxControlPoints)
     (t.has("control_points") ? t["control_points"] : t)
         .fail("control_points must be between " +
               std::to_string(std::max(spec.degree + 1, fixed + 1)) + " (degree " +
               std::to_string(spec.degree) + ", " + std::to_string(fixed) +
-              " fixed by the boundary conditions) and " + std::to_string(kMaxControlPoints));
+              " fixed at the ends by the initial guess) and " + std::to_string(kMaxControlPoints));
   if (t.has("samples")) spec.samples = t["samples"].integer();
   if (spec.samples < 3 || spec.samples > kMaxSamples)
     t["samples"].fail("must be between 3 and " + std::to_string(kMaxSamples) + " (resource cap)");
@@ -198,17 +201,24 @@ void checkInside(const YamlView& where, const Eigen::VectorXd& q, const LimitSet
                  std::to_string(limits.upper[i]) + "]");
 }
 
-std::string toJson(const YAML::Node& node) {
+constexpr int kMaxParameterNodes = 10000;
+
+std::string toJson(const YAML::Node& node, const YamlView& where, int depth, int& budget) {
+  if (depth > 32 || --budget < 0)
+    where.fail("parameters nest deeper than 32 levels or hold more than " +
+               std::to_string(kMaxParameterNodes) + " values (aliases included)");
   // Scalars become numbers when they read as one (pi expressions included) so plugins get
   // typed parameters; everything else keeps its YAML shape.
   nlohmann::json out;
   if (node.IsMap()) {
     out = nlohmann::json::object();
     for (const auto& item : node)
-      out[item.first.Scalar()] = nlohmann::json::parse(toJson(item.second));
+      out[item.first.Scalar()] =
+          nlohmann::json::parse(toJson(item.second, where, depth + 1, budget));
   } else if (node.IsSequence()) {
     out = nlohmann::json::array();
-    for (const auto& item : node) out.push_back(nlohmann::json::parse(toJson(item)));
+    for (const auto& item : node)
+      out.push_back(nlohmann::json::parse(toJson(item, where, depth + 1, budget)));
   } else if (node.IsScalar()) {
     double value = 0.0;
     const std::string& s = node.Scalar();
@@ -300,12 +310,25 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   const fs::path base = fs::absolute(fs::path(path)).parent_path();
   fs::path urdf = m["urdf"].string();
   if (urdf.is_relative()) urdf = base / urdf;
-  spec.urdf = fs::weakly_canonical(urdf).string();
-  if (!fs::is_regular_file(spec.urdf)) m["urdf"].fail("no such file: " + spec.urdf);
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(urdf, ec);
+  spec.urdf = ec ? urdf.string() : canonical.string();
+  if (ec || !fs::is_regular_file(spec.urdf, ec))
+    m["urdf"].fail("no such file: " + spec.urdf + (ec ? " (" + ec.message() + ")" : ""));
   out.model = multibody::loadUrdf(spec.urdf, spec.load);
   const auto& model = out.model;
 
   if (top.has("trajectory")) readTrajectory(top["trajectory"], spec.trajectory);
+  // Torque rows are dense in the joints: the Jacobian grows with samples x J^2 x (p + 1).
+  const double jacobianEntries = static_cast<double>(spec.trajectory.samples) * model.nq() *
+                                 model.nq() * (spec.trajectory.degree + 1);
+  if (jacobianEntries > kMaxJacobianEntries)
+    (top.has("trajectory") && top["trajectory"].has("samples") ? top["trajectory"]["samples"] : top)
+        .fail(std::to_string(spec.trajectory.samples) + " samples on " +
+              std::to_string(model.nq()) + " joints need " +
+              std::to_string(static_cast<long long>(jacobianEntries)) +
+              " Jacobian entries, over the resource cap of " +
+              std::to_string(static_cast<long long>(kMaxJacobianEntries)));
   if (top.has("limits")) {
     const auto l = top["limits"];
     spec.limits = readLimits(model, &l);
@@ -357,7 +380,8 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   if (c.has("parameters")) {
     const auto p = c["parameters"];
     if (!p.isMap() && !p.node().IsNull()) p.fail("expected a mapping of parameter names to values");
-    spec.cost.parametersJson = p.isMap() ? toJson(p.node()) : "{}";
+    int budget = kMaxParameterNodes;
+    spec.cost.parametersJson = p.isMap() ? toJson(p.node(), p, 0, budget) : "{}";
   }
 
   if (top.has("solver"))

@@ -1,5 +1,6 @@
 #include "pemo/tasks/task.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -69,6 +70,12 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violatedTaus.empty())
+      break;
+    // Violations at times that are already samples cannot be fixed by sampling again.
+    const Eigen::VectorXd& taus = problem.sampleTaus();
+    const auto known = [&](double tau) { return (taus.array() - tau).abs().minCoeff() < 1e-12; };
+    if (std::all_of(result.verification.violatedTaus.begin(),
+                    result.verification.violatedTaus.end(), known))
       break;
     std::ostringstream note;
     note << "refine: worst violation " << worst << " on the dense grid; adding "

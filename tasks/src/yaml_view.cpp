@@ -71,7 +71,10 @@ YamlView YamlView::at(std::size_t index) const {
 std::vector<std::string> YamlView::keys() const {
   if (!node_.IsMap()) fail("expected a mapping");
   std::vector<std::string> out;
-  for (const auto& item : node_) out.push_back(item.first.as<std::string>());
+  for (const auto& item : node_) {
+    if (!item.first.IsScalar()) YamlView(item.first, file_, path_).fail("expected a text key");
+    out.push_back(item.first.Scalar());
+  }
   return out;
 }
 
@@ -82,6 +85,7 @@ void YamlView::expectMap() const {
 void YamlView::expectMap(std::initializer_list<const char*> known) const {
   expectMap();
   for (const auto& item : node_) {
+    if (!item.first.IsScalar()) YamlView(item.first, file_, path_).fail("expected a text key");
     const std::string key = item.first.Scalar();
     bool ok = false;
     for (const char* k : known) ok = ok || key == k;

@@ -103,12 +103,26 @@ TEST(TrajectoryCsv, ReadsBackToTheSameDoubles) {
   EXPECT_EQ(row, 7);
 }
 
+// A shape mismatch is pemo's bug, not the user's input: an internal error (exit 3).
 TEST(TrajectoryCsv, RejectsSamplesThatDoNotMatchTheJoints) {
   const auto samples = awkwardSamples(2, 5, 1.0);
-  EXPECT_THROW(trajectoryCsv(samples, {"a", "b", "c"}), pemo::InputError);
+  auto internal = [](const pemo::Error& e) {
+    return e.category() == pemo::ErrorCategory::Internal;
+  };
+  try {
+    trajectoryCsv(samples, {"a", "b", "c"});
+    ADD_FAILURE() << "no error";
+  } catch (const pemo::Error& e) {
+    EXPECT_TRUE(internal(e)) << e.what();
+  }
   auto broken = samples;
   broken.wrench[1].resize(6, 4);
-  EXPECT_THROW(trajectoryCsv(broken, {"a", "b"}), pemo::InputError);
+  try {
+    trajectoryCsv(broken, {"a", "b"});
+    ADD_FAILURE() << "no error";
+  } catch (const pemo::Error& e) {
+    EXPECT_TRUE(internal(e)) << e.what();
+  }
 }
 
 TEST(BenchStats, SpreadUsesInterpolatedQuartiles) {

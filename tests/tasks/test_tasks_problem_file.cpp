@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "pemo/core/error.hpp"
@@ -139,6 +140,37 @@ TEST(TasksProblemFile, ResourceCapOnSamples) {
 TEST(TasksProblemFile, FinalTimeOverTheCap) {
   expectInputError(replace(kValid, "final_time: 2.0", "final_time: 1e308"),
                    {"trajectory.final_time", "cap"});
+}
+
+TEST(TasksProblemFile, DegreeOneCannotHaveZeroEndAcceleration) {
+  expectInputError(replace(kValid, "  samples: 50", "  samples: 50\n  degree: 1"),
+                   {"trajectory.degree"});
+}
+
+TEST(TasksProblemFile, NonScalarKey) {
+  expectInputError(kValid + "limits: {[elbow]: {effort: 1}}\n", {"limits", "text key"});
+}
+
+TEST(TasksProblemFile, CyclicOrHugeParametersAreRefused) {
+  expectInputError(replace(kValid, "  plugin: joint_load\n",
+                           "  plugin: joint_load\n  parameters: &a {x: [*a, *a]}\n"),
+                   {"cost.parameters"});
+}
+
+// Torque rows are dense in the joints: 7 joints x 99999 samples x degree 7 is over the cap.
+TEST(TasksProblemFile, SamplesTimesJointsOverTheJacobianCap) {
+  if (!std::filesystem::exists(PEMO_SHARED_ROBOTS_DIR "/panda.urdf"))
+    GTEST_SKIP() << "no " PEMO_SHARED_ROBOTS_DIR "/panda.urdf";
+  const std::string panda = std::string(PEMO_SOURCE_DIR) + "/tests/tasks/panda_problem.yaml";
+  try {
+    pemo::tasks::parseProblemFile(panda, {"trajectory.samples=99999", "trajectory.degree=7"});
+    ADD_FAILURE() << "no error";
+  } catch (const pemo::InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("panda_problem.yaml"), std::string::npos) << message;
+    EXPECT_NE(message.find("trajectory.samples"), std::string::npos) << message;
+    EXPECT_NE(message.find("resource cap"), std::string::npos) << message;
+  }
 }
 
 TEST(TasksProblemFile, TooFewControlPoints) {
