@@ -34,15 +34,21 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 std::string readTextFile(const std::string& path, std::size_t maxBytes) {
   struct stat info {};
   if (::stat(path.c_str(), &info) != 0)
-    throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
+    throw InputError(path + (errno == ENOENT
+                                 ? std::string(": no such file")
+                                 : ": cannot open (" + std::string(std::strerror(errno)) + ")"));
   if (!S_ISREG(info.st_mode)) throw InputError(path + ": not a regular file");
-  if (static_cast<std::size_t>(info.st_size) > maxBytes)
-    throw InputError(path + ": file is " + std::to_string(info.st_size) +
-                     " bytes, over the cap of " + std::to_string(maxBytes) + " bytes");
+  if (static_cast<std::size_t>(info.st_size) > maxBytes) {
+    const std::string cap = maxBytes % (1u << 20) == 0 ? std::to_string(maxBytes >> 20) + " MiB"
+                                                       : std::to_string(maxBytes) + " bytes";
+    throw InputError(path + ": " + std::to_string(info.st_size) +
+                     " bytes is more than the size limit of " + cap);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open (" + std::strerror(errno) + ")");
   std::ostringstream text;
   text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read");
   return text.str();
 }
 

@@ -5,14 +5,13 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <utility>
 
+#include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "urdf_inertia.hpp"
@@ -406,21 +405,7 @@ Model loadUrdfString(const std::string& xml, const std::string& sourceName,
 }
 
 Model loadUrdf(const std::string& path, const LoadOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw InputError(path + ": no such file");
-  if (!fs::is_regular_file(status)) throw InputError(path + ": not a regular file");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw InputError(path + ": cannot read (" + ec.message() + ")");
-  if (size > kMaxUrdfBytes) {
-    throw InputError(path + ": " + std::to_string(size) +
-                     " bytes is more than the URDF size limit of 16 MiB");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw InputError(path + ": cannot read");
-  return loadUrdfString(xml, path, options);
+  return loadUrdfString(readTextFile(path, kMaxUrdfBytes), path, options);
 }
 
 }  // namespace pemo::multibody

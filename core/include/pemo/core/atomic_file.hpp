@@ -9,7 +9,7 @@ namespace pemo {
 /// Throws pemo::InputError naming the path when the folder is not writable.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
-/// Reads a whole text file; throws pemo::InputError naming the path when it is missing,
+/// Reads a whole file; throws pemo::InputError naming the path when it is missing,
 /// not a regular file, or larger than `maxBytes`.
 std::string readTextFile(const std::string& path, std::size_t maxBytes = 16u << 20);
 
