@@ -83,12 +83,9 @@ void computeInverseDynamicsDerivatives(const Model& model, Data& data,
   // Forward pass: poses, motion subspaces, velocities, accelerations, forces per node.
   for (int j = 0; j < nq; ++j) {
     const Joint& joint = model.joints[j];
-    Eigen::Isometry3d& frame = data.jointFramePose[j];
-    frame = joint.parent < 0 ? joint.origin : data.framePose[joint.parent] * joint.origin;
-    Eigen::Isometry3d& pose = data.framePose[j];
-    pose.linear().noalias() = frame.linear() * detail::motionRotation(joint, q[j]);
-    pose.translation() =
-        frame.translation() + frame.linear() * detail::motionTranslation(joint, q[j]);
+    detail::updateFramePose(model, data, j, q[j]);
+    const Eigen::Isometry3d& frame = data.jointFramePose[j];
+    const Eigen::Isometry3d& pose = data.framePose[j];
 
     const Vector3d axis = frame.linear() * joint.axis;
     const Vector3d at = frame.translation();

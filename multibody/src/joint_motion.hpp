@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
 
 namespace pemo::multibody::detail {
@@ -30,6 +31,17 @@ inline Eigen::Matrix3d motionRotation(const Joint& joint, double q) {
 inline Eigen::Vector3d motionTranslation(const Joint& joint, double q) {
   if (joint.type == JointType::Prismatic) return joint.axis * q;
   return Eigen::Vector3d::Zero();
+}
+
+/// Root-frame poses of joint n: its frame before motion (data.jointFramePose[n]) and its child
+/// link frame after moving by q_n (data.framePose[n]); the parent's pose must be current.
+inline void updateFramePose(const Model& model, Data& data, int n, double qn) {
+  const Joint& joint = model.joints[n];
+  Eigen::Isometry3d& frame = data.jointFramePose[n];
+  frame = joint.parent < 0 ? joint.origin : data.framePose[joint.parent] * joint.origin;
+  Eigen::Isometry3d& pose = data.framePose[n];
+  pose.linear().noalias() = frame.linear() * motionRotation(joint, qn);
+  pose.translation() = frame.translation() + frame.linear() * motionTranslation(joint, qn);
 }
 
 }  // namespace pemo::multibody::detail
