@@ -23,7 +23,10 @@ pemo_add_gtest(test_mb_identities
   SOURCES test_mb_identities.cpp ${_mb_support}
   LIBS pemo::multibody)
 
-pemo_add_gtest(test_mb_allocation
-  SOURCES test_mb_allocation.cpp ${_mb_support} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
-  LIBS pemo::multibody)
-target_include_directories(test_mb_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# Counting allocations interposes malloc, which a sanitizer's runtime owns: not under asan.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  pemo_add_gtest(test_mb_allocation
+    SOURCES test_mb_allocation.cpp ${_mb_support} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+    LIBS pemo::multibody)
+  target_include_directories(test_mb_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+endif()

@@ -19,10 +19,13 @@ pemo_add_gtest(test_tasks_costs SOURCES test_tasks_costs.cpp task_fixtures.cpp L
 target_compile_definitions(test_tasks_costs PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_costs pemo_cost_plugins)
 
-pemo_add_gtest(test_tasks_allocation
-               SOURCES test_tasks_allocation.cpp task_fixtures.cpp
-                       ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
-               LIBS pemo::tasks)
-target_include_directories(test_tasks_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-target_compile_definitions(test_tasks_allocation PRIVATE ${tasks_defs})
-add_dependencies(test_tasks_allocation pemo_cost_plugins)
+# Counting allocations interposes malloc, which a sanitizer's runtime owns: not under asan.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  pemo_add_gtest(test_tasks_allocation
+                 SOURCES test_tasks_allocation.cpp task_fixtures.cpp
+                         ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
+                 LIBS pemo::tasks)
+  target_include_directories(test_tasks_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(test_tasks_allocation PRIVATE ${tasks_defs})
+  add_dependencies(test_tasks_allocation pemo_cost_plugins)
+endif()
