@@ -225,6 +225,42 @@ KnownProblem manyInequalities() {
   return p;
 }
 
+// A row bounded on both sides whose LOWER side is active: (0.3, 0.2) lies inside the hole of the
+// annulus 1 <= |x|^2 <= 4, so the nearest feasible point is its projection onto the unit circle.
+// The start lies beyond the ring's middle (|x|^2 = 3.24 > 2.5), so a backend that folds the two
+// sides into one row must switch sides on the way.
+KnownProblem annulus() {
+  const Eigen::Vector2d target(0.3, 0.2);
+  KnownProblem p;
+  p.name = "annulus_lower_side";
+  ProblemSpec& s = p.spec;
+  s.n = 2;
+  s.m = 1;
+  s.xLower = Eigen::VectorXd::Constant(2, -kInf);
+  s.xUpper = Eigen::VectorXd::Constant(2, kInf);
+  s.cLower = vec({1.0});
+  s.cUpper = vec({4.0});
+  s.x0 = vec({0.0, 1.8});
+  s.jacobian = denseStructure(1, 2);
+  s.values = [target](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    f = (x - target).squaredNorm();
+    c[0] = x.squaredNorm();
+  };
+  s.derivatives = [target](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                           Eigen::Ref<Eigen::VectorXd> j) {
+    g = 2 * (x - target);
+    j = 2 * x;
+  };
+  s.hessian = {{0, 0}, {1, 1}};
+  s.hessianValues = [](const Eigen::VectorXd&, double objFactor, const Eigen::VectorXd& lambda,
+                       Eigen::Ref<Eigen::VectorXd> h) {
+    h.setConstant(2 * objFactor + 2 * lambda[0]);
+  };
+  p.xStar = target.normalized();
+  p.fStar = std::pow(1.0 - target.norm(), 2);
+  return p;
+}
+
 ProblemSpec infeasible() {
   ProblemSpec s;
   s.n = 2;
@@ -249,7 +285,8 @@ ProblemSpec infeasible() {
 }
 
 std::vector<KnownProblem> knownProblems() {
-  return {hs071(), hs035(), rosenbrockDisk(), equalityLeastSquares(), manyInequalities()};
+  return {hs071(),  hs035(), rosenbrockDisk(), equalityLeastSquares(), manyInequalities(),
+          annulus()};
 }
 
 }  // namespace pemo::solvers::test

@@ -81,6 +81,7 @@ KnownProblem hs035();
 KnownProblem rosenbrockDisk();
 KnownProblem equalityLeastSquares();
 KnownProblem manyInequalities();
+KnownProblem annulus();
 /// Two incompatible constraints: x0^2 + x1^2 <= 1 and x0 + x1 >= 3.
 ProblemSpec infeasible();
 

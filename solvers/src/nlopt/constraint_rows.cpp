@@ -13,18 +13,23 @@ ConstraintRows::ConstraintRows(Evaluator& evaluator, bool equalities)
   const Eigen::VectorXd& lower = evaluator.constraintLower();
   const Eigen::VectorXd& upper = evaluator.constraintUpper();
   for (int j = 0; j < evaluator.numConstraints(); ++j) {
-    auto add = [&](double sign, double bound) {
+    auto add = [&](double sign, double bound, double halfWidth) {
       targets_[static_cast<std::size_t>(j)].push_back(static_cast<int>(rows_.size()));
-      rows_.push_back({j, sign, bound});
+      rows_.push_back({j, sign, bound, halfWidth});
     };
     const bool isEquality = lower[j] == upper[j];
     if (equalities) {
-      if (isEquality) add(1.0, upper[j]);
+      if (isEquality) add(1.0, upper[j], 0.0);
     } else if (!isEquality) {
-      if (std::isfinite(upper[j])) add(1.0, upper[j]);
-      if (std::isfinite(lower[j])) add(-1.0, lower[j]);
+      if (std::isfinite(upper[j]) && std::isfinite(lower[j])) {
+        add(0.0, 0.5 * (upper[j] + lower[j]), 0.5 * (upper[j] - lower[j]));
+      } else {
+        if (std::isfinite(upper[j])) add(1.0, upper[j], 0.0);
+        if (std::isfinite(lower[j])) add(-1.0, lower[j], 0.0);
+      }
     }
   }
+  signs_.resize(rows_.size());
 }
 
 void ConstraintRows::evaluate(unsigned m, double* result, unsigned n, const double* x, double* grad,
@@ -40,7 +45,10 @@ void ConstraintRows::evaluate(unsigned m, double* result, unsigned n, const doub
   }
   for (unsigned i = 0; i < m; ++i) {
     const Row& row = self.rows_[i];
-    result[i] = row.sign * (self.c_[row.source] - row.bound);
+    const double offset = self.c_[row.source] - row.bound;
+    const double sign = row.sign != 0.0 ? row.sign : (offset < 0.0 ? -1.0 : 1.0);
+    self.signs_[i] = sign;
+    result[i] = sign * offset - row.halfWidth;
   }
   if (grad == nullptr) return;
   std::fill(grad, grad + std::size_t(m) * n, 0.0);
@@ -48,8 +56,7 @@ void ConstraintRows::evaluate(unsigned m, double* result, unsigned n, const doub
   for (std::size_t k = 0; k < structure.size(); ++k) {
     for (const int target : self.targets_[static_cast<std::size_t>(structure[k].row)]) {
       grad[std::size_t(target) * n + std::size_t(structure[k].col)] =
-          self.rows_[static_cast<std::size_t>(target)].sign *
-          self.jac_[static_cast<Eigen::Index>(k)];
+          self.signs_[static_cast<std::size_t>(target)] * self.jac_[static_cast<Eigen::Index>(k)];
     }
   }
 }

@@ -10,8 +10,11 @@
 namespace pemo::solvers::detail {
 
 /// NLopt wants g(x) <= 0 and h(x) = 0 with dense gradients; pemo has two-sided rows with a
-/// sparse Jacobian. This turns every finite side of a row into one NLopt row
-/// `sign * (c_row - bound)` and scatters the sparse Jacobian into NLopt's dense layout.
+/// sparse Jacobian. A one-sided row becomes `sign * (c_row - bound)`; a row bounded on both sides
+/// becomes ONE row `|c_row - center| - halfWidth`, because SLSQP's subproblem costs grow with the
+/// row count and only one side of a row can be active. The kink at the center lies a half width
+/// inside the feasible set, where the row is inactive and its multiplier zero, so the Lagrangian
+/// stays smooth where it matters. The sparse Jacobian is scattered into NLopt's dense layout.
 class ConstraintRows {
  public:
   ConstraintRows(Evaluator& evaluator, bool equalities);
@@ -27,14 +30,16 @@ class ConstraintRows {
 
  private:
   struct Row {
-    int source;   // row of c
-    double sign;  // +1: c - bound, -1: bound - c
-    double bound;
+    int source;    // row of c
+    double sign;   // +1: c - bound, -1: bound - c; 0: two-sided, |c - bound| - halfWidth
+    double bound;  // the bound, or the center of a two-sided row
+    double halfWidth;
   };
 
   Evaluator& evaluator_;
   std::vector<Row> rows_;
   std::vector<std::vector<int>> targets_;  // per row of c: indices into rows_
+  std::vector<double> signs_;              // per NLopt row, at the last evaluation
   Eigen::VectorXd c_;
   Eigen::VectorXd jac_;
   nlopt_opt opt_ = nullptr;
