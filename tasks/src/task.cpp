@@ -27,6 +27,36 @@ Task loadTask(const std::string& path, const std::vector<std::string>& overrides
   return task;
 }
 
+namespace {
+
+/// The new constraint samples for one refinement round: every dense-grid time inside each base
+/// sample interval that holds a violation, not only the violated times. An optimizer exploits
+/// the gaps that remain next to a single added sample, so adding one time at a time chased the
+/// violation around an interval for many rounds (vertical torque: 9 rounds, still violated);
+/// once an interval's grid is constrained, its grid points cannot be violated again.
+std::vector<double> refinementTaus(const std::vector<double>& violated, const Eigen::VectorXd& taus,
+                                   int samples, int density) {
+  const int intervals = samples - 1;
+  const double gridPoints = static_cast<double>(density) * intervals;
+  const auto known = [&](double tau) { return (taus.array() - tau).abs().minCoeff() < 1e-12; };
+  std::vector<int> touched;
+  for (const double tau : violated) {
+    if (known(tau)) continue;
+    touched.push_back(std::min(intervals - 1, static_cast<int>(tau * intervals)));
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  std::vector<double> added;
+  for (const int interval : touched)
+    for (int g = interval * density + 1; g < (interval + 1) * density; ++g) {
+      const double tau = g / gridPoints;
+      if (!known(tau)) added.push_back(tau);
+    }
+  return added;
+}
+
+}  // namespace
+
 bool TaskResult::success(double tolerance) const {
   return solve.success() && verification.worst() <= tolerance;
 }
@@ -72,17 +102,14 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
         round >= spec.verify.maxRounds || result.verification.violatedTaus.empty())
       break;
     // Violations at times that are already samples cannot be fixed by sampling again.
-    const Eigen::VectorXd& taus = problem.sampleTaus();
-    const auto known = [&](double tau) { return (taus.array() - tau).abs().minCoeff() < 1e-12; };
-    if (std::all_of(result.verification.violatedTaus.begin(),
-                    result.verification.violatedTaus.end(), known))
-      break;
+    const auto added = refinementTaus(result.verification.violatedTaus, problem.sampleTaus(), K,
+                                      spec.verify.density);
+    if (added.empty()) break;
     std::ostringstream note;
-    note << "refine: worst violation " << worst << " on the dense grid; adding "
-         << result.verification.violatedTaus.size() << " samples (round " << round + 2 << ")";
+    note << "refine: worst violation " << worst << " on the dense grid; adding " << added.size()
+         << " samples (round " << round + 2 << ")";
     log.info(note.str());
-    extra.insert(extra.end(), result.verification.violatedTaus.begin(),
-                 result.verification.violatedTaus.end());
+    extra.insert(extra.end(), added.begin(), added.end());
     x = result.solve.x;
   }
   return result;

@@ -72,7 +72,7 @@ struct CostSpec {
 /// Dense-grid verification after a solve and optional refinement.
 struct VerifySpec {
   int density = 10;         ///< dense grid has density * (samples - 1) + 1 points
-  bool refine = true;       ///< add violated times as samples and solve again
+  bool refine = true;       ///< constrain the grid of violated intervals and solve again
   int maxRounds = 8;        ///< refinement rounds at most
   double tolerance = 1e-6;  ///< normalized violation accepted on the dense grid
 };
