@@ -30,16 +30,19 @@ class ScopedTimer {
   std::chrono::steady_clock::time_point start_;
 };
 
-Eigen::VectorXd sampleGrid(int samples, const std::vector<double>& extra) {
+constexpr double kSameTime = 1e-12;
+
+Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra) {
   std::vector<double> taus;
   for (int k = 0; k < samples; ++k) taus.push_back(static_cast<double>(k) / (samples - 1));
-  for (const double t : extra) {
-    if (!(t > 0.0 && t < 1.0)) throw InputError("refinement sample time outside (0, 1)");
-    taus.push_back(t);
+  for (const auto& row : extra) {
+    if (!(row.tau > 0.0 && row.tau < 1.0))
+      throw InputError("refinement sample time outside (0, 1)");
+    taus.push_back(row.tau);
   }
   std::sort(taus.begin(), taus.end());
   taus.erase(std::unique(taus.begin(), taus.end(),
-                         [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                         [](double a, double b) { return std::abs(a - b) < kSameTime; }),
              taus.end());
   return Eigen::Map<const Eigen::VectorXd>(taus.data(), static_cast<Eigen::Index>(taus.size()));
 }
@@ -52,14 +55,15 @@ double basisAt(const spline::SampledBasis::Matrix& N, int k, int r) {
 }  // namespace
 
 PointToPointProblem::PointToPointProblem(const multibody::Model& model, const TaskSpec& spec,
-                                         CostInstance& cost, const std::vector<double>& extraTaus)
+                                         CostInstance& cost,
+                                         const std::vector<RefinementRow>& refinement)
     : model_(model),
       spec_(spec),
       cost_(cost),
       basis_(spec.trajectory.degree, spec.trajectory.controlPoints),
       boundary_(spec.trajectory.controlPoints, spec.start, spec.goal,
                 spec.trajectory.zeroEndAcceleration),
-      samples_(spline::sampleBasis(basis_, sampleGrid(spec.trajectory.samples, extraTaus), 2)),
+      samples_(spline::sampleBasis(basis_, sampleGrid(spec.trajectory.samples, refinement), 2)),
       data_(model) {
   const int J = model.nq();
   if (spec.start.size() != J || spec.goal.size() != J || cost.nq() != J)
@@ -69,13 +73,8 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   const int S = samples_.numSamples();
   weights_ = Eigen::VectorXd::Zero(S);
   const double h = 1.0 / (K - 1);
-  for (int k = 0; k < S; ++k) {
-    const double scaled = samples_.taus[k] * (K - 1);
-    if (std::abs(scaled - std::round(scaled)) < 1e-9) {
-      const bool end = k == 0 || k == S - 1;
-      weights_[k] = end ? h / 2 : h;
-    }
-  }
+  for (int k = 0; k < S; ++k)
+    if (uniformSample(k)) weights_[k] = k == 0 || k == S - 1 ? h / 2 : h;
   hodograph_ = spline::derivativeControlPoints(basis_, 1).map;
 
   numVariables_ = boundary_.numFree() + (spec.trajectory.finalTime.free ? 1 : 0);
@@ -92,7 +91,7 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
     xLower_[finalTimeIndex_] = spec.trajectory.finalTime.lower;
     xUpper_[finalTimeIndex_] = spec.trajectory.finalTime.upper;
   }
-  buildRows();
+  buildRows(refinement);
   buildStructure();
 
   data_.requestWrenchDerivatives(cost.wrenchJointIndices());
@@ -117,7 +116,12 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   objectiveScale_ = 1.0 / std::max(1.0, std::abs(f0));
 }
 
-void PointToPointProblem::buildRows() {
+bool PointToPointProblem::uniformSample(int k) const {
+  const double scaled = samples_.taus[k] * (spec_.trajectory.samples - 1);
+  return std::abs(scaled - std::round(scaled)) < 1e-9;
+}
+
+void PointToPointProblem::buildRows(const std::vector<RefinementRow>& refinement) {
   const int J = model_.nq();
   const int S = samples_.numSamples();
   const auto& c = spec_.constraints;
@@ -129,17 +133,29 @@ void PointToPointProblem::buildRows() {
     lower.push_back(lo);
     upper.push_back(up);
   };
+  // kind * J + joint -> wanted at this sample
+  std::vector<bool> wanted(static_cast<std::size_t>(3 * J));
   for (int k = 0; k < S; ++k) {
     // At both ends q and q̇ are fixed by the boundary map, so those rows would be constant.
     const bool interior = k > 0 && k < S - 1;
+    std::fill(wanted.begin(), wanted.end(), uniformSample(k));
+    for (const auto& r : refinement)
+      if (std::abs(r.tau - samples_.taus[k]) < kSameTime && r.joint >= 0 && r.joint < J)
+        wanted[static_cast<std::size_t>(static_cast<int>(r.kind) * J + r.joint)] = true;
+    const auto want = [&](LimitKind kind, int i) {
+      return wanted[static_cast<std::size_t>(static_cast<int>(kind) * J + i)];
+    };
     if (interior && c.position)
       for (int i = 0; i < J; ++i)
-        if (std::isfinite(lim.lower[i]) || std::isfinite(lim.upper[i]))
+        if ((std::isfinite(lim.lower[i]) || std::isfinite(lim.upper[i])) &&
+            want(LimitKind::Position, i))
           add(RowKind::Position, k, i, lim.lower[i], lim.upper[i]);
     if (interior && c.velocity)
-      for (int i = 0; i < J; ++i) add(RowKind::Velocity, k, i, -1.0, 1.0);
+      for (int i = 0; i < J; ++i)
+        if (want(LimitKind::Velocity, i)) add(RowKind::Velocity, k, i, -1.0, 1.0);
     if (c.torque)
-      for (int i = 0; i < J; ++i) add(RowKind::Torque, k, i, -1.0, 1.0);
+      for (int i = 0; i < J; ++i)
+        if (want(LimitKind::Torque, i)) add(RowKind::Torque, k, i, -1.0, 1.0);
   }
   if (c.velocityHull)
     for (int i = 0; i < J; ++i)
@@ -192,6 +208,16 @@ void PointToPointProblem::buildStructure() {
     // Position rows do not depend on t_f: the samples sit at fixed normalized times.
     if (finalTimeIndex_ >= 0 && w.kind != RowKind::Position) add(row, finalTimeIndex_, -1, -1);
   }
+}
+
+bool PointToPointProblem::constrains(double tau, LimitKind kind, int joint) const {
+  const RowKind wanted = kind == LimitKind::Position   ? RowKind::Position
+                         : kind == LimitKind::Velocity ? RowKind::Velocity
+                                                       : RowKind::Torque;
+  return std::any_of(rows_.begin(), rows_.end(), [&](const Row& r) {
+    return r.kind == wanted && r.joint == joint &&
+           std::abs(samples_.taus[r.sample] - tau) < kSameTime;
+  });
 }
 
 double PointToPointProblem::finalTime(const Eigen::VectorXd& x) const {

@@ -29,29 +29,35 @@ Task loadTask(const std::string& path, const std::vector<std::string>& overrides
 
 namespace {
 
-/// The new constraint samples for one refinement round: every dense-grid time inside each base
-/// sample interval that holds a violation, not only the violated times. An optimizer exploits
-/// the gaps that remain next to a single added sample, so adding one time at a time chased the
-/// violation around an interval for many rounds (vertical torque: 9 rounds, still violated);
-/// once an interval's grid is constrained, its grid points cannot be violated again.
-std::vector<double> refinementTaus(const std::vector<double>& violated, const Eigen::VectorXd& taus,
-                                   int samples, int density) {
+/// The rows of one refinement round: for every base sample interval where one limit of one joint
+/// is violated, that limit at all of the interval's dense-grid times. Adding only the violated
+/// times let an optimizer move the violation around the interval, round after round (vertical
+/// torque: 9 rounds, still violated); once an interval's grid is constrained, its grid points
+/// cannot be violated again. Other limits and joints stay unsampled there, which keeps the row
+/// count, and with it SLSQP's time per iteration, down.
+std::vector<RefinementRow> refinementRows(const std::vector<GridViolation>& violations,
+                                          const PointToPointProblem& problem, int samples,
+                                          int density) {
   const int intervals = samples - 1;
   const double gridPoints = static_cast<double>(density) * intervals;
-  const auto known = [&](double tau) { return (taus.array() - tau).abs().minCoeff() < 1e-12; };
-  std::vector<int> touched;
-  for (const double tau : violated) {
-    if (known(tau)) continue;
-    touched.push_back(std::min(intervals - 1, static_cast<int>(tau * intervals)));
+  std::vector<RefinementRow> touched;  // tau holds the interval index here
+  for (const auto& v : violations) {
+    // A violation at a constrained time cannot be fixed by sampling it again.
+    if (problem.constrains(v.tau, v.kind, v.joint)) continue;
+    const int interval = std::min(intervals - 1, static_cast<int>(v.tau * intervals));
+    const bool seen = std::any_of(touched.begin(), touched.end(), [&](const RefinementRow& t) {
+      return t.tau == interval && t.kind == v.kind && t.joint == v.joint;
+    });
+    if (!seen) touched.push_back({static_cast<double>(interval), v.kind, v.joint});
   }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  std::vector<double> added;
-  for (const int interval : touched)
+  std::vector<RefinementRow> added;
+  for (const auto& t : touched) {
+    const int interval = static_cast<int>(t.tau);
     for (int g = interval * density + 1; g < (interval + 1) * density; ++g) {
       const double tau = g / gridPoints;
-      if (!known(tau)) added.push_back(tau);
+      if (!problem.constrains(tau, t.kind, t.joint)) added.push_back({tau, t.kind, t.joint});
     }
+  }
   return added;
 }
 
@@ -68,7 +74,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
   const int K = spec.trajectory.samples;
   const int densePoints = spec.verify.density * (K - 1) + 1;
 
-  std::vector<double> extra;
+  std::vector<RefinementRow> extra;
   PointToPointProblem first(task.model, spec, *task.cost, extra);
   TaskResult result{{},
                     first.trajectory(first.initialGuess()),
@@ -99,15 +105,14 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
                                  spec.limits, spec.verify.tolerance);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
-        round >= spec.verify.maxRounds || result.verification.violatedTaus.empty())
+        round >= spec.verify.maxRounds || result.verification.violations.empty())
       break;
-    // Violations at times that are already samples cannot be fixed by sampling again.
-    const auto added = refinementTaus(result.verification.violatedTaus, problem.sampleTaus(), K,
-                                      spec.verify.density);
+    const auto added =
+        refinementRows(result.verification.violations, problem, K, spec.verify.density);
     if (added.empty()) break;
     std::ostringstream note;
     note << "refine: worst violation " << worst << " on the dense grid; adding " << added.size()
-         << " samples (round " << round + 2 << ")";
+         << " rows (round " << round + 2 << ")";
     log.info(note.str());
     extra.insert(extra.end(), added.begin(), added.end());
     x = result.solve.x;

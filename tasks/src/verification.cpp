@@ -20,11 +20,11 @@ Verification verify(const SolutionSamples& s, const LimitSet& limits, double tol
   const int J = static_cast<int>(s.q.rows());
   const int M = s.numPoints();
   v.gridPoints = M;
-  // Normalized violation of every kind at every grid point, the largest over joints.
-  Eigen::VectorXd worstAt = Eigen::VectorXd::Constant(M, lowest);
-  auto consider = [&](Violation& kind, double value, int m, int j) {
+  // Normalized violation of each kind and joint at every grid point (rows kind * J + joint).
+  Eigen::MatrixXd at = Eigen::MatrixXd::Constant(3 * J, M, lowest);
+  auto consider = [&](Violation& kind, LimitKind which, double value, int m, int j) {
     if (value > kind.value) kind = {kind.kind, value, s.t[m], j};
-    worstAt[m] = std::max(worstAt[m], value);
+    at(static_cast<int>(which) * J + j, m) = value;
   };
   for (int m = 0; m < M; ++m)
     for (int j = 0; j < J; ++j) {
@@ -32,19 +32,22 @@ Verification verify(const SolutionSamples& s, const LimitSet& limits, double tol
       const double up = limits.upper[j];
       if (std::isfinite(lo) && std::isfinite(up)) {
         const double range = std::max(up - lo, 1e-12);
-        consider(v.position, std::max(s.q(j, m) - up, lo - s.q(j, m)) / range, m, j);
+        consider(v.position, LimitKind::Position, std::max(s.q(j, m) - up, lo - s.q(j, m)) / range,
+                 m, j);
       }
-      consider(v.velocity, std::abs(s.qd(j, m)) / limits.velocity[j] - 1.0, m, j);
-      consider(v.torque, std::abs(s.tau(j, m)) / limits.effort[j] - 1.0, m, j);
+      consider(v.velocity, LimitKind::Velocity, std::abs(s.qd(j, m)) / limits.velocity[j] - 1.0, m,
+               j);
+      consider(v.torque, LimitKind::Torque, std::abs(s.tau(j, m)) / limits.effort[j] - 1.0, m, j);
     }
   for (Violation* kind : {&v.position, &v.velocity, &v.torque})
     if (kind->joint < 0) kind->value = 0.0;
   const double tf = s.t[M - 1];
-  for (int m = 0; m < M; ++m) {
-    const bool peak =
-        (m == 0 || worstAt[m] >= worstAt[m - 1]) && (m == M - 1 || worstAt[m] >= worstAt[m + 1]);
-    if (peak && worstAt[m] > tolerance && m > 0 && m < M - 1) v.violatedTaus.push_back(s.t[m] / tf);
-  }
+  for (int r = 0; r < 3 * J; ++r)
+    for (int m = 1; m + 1 < M; ++m) {
+      const double value = at(r, m);
+      if (value > tolerance && value >= at(r, m - 1) && value >= at(r, m + 1))
+        v.violations.push_back({s.t[m] / tf, static_cast<LimitKind>(r / J), r % J});
+    }
   return v;
 }
 

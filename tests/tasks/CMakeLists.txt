@@ -29,3 +29,8 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   target_compile_definitions(test_tasks_allocation PRIVATE ${tasks_defs})
   add_dependencies(test_tasks_allocation pemo_cost_plugins)
 endif()
+
+pemo_add_gtest(test_tasks_refinement SOURCES test_tasks_refinement.cpp task_fixtures.cpp
+               LIBS pemo::tasks)
+target_compile_definitions(test_tasks_refinement PRIVATE ${tasks_defs})
+add_dependencies(test_tasks_refinement pemo_cost_plugins)

@@ -8,6 +8,7 @@
 
 namespace {
 
+using pemo::tasks::LimitKind;
 using pemo::tasks::PointToPointProblem;
 
 struct Case {
@@ -67,7 +68,10 @@ TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoint
       shared ? pemo::test::taskFromFile(
                    std::string(PEMO_SOURCE_DIR) + "/tests/tasks/panda_problem.yaml", c.overrides)
              : pemo::test::exampleTask(c.problem, c.overrides);
-  PointToPointProblem problem(task.model, task.spec, *task.cost, {0.123, 0.5005});
+  PointToPointProblem problem(task.model, task.spec, *task.cost,
+                              {{0.123, LimitKind::Torque, 0},
+                               {0.5005, LimitKind::Torque, 1},
+                               {0.5005, LimitKind::Velocity, 0}});
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 0.05);
   for (int trial = 0; trial < 2; ++trial) {

@@ -18,21 +18,31 @@
 #include "pemo/spline/sampled_basis.hpp"
 #include "pemo/tasks/cost_plugin.hpp"
 #include "pemo/tasks/task_spec.hpp"
+#include "pemo/tasks/verification.hpp"
 
 namespace pemo::tasks {
 
+/// A constraint row added by refinement: one limit of one joint at a normalized time in (0, 1).
+/// Rows of a kind the spec does not sample (e.g. velocity when its hull bounds it) are ignored.
+struct RefinementRow {
+  double tau = 0.0;
+  LimitKind kind = LimitKind::Torque;
+  int joint = 0;
+};
+
 /// Variables x = (free control points, joint-major; t_f when free). Constraint rows, per
-/// sample τ_k (the uniform grid of spec.trajectory.samples plus `extraTaus`): q_i (positions,
-/// interior samples, finite limits only), q̇_i / q̇_max,i (interior samples), τ_i / τ_max,i (all
-/// samples), then the velocity hodograph rows when asked. Cost
+/// uniform sample τ_k of spec.trajectory.samples: q_i (positions, interior samples, finite limits
+/// only), q̇_i / q̇_max,i (interior samples), τ_i / τ_max,i (all samples), each when the spec
+/// samples that kind; at the refinement times only the rows asked for; then the velocity
+/// hodograph rows when asked. Cost
 /// J = Φ(t_f, final sample) + t_f Σ_k w_k L(sample k), trapezoid weights w on the uniform grid
 /// only, so refinement samples constrain without changing J. Every derivative is exact.
 class PointToPointProblem final : public solvers::NlpProblem {
  public:
   /// `model`, `spec` and `cost` must outlive the problem. `x0` (numVariables()) starts the
-  /// solve; use initialVariables() for the paper's guess. `extraTaus` in (0, 1).
+  /// solve; use initialVariables() for the paper's guess.
   PointToPointProblem(const multibody::Model& model, const TaskSpec& spec, CostInstance& cost,
-                      const std::vector<double>& extraTaus = {});
+                      const std::vector<RefinementRow>& refinement = {});
 
   int numVariables() const override { return numVariables_; }
   int numConstraints() const override { return static_cast<int>(rows_.size()); }
@@ -57,6 +67,8 @@ class PointToPointProblem final : public solvers::NlpProblem {
   Eigen::VectorXd variables(const spline::JointTrajectory& trajectory) const;
   /// Sample times (normalized) of the constraints, sorted.
   const Eigen::VectorXd& sampleTaus() const { return samples_.taus; }
+  /// True when the problem has a row for this limit at this sample time.
+  bool constrains(double tau, LimitKind kind, int joint) const;
   /// The NLP minimizes objectiveScale() * J, with the scale 1 / max(1, |J(x0)|) at the paper's
   /// initial guess: a cost of thousands (N^2 s) then weighs like the normalized constraints,
   /// while small costs, whose optimum may be far larger than their start, are left alone.
@@ -86,7 +98,8 @@ class PointToPointProblem final : public solvers::NlpProblem {
   /// q, q̇, q̈ at sample k into q_, qd_, qdd_.
   void stateAt(int k, double tf);
   void fillCostSample(int k, double tf);
-  void buildRows();
+  void buildRows(const std::vector<RefinementRow>& refinement);
+  bool uniformSample(int k) const;
   void buildStructure();
   void finiteDifferenceDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
                                    Eigen::Ref<Eigen::VectorXd> jacValues);

@@ -12,6 +12,17 @@
 
 namespace pemo::tasks {
 
+/// The three kinds of limits a solution is checked against.
+enum class LimitKind { Position, Velocity, Torque };
+
+/// A grid point where one limit of one joint is violated by more than the tolerance, at a local
+/// peak of that violation over time.
+struct GridViolation {
+  double tau = 0.0;  ///< normalized time in (0, 1)
+  LimitKind kind = LimitKind::Torque;
+  int joint = -1;  ///< model joint index
+};
+
 /// The worst point of one kind of limit. `value` is the normalized violation, <= 0 when the
 /// limit holds everywhere (then it is the smallest margin, e.g. -0.2 = 20 % below the limit):
 /// position (q - q_max or q_min - q) / (q_max - q_min), velocity |q̇| / q̇_max - 1,
@@ -29,12 +40,11 @@ struct Verification {
   int gridPoints = 0;
   /// max(0, largest of the three values).
   double worst() const;
-  /// Sample times (normalized, in [0, 1]) where some limit is violated by more than
-  /// `tolerance` (interior points only), for refinement.
-  std::vector<double> violatedTaus;
+  /// Interior grid points where a limit is violated by more than `tolerance`, for refinement.
+  std::vector<GridViolation> violations;
 };
 
-/// Checks `samples` against `limits`; collects violatedTaus above `tolerance`.
+/// Checks `samples` against `limits`; collects the violations above `tolerance`.
 Verification verify(const SolutionSamples& samples, const LimitSet& limits, double tolerance);
 
 }  // namespace pemo::tasks
