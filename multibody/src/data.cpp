@@ -11,6 +11,26 @@
 
 namespace pemo::multibody {
 
+namespace {
+
+// Rotation A with A z = e. For a coordinate axis it is an exact signed permutation (so the
+// recursion applies it, and the origin rotations built from it, as signed picks); any other
+// axis gets the shortest rotation from z.
+Eigen::Matrix3d axisFrameOf(const Eigen::Vector3d& e) {
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(e[i]) != 1.0 || e[(i + 1) % 3] != 0.0 || e[(i + 2) % 3] != 0.0) continue;
+    // Columns (x', y', e) right-handed: x' = the next axis after i, y' = e x x'.
+    Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+    a.col(2) = e;
+    a((i + 1) % 3, 0) = 1.0;
+    a.col(1) = e.cross(a.col(0));
+    return a;
+  }
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), e).toRotationMatrix();
+}
+
+}  // namespace
+
 Data::Data(const Model& model) {
   const int n = model.nq();
   // The recursions rely on parents coming first and on unit axes; a hand-built Model that
@@ -41,30 +61,31 @@ Data::Data(const Model& model) {
   MnFn = Matrix7Xd::Zero(7, n);
   Mn.resize(n);
   for (int j = 0; j < n; ++j) Mn[j] = subsystemMassMatrix(model, j);
-  mc.resize(n);
-  inertiaOrigin.resize(n);
-  axisFrame.resize(n);
-  originRotation.resize(n);
-  originOffset.resize(n);
+  recursion.resize(n);
+  std::vector<Eigen::Matrix3d> axes(n);
+  for (int j = 0; j < n; ++j) axes[j] = axisFrameOf(model.joints[j].axis);
   for (int j = 0; j < n; ++j) {
     const Joint& joint = model.joints[j];
-    axisFrame[j] =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), joint.axis).toRotationMatrix();
-  }
-  for (int j = 0; j < n; ++j) {
-    const Joint& joint = model.joints[j];
-    const Eigen::Matrix3d& a = axisFrame[j];
-    const Eigen::Matrix3d ap =
-        joint.parent < 0 ? Eigen::Matrix3d::Identity() : axisFrame[joint.parent];
-    originRotation[j] = ap.transpose() * joint.origin.linear() * a;
-    originOffset[j] = ap.transpose() * joint.origin.translation();
+    JointConstants& k = recursion[j];
+    const Eigen::Matrix3d& a = axes[j];
+    const Eigen::Matrix3d ap = joint.parent < 0 ? Eigen::Matrix3d::Identity() : axes[joint.parent];
+    k.axisFrame = FixedRotation(a);
+    k.originRotation = FixedRotation(ap.transpose() * joint.origin.linear() * a);
+    k.originOffset = ap.transpose() * joint.origin.translation();
     const Body& b = joint.body;
     const Eigen::Vector3d com = a.transpose() * b.com;
-    mc[j] = b.mass * com;
+    k.mass = b.mass;
+    k.mc = b.mass * com;
     // Parallel-axis theorem: the recursion takes moments about the frame origin.
-    inertiaOrigin[j] =
+    k.inertiaOrigin =
         a.transpose() * b.inertia * a +
         b.mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+    k.rotorInertia = joint.actuator.rotorInertia;
+    k.gear = joint.actuator.gearRatio;
+    k.parent = joint.parent;
+    k.revolute = joint.type == JointType::Revolute;
+    k.atParentOrigin = k.revolute && k.originOffset == Eigen::Vector3d::Zero();
+    k.parentRevolute = joint.parent < 0 || model.joints[joint.parent].type == JointType::Revolute;
   }
 
   // Derivative pass: one node per body, then one per rotor (a rotor hangs on its joint's

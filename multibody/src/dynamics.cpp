@@ -6,6 +6,7 @@
 
 #include "check.hpp"
 #include "joint_motion.hpp"
+#include "sincos.hpp"
 
 namespace pemo::multibody {
 
@@ -28,106 +29,121 @@ void placeSubsystem(const Joint& joint, double q, Data::Subsystem& s) {
   s.rpn = joint.origin.translation() + ro * detail::motionTranslation(joint, q);
 }
 
-// Parent axis frame -> this axis frame: y = Rz(q)^T C^T x.
-Vector3d toChild(const Matrix3d& c, const Data::Subsystem& s, const Vector3d& x) {
-  const Vector3d y = c.transpose() * x;
-  return Vector3d(s.c * y.x() + s.s * y.y(), s.c * y.y() - s.s * y.x(), y.z());
+// Rz(q)^T x and Rz(q) x: the joint motion of a revolute joint in its axis frame.
+EIGEN_ALWAYS_INLINE Vector3d unturn(const Data::Subsystem& s, const Vector3d& x) {
+  return Vector3d(s.c * x.x() + s.s * x.y(), s.c * x.y() - s.s * x.x(), x.z());
 }
-
-// This axis frame -> parent axis frame: C Rz(q) x.
-Vector3d toParent(const Matrix3d& c, const Data::Subsystem& s, const Vector3d& x) {
-  return c * Vector3d(s.c * x.x() - s.s * x.y(), s.s * x.x() + s.c * x.y(), x.z());
+EIGEN_ALWAYS_INLINE Vector3d turn(const Data::Subsystem& s, const Vector3d& x) {
+  return Vector3d(s.c * x.x() - s.s * x.y(), s.s * x.x() + s.c * x.y(), x.z());
 }
 
 // Forward pass (y_n = T_np y_p + e7 qd_n and its time derivative, evaluated in structured form
-// as absolute velocities/accelerations of the subsystem frame), the per-subsystem
-// Q_n^c = M_n ydd_n + G_n yd_n - Q_n (eq. 4) and the backward sum of eq. (5). Leaves the
-// accumulated _nQ^c in data.sub[n].Q (axis frame of n) and tau in data.tau.
-// qdd == nullptr means zero accelerations; withGravity = false drops the weight.
-void projectionRecursion(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                         const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qdd,
-                         bool withGravity) {
+// as absolute angular velocity and accelerations of the subsystem frame) and the
+// per-subsystem Q_n^c = M_n ydd_n + G_n yd_n - Q_n (eq. 4), left in data.sub[n] (axis frame).
+// The origin velocity is not needed: the body terms use the absolute acceleration a, which
+// the parent's (a, w, dw) give directly. qdd == nullptr means zero accelerations.
+void forwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qdd) {
   const int nq = model.nq();
-  const Vector3d rootAcc = withGravity ? Vector3d(-model.gravity) : Vector3d::Zero();
+  // The sines do not depend on the recursion; computing them first keeps the libm calls
+  // out of the parent-to-child dependency chain.
   for (int n = 0; n < nq; ++n) {
-    const Joint& joint = model.joints[n];
     Data::Subsystem& s = data.sub[n];
-    const Matrix3d& c = data.originRotation[n];
-    const double qdn = qd[n];
-    const double qddn = qdd ? qdd[n] : 0.0;
-    const bool revolute = joint.type == JointType::Revolute;
-    s.r = data.originOffset[n];
-    if (revolute) {
-      ::sincos(q[n], &s.s, &s.c);
+    if (data.recursion[n].revolute) {
+      detail::sinCos(q[n], &s.s, &s.c);
     } else {
       s.c = 1.0;
       s.s = 0.0;
-      s.r += c.col(2) * q[n];
     }
+  }
+  // Gravity enters as an upward acceleration of the root.
+  const Vector3d rootAcc = -model.gravity;
+  for (int n = 0; n < nq; ++n) {
+    const Data::JointConstants& k = data.recursion[n];
+    Data::Subsystem& s = data.sub[n];
+    const FixedRotation& c = k.originRotation;
+    const double qdn = qd[n];
+    const double qddn = qdd ? qdd[n] : 0.0;
+    s.r = k.originOffset;
+    if (!k.revolute) s.r += c.apply(Vector3d(0.0, 0.0, q[n]));
 
-    // Guidance motion (v0, wF) of the parent point at this origin, and its acceleration.
-    Vector3d wF, dwF, v0, a0;
-    if (joint.parent < 0) {
+    // Guidance motion (wF) of the parent at this origin, and its accelerations.
+    Vector3d wF, dwF, a0;
+    if (k.parent < 0) {
       wF.setZero();
       dwF.setZero();
-      v0.setZero();
-      a0 = toChild(c, s, rootAcc);
+      a0 = unturn(s, c.applyTransposed(rootAcc));
     } else {
-      const Data::Subsystem& p = data.sub[joint.parent];
-      const Vector3d wr = p.w.cross(s.r);
-      wF = toChild(c, s, p.w);
-      dwF = toChild(c, s, p.dw);
-      v0 = toChild(c, s, p.v + wr);
-      a0 = toChild(c, s, p.a + p.dw.cross(s.r) + p.w.cross(wr));
+      const Data::Subsystem& p = data.sub[k.parent];
+      wF = unturn(s, c.applyTransposed(p.w));
+      dwF = unturn(s, c.applyTransposed(p.dw));
+      if (k.atParentOrigin) {
+        a0 = unturn(s, c.applyTransposed(p.a));
+      } else {
+        const Vector3d wr = p.w.cross(s.r);
+        a0 = unturn(s, c.applyTransposed(p.a + p.dw.cross(s.r) + p.w.cross(wr)));
+      }
     }
     const Vector3d wFxE(wF.y(), -wF.x(), 0.0);  // wF × e with e = z
-    if (revolute) {
+    if (k.revolute) {
       s.w = Vector3d(wF.x(), wF.y(), wF.z() + qdn);
       s.dw = dwF + qdn * wFxE;
       s.dw.z() += qddn;
-      s.v = v0;
       s.a = a0;
     } else {
       s.w = wF;
       s.dw = dwF;
-      s.v = Vector3d(v0.x(), v0.y(), v0.z() + qdn);
       s.a = a0 + 2.0 * qdn * wFxE;
       s.a.z() += qddn;
     }
 
     // Rigid body: d/dt of momentum about the moving origin, projected on (v0, wF, qd_n).
-    const Vector3d& mc = data.mc[n];
-    const Matrix3d& theta = data.inertiaOrigin[n];
-    const Vector3d wmc = s.w.cross(mc);
-    const Vector3d f = joint.body.mass * s.a + s.dw.cross(mc) + s.w.cross(wmc);
-    Vector3d mo = theta * s.dw + s.w.cross(theta * s.w) + mc.cross(s.a);
-    double qn = revolute ? mo.z() : f.z();
+    const Vector3d& mc = k.mc;
+    const Matrix3d& theta = k.inertiaOrigin;
+    s.f = k.mass * s.a + s.dw.cross(mc) + s.w.cross(s.w.cross(mc));
+    s.m = theta * s.dw + s.w.cross(theta * s.w) + mc.cross(s.a);
+    s.tau = k.revolute ? s.m.z() : s.f.z();
 
     // Rotor on the parent: angular momentum J_r (e.wF + i qd) e, carried along at wF.
-    const Actuator& act = joint.actuator;
-    if (act.rotorInertia != 0.0) {
-      const double spin = wF.z() + act.gearRatio * qdn;
-      Vector3d mr = (act.rotorInertia * spin) * wFxE;
-      mr.z() += act.rotorInertia * (dwF.z() + act.gearRatio * qddn);
-      mo += mr;
-      qn += act.gearRatio * mr.z();
+    if (k.rotorInertia != 0.0) {
+      const double spin = wF.z() + k.gear * qdn;
+      Vector3d mr = (k.rotorInertia * spin) * wFxE;
+      mr.z() += k.rotorInertia * (dwF.z() + k.gear * qddn);
+      s.m += mr;
+      s.tau += k.gear * mr.z();
     }
-    s.Q << f, mo, qn;
   }
+}
 
-  for (int n = nq - 1; n >= 0; --n) {
-    const Joint& joint = model.joints[n];
+// Backward sum of eq. (5), children first: _pQ^c += T_np^T _nQ^c. When subsystem n is
+// reached its sum is complete, so tau_n and (withWrenches) W_n are read off right there; the
+// joint motion Rz(q) applied to the wrench is shared by both uses.
+template <bool withWrenches>
+void backwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  for (int n = model.nq() - 1; n >= 0; --n) {
+    const Data::JointConstants& k = data.recursion[n];
     const Data::Subsystem& s = data.sub[n];
-    data.tau[n] = s.Q[6];
-    if (joint.parent < 0) continue;
-    // _pQ^c += T_np^T _nQ^c: the wrench moved to the parent's origin and axis.
-    Data::Subsystem& p = data.sub[joint.parent];
-    const Matrix3d& c = data.originRotation[n];
-    const Vector3d fp = toParent(c, s, s.Q.head<3>());
-    const Vector3d mp = toParent(c, s, s.Q.segment<3>(3)) + s.r.cross(fp);
-    p.Q.head<3>() += fp;
-    p.Q.segment<3>(3) += mp;
-    p.Q[6] += model.joints[joint.parent].type == JointType::Revolute ? mp.z() : fp.z();
+    data.tau[n] = s.tau;
+    // The accumulated wrench in the joint's axis frame before its motion.
+    const Vector3d f = turn(s, s.f);
+    const Vector3d m = turn(s, s.m);
+    if constexpr (withWrenches) {
+      // W_J is taken about J's origin (a prismatic joint has moved K_n away from it by e q)
+      // and resolved in J's frame: A maps the axis frame to it.
+      Vector6d& w = data.wrench[n];
+      w.head<3>() = k.axisFrame.apply(f);
+      w.tail<3>() =
+          k.axisFrame.apply(k.revolute ? m : Vector3d(m + q[n] * Vector3d(-f.y(), f.x(), 0.0)));
+      data.Qc[n] << w, s.tau;
+    }
+    if (k.parent < 0) continue;
+    Data::Subsystem& p = data.sub[k.parent];
+    const Vector3d fp = k.originRotation.apply(f);
+    Vector3d mp = k.originRotation.apply(m);
+    if (!k.atParentOrigin) mp += s.r.cross(fp);
+    p.f += fp;
+    p.m += mp;
+    p.tau += k.parentRevolute ? mp.z() : fp.z();
   }
 }
 
@@ -145,7 +161,8 @@ void computeTorques(const Model& model, Data& data, const Eigen::Ref<const Eigen
                     const Eigen::Ref<const Eigen::VectorXd>& qdd) {
   checkAll(model, data, q, qd, "computeTorques");
   detail::checkVector(model, qdd, "qdd", "computeTorques");
-  projectionRecursion(model, data, q, qd, qdd.data(), true);
+  forwardPass(model, data, q, qd, qdd.data());
+  backwardPass<false>(model, data, q);
 }
 
 void computeInverseDynamics(const Model& model, Data& data,
@@ -154,29 +171,16 @@ void computeInverseDynamics(const Model& model, Data& data,
                             const Eigen::Ref<const Eigen::VectorXd>& qdd) {
   checkAll(model, data, q, qd, "computeInverseDynamics");
   detail::checkVector(model, qdd, "qdd", "computeInverseDynamics");
-  projectionRecursion(model, data, q, qd, qdd.data(), true);
-  // W_J is reported in J's frame before its motion, about J's origin: undo the joint motion
-  // (A Rz(q) maps the axis frame to the joint frame).
-  for (int n = 0; n < model.nq(); ++n) {
-    const Joint& joint = model.joints[n];
-    const Data::Subsystem& s = data.sub[n];
-    const Matrix3d& a = data.axisFrame[n];
-    const Vector7d& local = s.Q;
-    Vector6d& w = data.wrench[n];
-    w.head<3>() = toParent(a, s, local.head<3>());
-    w.tail<3>() = toParent(a, s, local.segment<3>(3));
-    if (joint.type == JointType::Prismatic) {
-      w.tail<3>() += (joint.axis * q[n]).cross(w.head<3>().eval());
-    }
-    data.Qc[n] << w, local[6];
-  }
+  forwardPass(model, data, q, qd, qdd.data());
+  backwardPass<true>(model, data, q);
 }
 
 void computeNonlinearTerms(const Model& model, Data& data,
                            const Eigen::Ref<const Eigen::VectorXd>& q,
                            const Eigen::Ref<const Eigen::VectorXd>& qd) {
   checkAll(model, data, q, qd, "computeNonlinearTerms");
-  projectionRecursion(model, data, q, qd, nullptr, true);
+  forwardPass(model, data, q, qd, nullptr);
+  backwardPass<false>(model, data, q);
   data.nonlinear = data.tau;
 }
 

@@ -8,6 +8,7 @@
 
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
+#include "sincos.hpp"
 
 namespace pemo::multibody::detail {
 
@@ -15,7 +16,7 @@ namespace pemo::multibody::detail {
 inline Eigen::Matrix3d motionRotation(const Joint& joint, double q) {
   if (joint.type != JointType::Revolute) return Eigen::Matrix3d::Identity();
   double s, c;
-  ::sincos(q, &s, &c);
+  sinCos(q, &s, &c);
   const Eigen::Vector3d& e = joint.axis;
   Eigen::Matrix3d r = (1.0 - c) * e * e.transpose();
   r.diagonal().array() += c;

@@ -30,3 +30,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     LIBS pemo::multibody)
   target_include_directories(test_mb_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endif()
+
+# The recursions' inlined sin/cos is internal to the module: test it through its header.
+pemo_add_gtest(test_mb_sincos SOURCES test_mb_sincos.cpp LIBS pemo::multibody)
+target_include_directories(test_mb_sincos PRIVATE ${PROJECT_SOURCE_DIR}/multibody/src)

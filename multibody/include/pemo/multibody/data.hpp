@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "pemo/multibody/fixed_rotation.hpp"
 #include "pemo/multibody/model.hpp"
 
 namespace pemo::multibody {
@@ -52,18 +53,29 @@ struct Data {
     Eigen::Vector3d rpn;    ///< this frame's origin in the parent frame [m] (mass matrix pass)
     double c = 1, s = 0;    ///< cos q, sin q of a revolute joint
     Eigen::Vector3d r;      ///< origin in the parent's axis frame [m]
-    Eigen::Vector3d v, w;   ///< velocity of the origin, angular velocity (axis frame)
+    Eigen::Vector3d w;      ///< angular velocity (axis frame)
     Eigen::Vector3d a, dw;  ///< absolute acceleration of the origin, angular acceleration
-    Vector7d Q;             ///< accumulated _nQ^c, axis frame, moment about the origin
+    /// Accumulated _nQ^c = (force, moment about the origin, tau), axis frame.
+    Eigen::Vector3d f, m;
+    double tau = 0;
   };
   std::vector<Subsystem> sub;
-  /// Per-joint constants of the recursion: axis frame A (z -> joint axis, in the subsystem
-  /// frame), origin rotation C = A_parent^T R_origin A and offset A_parent^T t_origin, and the
-  /// body's first moment m c and inertia about the origin, in the axis frame.
-  std::vector<Eigen::Matrix3d> axisFrame, originRotation;
-  std::vector<Eigen::Vector3d> originOffset;
-  std::vector<Eigen::Vector3d> mc;
-  std::vector<Eigen::Matrix3d> inertiaOrigin;
+  /// Per-joint constants of the recursion in one record per joint (one joint's step reads
+  /// one contiguous block). A: axis frame (z -> joint axis, in the subsystem frame).
+  struct JointConstants {
+    FixedRotation axisFrame;            ///< A
+    FixedRotation originRotation;       ///< C = A_parent^T R_origin A
+    Eigen::Vector3d originOffset;       ///< A_parent^T t_origin [m]
+    Eigen::Vector3d mc;                 ///< first moment m c, axis frame [kg m]
+    Eigen::Matrix3d inertiaOrigin;      ///< body inertia about the origin, axis frame [kg m^2]
+    double mass = 0;                    ///< [kg]
+    double rotorInertia = 0, gear = 1;  ///< actuator J_r [kg m^2] and i [-]
+    int parent = -1;
+    bool revolute = true, parentRevolute = true;
+    /// Revolute joint whose origin is the parent's (a spherical wrist): no lever arm terms.
+    bool atParentOrigin = false;
+  };
+  std::vector<JointConstants> recursion;
   std::vector<Matrix7Xd> Fn;  ///< dy_n/dqd (7 x N) for the mass matrix
   std::vector<Matrix7d> Mn;   ///< subsystem mass matrices (constant)
   Matrix7Xd MnFn;             ///< M_n F_n scratch
