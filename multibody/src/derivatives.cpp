@@ -11,6 +11,7 @@
 #include <pemo/core/error.hpp>
 
 #include "check.hpp"
+#include "flatten.hpp"
 #include "joint_motion.hpp"
 #include "spatial.hpp"
 
@@ -63,11 +64,11 @@ Vector6d toJointFrame(const Eigen::Isometry3d& frame, const Vector6d& f) {
 
 }  // namespace
 
-void computeInverseDynamicsDerivatives(const Model& model, Data& data,
-                                       const Eigen::Ref<const Eigen::VectorXd>& q,
-                                       const Eigen::Ref<const Eigen::VectorXd>& qd,
-                                       const Eigen::Ref<const Eigen::VectorXd>& qdd,
-                                       const std::vector<int>& wrenchJoints) {
+PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& data,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& qdd,
+                                                    const std::vector<int>& wrenchJoints) {
   const char* fn = "computeInverseDynamicsDerivatives";
   detail::checkData(model, data, fn);
   detail::checkVector(model, q, "q", fn);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "check.hpp"
+#include "flatten.hpp"
 #include "joint_motion.hpp"
 #include "sincos.hpp"
 
@@ -42,8 +43,9 @@ EIGEN_ALWAYS_INLINE Vector3d turn(const Data::Subsystem& s, const Vector3d& x) {
 // per-subsystem Q_n^c = M_n ydd_n + G_n yd_n - Q_n (eq. 4), left in data.sub[n] (axis frame).
 // The origin velocity is not needed: the body terms use the absolute acceleration a, which
 // the parent's (a, w, dw) give directly. qdd == nullptr means zero accelerations.
-void forwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
-                 const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qdd) {
+PEMO_FLATTEN void forwardPass(const Model& model, Data& data,
+                              const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd, const double* qdd) {
   const int nq = model.nq();
   // The sines do not depend on the recursion; computing them first keeps the libm calls
   // out of the parent-to-child dependency chain.
@@ -119,7 +121,8 @@ void forwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
 // reached its sum is complete, so tau_n and (withWrenches) W_n are read off right there; the
 // joint motion Rz(q) applied to the wrench is shared by both uses.
 template <bool withWrenches>
-void backwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q) {
+PEMO_FLATTEN void backwardPass(const Model& model, Data& data,
+                               const Eigen::Ref<const Eigen::VectorXd>& q) {
   for (int n = model.nq() - 1; n >= 0; --n) {
     const Data::JointConstants& k = data.recursion[n];
     const Data::Subsystem& s = data.sub[n];
