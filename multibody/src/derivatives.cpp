@@ -53,6 +53,42 @@ void nodeDynamics(Data::Node& node, const Vector6d& vp, const Vector6d& ap, doub
   node.F = node.f;
 }
 
+// A rotor node: axial inertia only, I = [0 0; 0 J a a^T] with a its world axis, and a leaf.
+// With that rank-one inertia every product of the generic node is a multiple of a or of
+// u = w × a, so the rotor's whole contribution (its dynamics, composites and projections)
+// is written out here instead of going through the 6 x 6 algebra of a body node.
+void rotorDynamics(Data::Node& rotor, double inertia, const Vector3d& axis, const Vector6d& vp,
+                   const Vector6d& ap, double qd, double qdd) {
+  rotor.cv = crossMotion(vp, rotor.S);
+  rotor.v = vp + rotor.S * qd;
+  rotor.a = ap + rotor.S * qdd + rotor.cv * qd;
+  rotor.ca = crossMotion(ap, rotor.S) - crossMotion(rotor.cv, vp);
+  const Vector3d w = rotor.v.tail<3>();
+  const Vector3d u = w.cross(axis);
+  const double spin = inertia * axis.dot(w);  // axial angular momentum
+  const Matrix3d jaa = inertia * axis * axis.transpose();
+  // Momentum (0, spin a); force I a + v ×* h = (0, J (a . dw) a + spin u).
+  rotor.h << Vector3d::Zero(), spin * axis;
+  rotor.f << Vector3d::Zero(), (inertia * axis.dot(rotor.a.tail<3>())) * axis + spin * u;
+  // B = (v×*) I - I (v×) has only the block w~ Θ - Θ w~ = J (u a^T + a u^T).
+  rotor.I.bottomRightCorner<3, 3>() = jaa;
+  const Matrix3d ua = inertia * u * axis.transpose();
+  rotor.Bc.bottomRightCorner<3, 3>() = ua + ua.transpose();
+  rotor.Ic = rotor.I;
+  rotor.Hc = rotor.h;
+  rotor.F = rotor.f;
+  // Projections of the generic node with S's angular part = a (unit) and a . u = 0:
+  // Y = Ic S, Z = Bc S - S ×* Hc, Dq, Dv = 2 Ic cv + Bc S + S ×* Hc (S ×* Hc = 0).
+  const Vector3d cw = rotor.cv.tail<3>();
+  rotor.Y << Vector3d::Zero(), inertia * axis;
+  rotor.Z << Vector3d::Zero(), inertia * u;
+  rotor.Dq << Vector3d::Zero(), jaa * rotor.ca.tail<3>() +
+                                    inertia * (axis.dot(cw) * u + u.dot(cw) * axis) +
+                                    spin * cw.cross(axis) + axis.cross(rotor.F.tail<3>());
+  rotor.Dv << Vector3d::Zero(), (2.0 * inertia * axis.dot(cw)) * axis + inertia * u;
+  rotor.Da = rotor.Y;
+}
+
 // Root-frame force change -> change of the wrench in a joint frame (R, p) fixed in the root.
 Vector6d toJointFrame(const Eigen::Isometry3d& frame, const Vector6d& f) {
   Vector6d local;
@@ -112,9 +148,8 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
     if (r >= 0) {
       Data::Node& rotor = data.nodes[r];
       rotor.S = rotation;
-      rotor.I.setZero();
-      rotor.I.bottomRightCorner<3, 3>() = joint.actuator.rotorInertia * axis * axis.transpose();
-      nodeDynamics(rotor, vp, ap, rotor.gain * qd[j], rotor.gain * qdd[j]);
+      rotorDynamics(rotor, joint.actuator.rotorInertia, axis, vp, ap, rotor.gain * qd[j],
+                    rotor.gain * qdd[j]);
     }
   }
 
@@ -123,25 +158,33 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
     const int p = model.joints[j].parent;
     if (p < 0) continue;
     Data::Node& parent = data.nodes[p];
-    for (int k : {j, data.rotorNode[j]}) {
-      if (k < 0) continue;
-      const Data::Node& child = data.nodes[k];
-      parent.Ic += child.Ic;
-      parent.Hc += child.Hc;
-      parent.F += child.F;
-      parent.Bc += child.Bc;
+    const Data::Node& child = data.nodes[j];
+    parent.Ic += child.Ic;
+    parent.Hc += child.Hc;
+    parent.F += child.F;
+    parent.Bc += child.Bc;
+    if (data.rotorNode[j] >= 0) {  // a rotor has angular parts only
+      const Data::Node& rotor = data.nodes[data.rotorNode[j]];
+      parent.Ic.bottomRightCorner<3, 3>() += rotor.Ic.bottomRightCorner<3, 3>();
+      parent.Hc.tail<3>() += rotor.Hc.tail<3>();
+      parent.F.tail<3>() += rotor.F.tail<3>();
+      parent.Bc.bottomRightCorner<3, 3>() += rotor.Bc.bottomRightCorner<3, 3>();
     }
   }
 
-  for (Data::Node& n : data.nodes) {
+  // Body projections (rotor nodes have theirs already).
+  for (int j = 0; j < nq; ++j) {
+    Data::Node& n = data.nodes[j];
     n.Y.noalias() = n.Ic * n.S;
+    const Vector6d sh = crossForce(n.S, n.Hc);
     n.Z.noalias() = n.Bc * n.S;
-    n.Z -= crossForce(n.S, n.Hc);
+    n.Z -= sh;
     // World-frame change of F when the node's own coordinate (or its rate) moves.
     n.Dq.noalias() = n.Ic * n.ca + n.Bc * n.cv;
     n.Dq += crossForce(n.cv, n.Hc) + crossForce(n.S, n.F);
-    n.Dv.noalias() = 2.0 * (n.Ic * n.cv) + n.Bc * n.S;
-    n.Dv += crossForce(n.S, n.Hc);
+    // 2 Ic cv + Bc S + S ×* Hc, with Bc S = Z + S ×* Hc.
+    n.Dv.noalias() = 2.0 * (n.Ic * n.cv);
+    n.Dv += n.Z + 2.0 * sh;
     n.Da = n.Y;
   }
 
