@@ -267,9 +267,15 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
       } else {
         continue;
       }
-      dq.col(b.joint) += b.gain * toJointFrame(frame, cq);
-      dv.col(b.joint) += b.gain * toJointFrame(frame, cv);
-      da.col(b.joint) += b.gain * toJointFrame(frame, ca);
+      // Root-frame changes first: a joint's body and rotor share one column.
+      dq.col(b.joint) += b.gain * cq;
+      dv.col(b.joint) += b.gain * cv;
+      da.col(b.joint) += b.gain * ca;
+    }
+    for (int j = 0; j < nq; ++j) {
+      dq.col(j) = toJointFrame(frame, dq.col(j));
+      dv.col(j) = toJointFrame(frame, dv.col(j));
+      da.col(j) = toJointFrame(frame, da.col(j));
     }
   }
 }
