@@ -31,17 +31,21 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
 }
 
 /// B = (v×*) I - I (v×) for a spatial inertia I = [m E, -h~; h~, theta] at the origin.
-/// With P = I (v×) and (v×*) = -(v×)^T, B = -(P + P^T); written out in 3 x 3 blocks so that
-/// the zero upper-left block and the skew factors cost nothing.
+/// With P = I (v×) and (v×*) = -(v×)^T, B = -(P + P^T). Writing v = (u, w) and using
+/// a~ b~ = b a^T - (a.b) E for the skew products, the blocks are
+///   B11 = 0,  B12 = B21^T = (h × w - m u)~,
+///   B22 = -(theta w~ + (theta w~)^T) - (u h^T + h u^T) + 2 (h.u) E.
 inline Matrix6d velocityProductMatrix(double m, const Eigen::Vector3d& h,
                                       const Eigen::Matrix3d& theta, const Vector6d& v) {
-  const Eigen::Matrix3d hs = skew(h), w = skew(v.tail<3>()), vs = skew(v.head<3>());
-  const Eigen::Matrix3d hw = hs * w, hv = hs * vs, tw = theta * w;
+  const Eigen::Vector3d u = v.head<3>(), w = v.tail<3>();
+  const Eigen::Matrix3d tw = theta * skew(w);
+  const Eigen::Matrix3d uh = u * h.transpose();
   Matrix6d b;
   b.topLeftCorner<3, 3>().setZero();
-  b.topRightCorner<3, 3>() = hw - hw.transpose() - m * vs;
+  b.topRightCorner<3, 3>() = skew(h.cross(w) - m * u);
   b.bottomLeftCorner<3, 3>() = b.topRightCorner<3, 3>().transpose();
-  b.bottomRightCorner<3, 3>() = -(tw + tw.transpose() + hv + hv.transpose());
+  b.bottomRightCorner<3, 3>() = -(tw + tw.transpose() + uh + uh.transpose());
+  b.bottomRightCorner<3, 3>().diagonal().array() += 2.0 * h.dot(u);
   return b;
 }
 
