@@ -17,8 +17,8 @@ const std::vector<pemo::app::RegisterCommand> kCommands = {
     pemo::app::register_solvers,
 };
 
-int usageError(const std::string& message) {
-  std::cerr << "error: " << message << " (see 'pemo --help')\n";
+int usageError(pemo::Log& log, const std::string& message) {
+  log.error(message + " (see 'pemo --help')");
   return static_cast<int>(pemo::ExitStatus::InvalidInput);
 }
 
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {  // --help and --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return usageError(e.what());
+    return usageError(ctx.log, e.what());
   } catch (const pemo::Error& e) {
     ctx.log.error(e.what());
     return static_cast<int>(pemo::exitStatusFor(e));

@@ -29,4 +29,20 @@ TEST(CoreLog, VerboseShowsEverything) {
   EXPECT_EQ(emitAll(pemo::Verbosity::Verbose), "I\nD\nwarning: W\nP\nerror: E\n");
 }
 
+// Messages quote user input; a key or file name with a line break must not split the line.
+TEST(CoreLog, ErrorsAndWarningsStayOnOneLine) {
+  std::ostringstream out;
+  pemo::Log log(pemo::Verbosity::Normal, out);
+  log.error("key 'a\nb\r' \x1b[31mred\x7f\tend");
+  log.warn("line\nbreak");
+  EXPECT_EQ(out.str(), "error: key 'a\\nb\\r' \\x1b[31mred\\x7f\tend\nwarning: line\\nbreak\n");
+}
+
+TEST(CoreLog, InfoKeepsItsLineBreaks) {
+  std::ostringstream out;
+  pemo::Log log(pemo::Verbosity::Normal, out);
+  log.info("summary\n  details");
+  EXPECT_EQ(out.str(), "summary\n  details\n");
+}
+
 }  // namespace

@@ -23,11 +23,12 @@ class Log {
   void info(const std::string& message);
   /// Detail for `--verbose` only.
   void detail(const std::string& message);
-  /// Shown unless quiet, prefixed "warning: ".
+  /// Shown unless quiet, prefixed "warning: "; line breaks and control bytes in `message` are
+  /// escaped (\\n, \\r, \\xNN), so a warning is one line whatever input it quotes.
   void warn(const std::string& message);
   /// One line of progress of long work (solver iterations); hidden when quiet.
   void progress(const std::string& message);
-  /// Always shown, prefixed "error: ".
+  /// Always shown, prefixed "error: ", escaped to one line like warn().
   void error(const std::string& message);
 
  private:
