@@ -15,6 +15,7 @@
 #include "pemo/core/error.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "urdf_inertia.hpp"
+#include "urdf_prescan.hpp"
 #include "urdf_text.hpp"
 #include "urdf_topology.hpp"
 #include "urdf_transmissions.hpp"
@@ -385,6 +386,7 @@ Model loadUrdfString(const std::string& xml, const std::string& sourceName,
     throw InputError(sourceName + ": " + std::to_string(xml.size()) +
                      " bytes is more than the URDF size limit of 16 MiB");
   }
+  detail::prescanUrdf(xml, sourceName);
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {

@@ -3,6 +3,7 @@
 #include <tinyxml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -10,13 +11,21 @@
 #include <vector>
 
 #include "pemo/core/error.hpp"
+#include "pemo/multibody/urdf.hpp"
 #include "urdf_text.hpp"
 
 namespace pemo::multibody::detail {
 namespace {
 
+std::string magnitudeCap() {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", kMaxUrdfMagnitude);
+  return text;
+}
+
 // strtod accepts "nan", "inf" and overflows to inf; urdfdom's own parser rejects those with a
-// message that lands on its console, so they are caught here to name the element.
+// message that lands on its console, so they are caught here to name the element, and so are
+// finite values too large for the dynamics (kMaxUrdfMagnitude).
 void checkFiniteList(const TiXmlElement* element, const char* attribute, const std::string& owner,
                      const std::string& source) {
   if (element == nullptr) return;
@@ -28,10 +37,12 @@ void checkFiniteList(const TiXmlElement* element, const char* attribute, const s
     char* end = nullptr;
     const double value = std::strtod(word.c_str(), &end);
     if (end == word.c_str() || *end != '\0') continue;  // not a number at all: urdfdom reports it
-    if (!std::isfinite(value)) {
-      throw ModelError(source + ": " + owner + ": <" + element->ValueStr() + " " + attribute +
-                       "=\"" + text + "\"> is not a finite number");
-    }
+    const std::string tag = "<" + element->ValueStr() + " " + attribute + "=\"" + text + "\">";
+    if (!std::isfinite(value))
+      throw ModelError(source + ": " + owner + ": " + tag + " is not a finite number");
+    if (std::abs(value) > kMaxUrdfMagnitude)
+      throw ModelError(source + ": " + owner + ": " + tag + ": " + word +
+                       " is beyond the magnitude cap of " + magnitudeCap());
   }
 }
 

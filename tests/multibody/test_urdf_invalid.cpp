@@ -21,7 +21,7 @@ using pemo::multibody::loadUrdfString;
 const char* kSource = "bad.urdf";
 
 void expectRejected(const std::string& xml, ErrorCategory category,
-                    std::initializer_list<const char*> named, const LoadOptions& options = {}) {
+                    std::initializer_list<std::string> named, const LoadOptions& options = {}) {
   try {
     loadUrdfString(xml, kSource, options);
     ADD_FAILURE() << "accepted:\n" << xml;
@@ -30,7 +30,7 @@ void expectRejected(const std::string& xml, ErrorCategory category,
     EXPECT_EQ(e.category(), category) << message;
     EXPECT_EQ(message.rfind(kSource, 0), 0u) << "does not start with the file: " << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-    for (const char* n : named) EXPECT_NE(message.find(n), std::string::npos) << message;
+    for (const std::string& n : named) EXPECT_NE(message.find(n), std::string::npos) << message;
   }
 }
 
@@ -88,6 +88,39 @@ TEST(UrdfInvalid, XmlButNotUrdf) {
   expectRejected("<?xml version='1.0'?><sdf/>", ErrorCategory::Model, {"<sdf>", "<robot>"});
 }
 
+// TinyXML recurses per level: 100k nested elements overflowed the stack (SIGSEGV) before the
+// pre-scan refused them. The scan must see through comments, CDATA and quoted '>'.
+TEST(UrdfInvalid, DeepNestingIsRefusedBeforeParsing) {
+  const int n = 100000;
+  std::string deep;
+  for (int i = 0; i < n; ++i) deep += "<a>";
+  for (int i = 0; i < n; ++i) deep += "</a>";
+  expectRejected(urdfRobot(deep), ErrorCategory::Model, {"line 3", "nest deeper than 100"});
+}
+
+TEST(UrdfInvalid, NestingCapCountsOnlyElements) {
+  const int cap = pemo::multibody::kMaxUrdfNesting;
+  // robot + (cap - 1) levels is exactly the cap: accepted by the scan (then the missing link
+  // is what the loader reports). Self-closed tags, comments, CDATA and quoted '>' add nothing.
+  std::string open;
+  std::string close;
+  for (int i = 0; i < cap - 1; ++i) {
+    open += "<a x=\"1>2\"><b/><!-- <c> --><![CDATA[<d>]]><?pi <e>?>";
+    close += "</a>";
+  }
+  expectRejected(urdfRobot(open + close), ErrorCategory::Model, {"has no <link>"});
+  expectRejected(urdfRobot(open + "<a>" + close + "</a>"), ErrorCategory::Model,
+                 {"nest deeper than"});
+}
+
+TEST(UrdfInvalid, TooManyLinksAreRefusedBeforeParsing) {
+  const int cap = pemo::multibody::kMaxUrdfLinks;
+  std::string links;
+  for (int i = 0; i <= cap; ++i) links += "<link name=\"l" + std::to_string(i) + "\"/>\n";
+  expectRejected(urdfRobot(links), ErrorCategory::Model,
+                 {"line " + std::to_string(cap + 3), "cap of 10000 <link>"});
+}
+
 // --- numbers and inertias --------------------------------------------------------------------
 
 TEST(UrdfInvalid, NonFiniteMass) {
@@ -103,6 +136,27 @@ TEST(UrdfInvalid, NonFiniteInertia) {
 TEST(UrdfInvalid, NonFiniteJointOrigin) {
   expectRejected(withJoint("revolute", R"(<origin xyz="0 1e999 0"/>)"), ErrorCategory::Model,
                  {"joint 'j1'", "xyz"});
+}
+
+// Finite but absurd: 1e308 overflowed the merged inertia to inf, which then passed the inertia
+// check (comparisons with NaN are false) and reached the dynamics.
+TEST(UrdfInvalid, HugeNumbersAreRefused) {
+  expectRejected(withLink(urdfLink("l1", "1e308")), ErrorCategory::Model,
+                 {"link 'l1'", "mass", "1e308", "1e+09"});
+  expectRejected(
+      withLink(urdfLink("l1", "1", R"(ixx="1e308" iyy="1" izz="1" ixy="0" ixz="0" iyz="0")")),
+      ErrorCategory::Model, {"link 'l1'", "ixx"});
+  expectRejected(withJoint("revolute", R"(<origin xyz="0 -1e10 0"/>)"), ErrorCategory::Model,
+                 {"joint 'j1'", "xyz", "-1e10"});
+  expectRejected(
+      withJoint("revolute", R"(<limit lower="-1" upper="1" effort="1e308" velocity="1"/>)"),
+      ErrorCategory::Model, {"joint 'j1'", "effort"});
+}
+
+TEST(UrdfInvalid, NumbersAtTheMagnitudeCapAreAccepted) {
+  EXPECT_NO_THROW(loadUrdfString(
+      withJoint("revolute", R"(<limit lower="-1e9" upper="1e9" effort="1e9" velocity="1"/>)"),
+      kSource));
 }
 
 TEST(UrdfInvalid, NonFiniteLimit) {
