@@ -1,12 +1,15 @@
 #include "pemo/tasks/problem_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
+#include "pemo/multibody/data.hpp"
+#include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "pemo/solvers/registry.hpp"
 #include "yaml_view.hpp"
@@ -173,6 +176,13 @@ LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
         o.fail("unknown joint '" + joint + "'");
       }
       o.expectMap({"lower", "upper", "velocity", "effort"});
+      // A continuous joint has no position limits (pemo reads it as unbounded and keeps no
+      // position rows for it); bounding it silently would contradict the URDF.
+      for (const char* bound : {"lower", "upper"})
+        if (model.joints[i].continuous && o.has(bound))
+          o[bound].fail("joint '" + joint +
+                        "' is continuous and has no position limits (make it revolute in the "
+                        "URDF to bound it)");
       if (o.has("lower")) limits.lower[i] = o["lower"].number();
       if (o.has("upper")) limits.upper[i] = o["upper"].number();
       if (o.has("velocity")) limits.velocity[i] = o["velocity"].positive();
@@ -199,6 +209,28 @@ void checkInside(const YamlView& where, const Eigen::VectorXd& q, const LimitSet
       where.fail("joint '" + model.joints[i].name + "' = " + std::to_string(q[i]) +
                  " is outside its limits [" + std::to_string(limits.lower[i]) + ", " +
                  std::to_string(limits.upper[i]) + "]");
+}
+
+// With zero end acceleration q̇ = q̈ = 0 at both ends, so the drives must hold the arm still
+// against gravity there: a torque limit below that static torque leaves nothing feasible, which
+// no solver should be asked to find out.
+void checkHoldable(const YamlView& where, const char* end, const Eigen::VectorXd& q,
+                   const LimitSet& limits, const multibody::Model& model) {
+  multibody::Data data(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nq());
+  multibody::computeTorques(model, data, q, zero, zero);
+  for (int i = 0; i < model.nq(); ++i) {
+    if (std::abs(data.tau[i]) <= limits.effort[i]) continue;
+    const char* unit = model.joints[i].type == multibody::JointType::Prismatic ? " N" : " N m";
+    char needed[64];
+    std::snprintf(needed, sizeof needed, "%.4g%s", std::abs(data.tau[i]), unit);
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "%.4g%s", limits.effort[i], unit);
+    where.fail("joint '" + model.joints[i].name + "' needs " + needed + " to hold the " + end +
+               " against gravity (qd = qdd = 0 there with trajectory.zero_end_acceleration), "
+               "more than its effort limit " +
+               limit + ": nothing is feasible");
+  }
 }
 
 constexpr int kMaxParameterNodes = 10000;
@@ -291,7 +323,8 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + yamlErrorText(e));
   }
   for (const auto& o : overrides) applyOverride(root, o, path);
   const YamlView top(root, path, "");
@@ -372,6 +405,10 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
     if (c.has("torque")) cs.torque = c["torque"].boolean();
     if (c.has("position_hull")) cs.positionHull = c["position_hull"].boolean();
     if (c.has("velocity_hull")) cs.velocityHull = c["velocity_hull"].boolean();
+  }
+  if (spec.trajectory.zeroEndAcceleration && spec.constraints.torque) {
+    checkHoldable(top["start"], "start", spec.start, spec.limits, model);
+    checkHoldable(top["goal"], "goal", spec.goal, spec.limits, model);
   }
 
   const auto c = top["cost"];

@@ -1,7 +1,10 @@
 #include "yaml_view.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "pemo/core/error.hpp"
 
@@ -12,6 +15,12 @@ std::string join(std::initializer_list<const char*> names) {
   std::string list;
   for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string(n);
   return list;
+}
+
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 bool parseFactor(const std::string& text, double& value) {
@@ -100,6 +109,8 @@ double YamlView::number() const {
   if (!node_.IsScalar() || !parseNumberExpression(node_.Scalar(), value))
     fail("expected a number, got '" + (node_.IsScalar() ? node_.Scalar() : std::string("?")) + "'");
   if (!std::isfinite(value)) fail("expected a finite number, got '" + node_.Scalar() + "'");
+  if (std::abs(value) > kMaxMagnitude)
+    fail("'" + node_.Scalar() + "' is beyond the magnitude cap of " + formatNumber(kMaxMagnitude));
   return value;
 }
 
@@ -135,6 +146,13 @@ std::string YamlView::string() const {
   return node_.Scalar();
 }
 
+std::string yamlErrorText(const YAML::Exception& error) {
+  // yaml-cpp's recursion guard says only "bad file".
+  if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&error))
+    return "nested " + std::to_string(deep->depth()) + " levels deep, more than yaml-cpp parses";
+  return error.msg;
+}
+
 void YamlView::fail(const std::string& what) const {
   const auto mark = node_.Mark();
   const std::string line = mark.line >= 0 ? ":" + std::to_string(mark.line + 1) : "";
@@ -150,7 +168,7 @@ void applyOverride(YAML::Node& root, const std::string& assignment, const std::s
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw InputError(file + ": override '" + assignment + "': " + e.msg);
+    throw InputError(file + ": override '" + assignment + "': " + yamlErrorText(e));
   }
   std::vector<std::string> keys;
   std::size_t start = 0;

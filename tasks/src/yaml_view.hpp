@@ -33,7 +33,8 @@ class YamlView {
   void expectMap(std::initializer_list<const char*> known) const;
   void expectMap() const;
 
-  /// A finite number; also accepts "pi", "-pi/4", "3*pi/4" and the like.
+  /// A finite number of magnitude at most kMaxMagnitude; also accepts "pi", "-pi/4",
+  /// "3*pi/4" and the like.
   double number() const;
   double positive() const;
   int integer() const;
@@ -49,9 +50,16 @@ class YamlView {
   std::string path_;
 };
 
+/// Largest magnitude of a number in a problem file: no joint value, limit, time or tolerance
+/// comes near it, and 1e308 would overflow the squares and products of the dynamics.
+inline constexpr double kMaxMagnitude = 1e9;
+
 /// The value of a scalar written as a number or a product/quotient of numbers and `pi`.
 /// Returns false if the text is neither.
 bool parseNumberExpression(const std::string& text, double& value);
+
+/// What a yaml-cpp exception says, in words a user can act on.
+std::string yamlErrorText(const YAML::Exception& error);
 
 /// Sets `root` at "a.b.c" to the YAML value `value` (creating mappings on the way).
 /// Throws InputError naming `file` when the override is malformed.

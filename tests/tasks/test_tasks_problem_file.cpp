@@ -138,8 +138,45 @@ TEST(TasksProblemFile, ResourceCapOnSamples) {
 }
 
 TEST(TasksProblemFile, FinalTimeOverTheCap) {
+  expectInputError(replace(kValid, "final_time: 2.0", "final_time: 1e5"),
+                   {"trajectory.final_time", "final time 1e5 s is over the cap"});
+}
+
+// 1e308 is finite but overflows products in the dynamics; every number has one cap.
+TEST(TasksProblemFile, HugeNumbersAreRefused) {
+  expectInputError(kValid + "limits: {elbow: {effort: 1e308}}\n",
+                   {"limits.elbow.effort", "'1e308' is beyond the magnitude cap of 1e+09"});
   expectInputError(replace(kValid, "final_time: 2.0", "final_time: 1e308"),
-                   {"trajectory.final_time", "cap"});
+                   {"trajectory.final_time", "magnitude cap"});
+  EXPECT_NO_THROW(parseProblemText(kValid + "limits: {elbow: {effort: 1e9}}\n", kPath));
+}
+
+// yaml-cpp refuses deep nesting itself, but only says "bad file".
+TEST(TasksProblemFile, DeepNestingIsNamed) {
+  expectInputError("model: " + std::string(600, '[') + std::string(600, ']') + "\n",
+                   {"not valid YAML", "levels deep"});
+  expectInputError(kValid, {"override", "levels deep"},
+                   {"start=" + std::string(600, '[') + std::string(600, ']')});
+}
+
+TEST(TasksProblemFile, ContinuousJointCannotHavePositionLimits) {
+  const std::string geared = std::string(PEMO_SOURCE_DIR) + "/tests/multibody/urdf/geared_arm.urdf";
+  const std::string problem = "model: {urdf: " + geared +
+                              "}\nstart: [0, 0, 0]\ngoal: [0.5, 0.5, 0.1]\ncost: {plugin: "
+                              "joint_load}\nlimits:\n  yaw: {velocity: 2, effort: 5";
+  EXPECT_NO_THROW(parseProblemText(problem + "}\n", kPath));
+  expectInputError(problem + ", upper: 1}\n",
+                   {"limits.yaw.upper", "joint 'yaw' is continuous", "no position limits"});
+}
+
+// With zero end acceleration q̇ = q̈ = 0 at the start, so the drives must hold the arm there.
+TEST(TasksProblemFile, TorqueLimitBelowTheStaticTorqueAtAForcedRest) {
+  const std::string weak = kValid + "limits: {shoulder_flexion: {effort: 5}}\n";
+  EXPECT_NO_THROW(parseProblemText(weak, kPath)) << "q̈(0) is free: not provably infeasible";
+  expectInputError(weak, {"start", "joint 'shoulder_flexion' needs", "effort limit 5 N m"},
+                   {"trajectory.zero_end_acceleration=true"});
+  EXPECT_NO_THROW(parseProblemText(
+      weak, kPath, {"trajectory.zero_end_acceleration=true", "constraints.torque=false"}));
 }
 
 TEST(TasksProblemFile, DegreeOneCannotHaveZeroEndAcceleration) {
