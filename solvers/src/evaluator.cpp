@@ -41,6 +41,8 @@ Evaluator::Evaluator(NlpProblem& problem, const SolverOptions& options)
   xDerivatives_.resize(n_);
   xHessian_.resize(n_);
   c_.resize(m_);
+  finiteX_.resize(n_);
+  finiteC_.resize(m_);
   grad_.resize(n_);
   jac_.resize(static_cast<Eigen::Index>(jacobian_.size()));
   lambda_.resize(m_);
@@ -90,6 +92,10 @@ bool Evaluator::ensureValues(const double* x) {
   }
   if (!allFinite(c_, "constraints")) return false;
   valuesValid_ = true;
+  finiteX_ = xValues_;
+  finiteC_ = c_;
+  finiteF_ = f_;
+  hasFinite_ = true;
   return true;
 }
 
@@ -204,6 +210,14 @@ double Evaluator::maxViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     worst = std::max({worst, cLower_[j] - c[j], c[j] - cUpper_[j]});
   }
   return worst;
+}
+
+bool Evaluator::lastFinitePoint(Eigen::VectorXd& x, double& f, double& violation) const {
+  if (!hasFinite_) return false;
+  x = finiteX_;
+  f = finiteF_;
+  violation = maxViolation(finiteX_, finiteC_);
+  return true;
 }
 
 void Evaluator::finalValues(const Eigen::VectorXd& x, double& f, double& violation) {

@@ -16,6 +16,8 @@ const char* toString(SolveStatus status) {
       return "infeasible";
     case SolveStatus::NumericalError:
       return "numerical_error";
+    case SolveStatus::EvaluationError:
+      return "evaluation_error";
     case SolveStatus::UserStop:
       return "user_stop";
     case SolveStatus::InvalidProblem:

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <limits>
 #include <sstream>
 
 #include "pemo/core/error.hpp"
@@ -14,6 +16,18 @@ namespace {
 
 bool startsWith(const std::string& text, const char* prefix) {
   return text.compare(0, std::strlen(prefix), prefix) == 0;
+}
+
+// A pemo::Error from a hook (a cost plugin that failed, a NaN it returned) belongs to this
+// problem and ends the solve with a status; anything else is a bug and propagates.
+bool isPemoError(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const Error&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
 }
 
 void require(bool ok, const char* option, const std::string& what) {
@@ -37,6 +51,9 @@ void settle(const Evaluator& evaluator, const SolverOptions& options, SolveResul
       result.message = evaluator.stopMessage();
       return;
     case StopReason::Exception:
+      result.status = SolveStatus::EvaluationError;
+      result.message = evaluator.stopMessage();
+      return;
     case StopReason::None:
       break;
   }
@@ -100,13 +117,24 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options) {
   }
 
   doSolve(evaluator, options, result);
-  if (evaluator.stopReason() == StopReason::Exception)
+  const StopReason stop = evaluator.stopReason();
+  if (stop == StopReason::Exception && !isPemoError(evaluator.exception()))
     std::rethrow_exception(evaluator.exception());
   if (result.x.size() != evaluator.numVariables()) {
     throw SolverError(name_ + ": backend returned a point of size " +
                       std::to_string(result.x.size()));
   }
-  evaluator.finalValues(result.x, result.objective, result.maxViolation);
+  // After a failed evaluation the last finite point is the iterate worth reporting, and its
+  // values are known, so no hook runs again (a failing plugin may fail at every point).
+  const bool failed = stop == StopReason::Exception || stop == StopReason::NonFinite;
+  const bool kept =
+      failed && evaluator.lastFinitePoint(result.x, result.objective, result.maxViolation);
+  if (!kept && stop == StopReason::Exception) {
+    result.objective = std::numeric_limits<double>::quiet_NaN();
+    result.maxViolation = std::numeric_limits<double>::infinity();
+  } else if (!kept) {
+    evaluator.finalValues(result.x, result.objective, result.maxViolation);
+  }
   settle(evaluator, options, result);
   result.evaluations = evaluator.counts();
   result.wallTime = evaluator.elapsed();

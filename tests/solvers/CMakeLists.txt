@@ -5,4 +5,5 @@ pemo_add_gtest(test_solvers
           test_solvers_backend_behaviour.cpp
           test_solvers_evaluator.cpp
           test_solvers_registry.cpp
+          test_solvers_evaluation_faults.cpp
   LIBS pemo::solvers Threads::Threads)

@@ -85,6 +85,8 @@ TEST_P(SolversEveryBackend, NanJacobianIsNamed) {
       << result.message;
 }
 
+// Not a pemo::Error, so a bug: it propagates (a pemo::Error ends the solve with a status, see
+// test_solvers_evaluation_faults.cpp).
 TEST_P(SolversEveryBackend, HookExceptionIsRethrownAfterTheBackendReturns) {
   test::KnownProblem known = test::hs035();
   int calls = 0;

@@ -38,6 +38,7 @@ TEST(SolversRegistry, UnknownNameListsTheKnownOnes) {
 TEST(SolversRegistry, StatusNames) {
   EXPECT_STREQ(toString(SolveStatus::Solved), "solved");
   EXPECT_STREQ(toString(SolveStatus::NumericalError), "numerical_error");
+  EXPECT_STREQ(toString(SolveStatus::EvaluationError), "evaluation_error");
   EXPECT_STREQ(toString(SolveStatus::InvalidProblem), "invalid_problem");
 }
 

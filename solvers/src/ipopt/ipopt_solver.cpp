@@ -133,6 +133,16 @@ class IpoptSolver final : public Solver {
     result.backendCode = static_cast<int>(code);
     result.backendMessage = returnName(code);
     result.status = mapStatus(code, tnlp->finalViolation() <= options.constraintTolerance);
+    // Ipopt's two ways of giving up on feasibility, said in words (the Evaluator's reasons
+    // replace these when it stopped the solve).
+    if (code == Ipopt::Infeasible_Problem_Detected)
+      result.message =
+          "ipopt converged to a point of local infeasibility: the constraints may have no "
+          "feasible point near the start";
+    if (code == Ipopt::Restoration_Failed)
+      result.message =
+          "ipopt's restoration phase failed: it found no step that reduces the constraint "
+          "violation";
     result.x = tnlp->x();
     result.iterations = tnlp->iterations();
   }

@@ -72,6 +72,10 @@ class Evaluator {
   /// Absolute max violation of the variable bounds by x and of the constraint bounds by c.
   double maxViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& c) const;
 
+  /// The last point at which f and c were finite, with f and the max violation there (kept
+  /// without allocating); false when no evaluation has succeeded yet.
+  bool lastFinitePoint(Eigen::VectorXd& x, double& f, double& violation) const;
+
   /// f, c and their max violation at x evaluated after the backend returned, ignoring the stop
   /// latch (the values may be non-finite). Exceptions from the hook propagate.
   void finalValues(const Eigen::VectorXd& x, double& f, double& violation);
@@ -99,6 +103,12 @@ class Evaluator {
   bool derivativesValid_ = false;
   double f_ = 0.0;
   Eigen::VectorXd c_, grad_, jac_, lambda_, hess_;
+
+  // Copy of the last finite values: after a failed evaluation the backends hand back x0, their
+  // best point or the failed trial point, and the hook may fail again if asked.
+  Eigen::VectorXd finiteX_, finiteC_;
+  double finiteF_ = 0.0;
+  bool hasFinite_ = false;
 
   EvaluationCounts counts_;
   StopReason stop_ = StopReason::None;

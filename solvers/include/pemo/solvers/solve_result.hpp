@@ -8,18 +8,19 @@ namespace pemo::solvers {
 
 /// Why a solve ended, the same vocabulary for every backend (see docs/solvers.md for the map).
 enum class SolveStatus {
-  Solved,          ///< converged to the tolerances, and pemo confirmed feasibility
-  Acceptable,      ///< converged to looser tolerances, feasible by pemo's check
-  IterationLimit,  ///< maxIterations reached
-  TimeLimit,       ///< maxWallTime reached
-  Infeasible,      ///< no feasible point found (or the backend's "solved" point is infeasible)
-  NumericalError,  ///< NaN/Inf in an evaluation, or the backend failed numerically
-  UserStop,        ///< the iteration callback returned false
-  InvalidProblem,  ///< the problem was rejected before or by the backend
+  Solved,           ///< converged to the tolerances, and pemo confirmed feasibility
+  Acceptable,       ///< converged to looser tolerances, feasible by pemo's check
+  IterationLimit,   ///< maxIterations reached
+  TimeLimit,        ///< maxWallTime reached
+  Infeasible,       ///< no feasible point found (or the backend's "solved" point is infeasible)
+  NumericalError,   ///< NaN/Inf in an evaluation, or the backend failed numerically
+  EvaluationError,  ///< an evaluation threw a pemo::Error (e.g. a cost plugin failed)
+  UserStop,         ///< the iteration callback returned false
+  InvalidProblem,   ///< the problem was rejected before or by the backend
 };
 
 /// "solved", "acceptable", "iteration_limit", "time_limit", "infeasible", "numerical_error",
-/// "user_stop", "invalid_problem".
+/// "evaluation_error", "user_stop", "invalid_problem".
 const char* toString(SolveStatus status);
 
 /// How often the backend asked for each quantity, and how often the problem's hooks actually
@@ -41,10 +42,12 @@ struct SolveResult {
   int backendCode = 0;         ///< the backend's raw return code
   std::string backendMessage;  ///< the backend's name for that code
   std::string message;         ///< pemo's one-line explanation (which function gave NaN, ...)
-  Eigen::VectorXd x;           ///< final point, size n (x0 when the backend never ran)
-  double objective = 0.0;      ///< f(x), re-evaluated by pemo
-  double maxViolation = 0.0;   ///< absolute max violation of bounds and constraints at x
-  int iterations = 0;          ///< backend iterations (NLopt: objective evaluations)
+  /// Final point, size n (x0 when the backend never ran). When an evaluation failed (NaN,
+  /// exception) it is the last point whose objective and constraints were finite.
+  Eigen::VectorXd x;
+  double objective = 0.0;     ///< f(x), re-evaluated by pemo
+  double maxViolation = 0.0;  ///< absolute max violation of bounds and constraints at x
+  int iterations = 0;         ///< backend iterations (NLopt: objective evaluations)
   EvaluationCounts evaluations;
   double wallTime = 0.0;  ///< [s]
 

@@ -45,8 +45,10 @@ class Solver {
 
   /// Solves `problem` from its initial guess. Throws pemo::InputError for invalid options; an
   /// invalid problem (sizes, structure, bounds, x0) gives status InvalidProblem without running
-  /// the backend; an exception thrown by an evaluation hook is rethrown after the backend has
-  /// returned. Backends that are not thread-safe (Ipopt) serialize themselves.
+  /// the backend; a pemo::Error thrown by an evaluation hook gives status EvaluationError with
+  /// its message, any other exception from a hook is rethrown after the backend has returned.
+  /// After a failed evaluation (exception, NaN) the result holds the last point whose values
+  /// were finite. Backends that are not thread-safe (Ipopt) serialize themselves.
   SolveResult solve(NlpProblem& problem, const SolverOptions& options);
 
  protected:
