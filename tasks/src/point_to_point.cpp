@@ -113,7 +113,14 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   x0_ = initialVariables();
   double f0 = 0.0;
   Eigen::VectorXd c0(numConstraints());
-  computeValues(x0_, f0, c0);
+  try {
+    computeValues(x0_, f0, c0);
+  } catch (const Error&) {
+    // A cost that fails at the guess fails again at the solve's first evaluation, which ends
+    // the solve with status evaluation_error and the guess as its result; until then the
+    // objective is left unscaled.
+    f0 = 1.0;
+  }
   objectiveScale_ = 1.0 / std::max(1.0, std::abs(f0));
 }
 

@@ -60,7 +60,8 @@ class PointToPointProblem final : public solvers::NlpProblem {
   /// The NLP minimizes objectiveScale() * J, with the scale 1 / max(1, |J(x0)|) at the paper's
   /// initial guess: a cost of thousands (N^2 s) then weighs like the normalized constraints,
   /// while small costs, whose optimum may be far larger than their start, are left alone.
-  /// J = NLP objective / objectiveScale().
+  /// J = NLP objective / objectiveScale(). The scale is 1 when the cost cannot be evaluated at
+  /// the guess (a pemo::Error), which the solve then reports.
   double objectiveScale() const { return objectiveScale_; }
   /// Wall time spent in evalValues / evalDerivatives so far [s].
   double evaluationTime() const { return evaluationTime_; }
