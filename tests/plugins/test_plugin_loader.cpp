@@ -118,7 +118,7 @@ TEST(PluginLoader, UnknownParameterIsRejected) {
   const auto library = CostLibrary::load(badPlugin("misbehaving"));
   const std::string message =
       pluginError([&] { CostInstance::create(library, R"({"fial": "x"})", twoJoints()); });
-  expectContains(message, "unknown parameter 'fial' (known: fail)");
+  expectContains(message, "unknown parameter 'fial' (known: fail, after)");
 }
 
 TEST(PluginLoader, InvalidParameterJsonIsRejected) {
@@ -137,6 +137,27 @@ TEST(PluginLoader, ThrowInRunningBecomesPluginError) {
   sample.t = 0.25;
   const std::string message = pluginError([&] { cost->running(sample, grad); });
   expectContains(message, "running failed at t = 0.25 s: asked to throw in running");
+}
+
+// The test cost for mid-solve failures: "after" evaluations (passes from t = 0) succeed first.
+TEST(PluginLoader, MisbehavingCostFailsAfterTheGivenEvaluations) {
+  auto cost = CostInstance::create(CostLibrary::load(badPlugin("misbehaving")),
+                                   R"({"fail": "throw", "after": 2})", twoJoints());
+  auto sample = cost->makeSample();
+  auto grad = cost->makeGradient();
+  for (const double t : {0.0, 0.5, 1.0, 0.0, 0.5}) {
+    sample.t = t;
+    EXPECT_EQ(cost->running(sample, grad), t);
+    EXPECT_EQ(grad.t, 1.0);
+  }
+  sample.t = 0.0;
+  expectContains(pluginError([&] { cost->running(sample, grad); }),
+                 "running failed at t = 0 s: asked to throw in running");
+  expectContains(pluginError([&] {
+                   CostInstance::create(CostLibrary::load(badPlugin("misbehaving")),
+                                        R"({"after": -1})", twoJoints());
+                 }),
+                 "'after': must be >= 0");
 }
 
 TEST(PluginLoader, ThrowInTerminalBecomesPluginError) {
