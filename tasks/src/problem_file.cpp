@@ -155,7 +155,8 @@ void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
   if (t.has("seed")) spec.seed = static_cast<unsigned>(t["seed"].integer());
 }
 
-LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
+LimitSet readLimits(const multibody::Model& model, const YamlView* overrides,
+                    const std::string& path) {
   const int n = model.nq();
   LimitSet limits{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (int i = 0; i < n; ++i) {
@@ -194,10 +195,9 @@ LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
   for (int i = 0; i < n; ++i) {
     const std::string& name = model.joints[i].name;
     if (!std::isfinite(limits.velocity[i]) || !std::isfinite(limits.effort[i]))
-      throw InputError(model.source + ": joint '" + name +
-                       "': an optimized joint needs finite velocity and effort limits (set them "
-                       "in the URDF <limit> or under limits." +
-                       name + ")");
+      throw InputError(path + ": limits." + name + ": joint '" + name + "' of " + model.source +
+                       " has no finite velocity and effort limits, which an optimized joint "
+                       "needs (set them here or in the URDF <limit>)");
   }
   return limits;
 }
@@ -364,9 +364,9 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
               std::to_string(static_cast<long long>(kMaxJacobianEntries)));
   if (top.has("limits")) {
     const auto l = top["limits"];
-    spec.limits = readLimits(model, &l);
+    spec.limits = readLimits(model, &l, path);
   } else {
-    spec.limits = readLimits(model, nullptr);
+    spec.limits = readLimits(model, nullptr, path);
   }
   spec.start = jointVector(top["start"], model);
   spec.goal = jointVector(top["goal"], model);
