@@ -1,0 +1,13 @@
+# Solver fault: the cost throws from its 11th evaluation on (the misbehaving test cost of
+# tests/plugins/bad, found with --plugin-path). Its healthy value L = t makes J = t_f^2 / 2.
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+trajectory:
+  samples: 20
+  final_time: {free: true, initial: 2.0}
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: test_misbehaving
+  parameters: {fail: throw, after: 10}
+verify: {refine: false}

@@ -1,0 +1,10 @@
+# Hostile input: an infinite final time
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+trajectory:
+  samples: 20
+  final_time: .inf
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: joint_load

@@ -1,0 +1,11 @@
+# Hostile input: infinite gravity
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+  gravity: [0, 0, -.inf]
+trajectory:
+  samples: 20
+  final_time: 2.0
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: joint_load

@@ -1,0 +1,3 @@
+# Hostile input: a list instead of a mapping
+- model
+- start

@@ -1,0 +1,10 @@
+# Hostile input: a plugin found by name that is a text file
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+trajectory:
+  samples: 20
+  final_time: 2.0
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: test_not_a_library

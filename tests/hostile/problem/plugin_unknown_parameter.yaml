@@ -1,0 +1,11 @@
+# Hostile input: a parameter the cost does not know
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+trajectory:
+  samples: 20
+  final_time: 2.0
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: joint_load
+  parameters: {jiont: elbow}

@@ -1,0 +1,10 @@
+# Hostile input: a sample count beyond any integer
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+trajectory:
+  samples: 99999999999999999999999
+  final_time: 2.0
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: joint_load

@@ -1,0 +1,8 @@
+# Hostile input: a list where a mapping is
+model:
+  urdf: ../../../examples/humanoid_arm/humanoid_arm.urdf
+trajectory: [20, 2.0]
+start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
+goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
+cost:
+  plugin: joint_load
