@@ -38,6 +38,17 @@ TEST(CoreLog, ErrorsAndWarningsStayOnOneLine) {
   EXPECT_EQ(out.str(), "error: key 'a\\nb\\r' \\x1b[31mred\\x7f\tend\nwarning: line\\nbreak\n");
 }
 
+// Bytes of a binary file quoted in a message must not make stderr invalid UTF-8; valid
+// multi-byte characters (names, the degree sign) pass unchanged.
+TEST(CoreLog, InvalidUtf8IsEscapedAndValidUtf8Kept) {
+  std::ostringstream out;
+  pemo::Log log(pemo::Verbosity::Quiet, out);
+  log.error("\xff \xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96 \xc0\xaf \xed\xa0\x80 \xe2\x82");
+  EXPECT_EQ(out.str(),
+            "error: \\xff \xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96 \\xc0\\xaf "
+            "\\xed\\xa0\\x80 \\xe2\\x82\n");
+}
+
 TEST(CoreLog, InfoKeepsItsLineBreaks) {
   std::ostringstream out;
   pemo::Log log(pemo::Verbosity::Normal, out);

@@ -23,8 +23,9 @@ class Log {
   void info(const std::string& message);
   /// Detail for `--verbose` only.
   void detail(const std::string& message);
-  /// Shown unless quiet, prefixed "warning: "; line breaks and control bytes in `message` are
-  /// escaped (\\n, \\r, \\xNN), so a warning is one line whatever input it quotes.
+  /// Shown unless quiet, prefixed "warning: "; line breaks, control bytes and invalid UTF-8 in
+  /// `message` are escaped (\\n, \\r, \\xNN), so a warning is one line of valid UTF-8
+  /// whatever input it quotes.
   void warn(const std::string& message);
   /// One line of progress of long work (solver iterations); hidden when quiet.
   void progress(const std::string& message);
