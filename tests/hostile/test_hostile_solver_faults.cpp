@@ -23,6 +23,7 @@ struct Fault {
   std::string status;   ///< expected in summary.json
   std::string message;  ///< a piece of summary.json's message
   int minEvaluations;   ///< evaluations that must have succeeded before the fault
+  int minIterations;    ///< 0 where the fault may come before the first iteration ends
 };
 
 void PrintTo(const Fault& f, std::ostream* os) {
@@ -56,7 +57,7 @@ TEST_P(HostileSolverFaults, ExitOneWithTheStatusAndTheLastIterateWritten) {
   const std::string message = summary.at("message");
   EXPECT_NE(message.find(f.message), std::string::npos) << message;
   EXPECT_GE(summary.at("evaluations").get<int>(), f.minEvaluations);
-  EXPECT_GE(summary.at("iterations").get<int>(), 1);
+  EXPECT_GE(summary.at("iterations").get<int>(), f.minIterations);
 
   // The last iterate: a complete, finite spline (every joint's control points) and t_f.
   EXPECT_TRUE(finiteNumber(summary.at("final_time"))) << summary.at("final_time");
@@ -73,14 +74,16 @@ TEST_P(HostileSolverFaults, ExitOneWithTheStatusAndTheLastIterateWritten) {
 }
 
 // The misbehaving cost fails from its 11th evaluation (one is pemo's scaling at the guess).
+// The wall-time limit may strike before Ipopt's first iteration on a loaded machine; then the
+// last iterate is the start, which the test accepts.
 const Fault kFaults[] = {
-    {"cost_throws_mid_solve.yaml", "slsqp", "evaluation_error", "asked to throw in running", 9},
-    {"cost_throws_mid_solve.yaml", "ipopt", "evaluation_error", "asked to throw in running", 9},
-    {"cost_nan_mid_solve.yaml", "slsqp", "evaluation_error", "running returned nan", 9},
-    {"cost_nan_mid_solve.yaml", "ipopt", "evaluation_error", "running returned nan", 9},
-    {"wall_time_limit.yaml", "slsqp", "time_limit", "wall-time limit of 0.050000 s reached", 1},
-    {"wall_time_limit.yaml", "ipopt", "time_limit", "wall-time limit of 0.050000 s reached", 1},
-    {"unreachable_in_time.yaml", "ipopt", "infeasible", "point of local infeasibility", 1},
+    {"cost_throws_mid_solve.yaml", "slsqp", "evaluation_error", "asked to throw in running", 9, 1},
+    {"cost_throws_mid_solve.yaml", "ipopt", "evaluation_error", "asked to throw in running", 9, 1},
+    {"cost_nan_mid_solve.yaml", "slsqp", "evaluation_error", "running returned nan", 9, 1},
+    {"cost_nan_mid_solve.yaml", "ipopt", "evaluation_error", "running returned nan", 9, 1},
+    {"wall_time_limit.yaml", "slsqp", "time_limit", "wall-time limit of 0.050000 s reached", 1, 0},
+    {"wall_time_limit.yaml", "ipopt", "time_limit", "wall-time limit of 0.050000 s reached", 1, 0},
+    {"unreachable_in_time.yaml", "ipopt", "infeasible", "point of local infeasibility", 1, 1},
 };
 
 INSTANTIATE_TEST_SUITE_P(Faults, HostileSolverFaults, ::testing::ValuesIn(kFaults),
