@@ -1,12 +1,15 @@
 #include "pemo/tasks/problem_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
+#include "pemo/multibody/data.hpp"
+#include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "pemo/solvers/registry.hpp"
 #include "yaml_view.hpp"
@@ -152,7 +155,8 @@ void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
   if (t.has("seed")) spec.seed = static_cast<unsigned>(t["seed"].integer());
 }
 
-LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
+LimitSet readLimits(const multibody::Model& model, const YamlView* overrides,
+                    const std::string& path) {
   const int n = model.nq();
   LimitSet limits{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
   for (int i = 0; i < n; ++i) {
@@ -173,6 +177,13 @@ LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
         o.fail("unknown joint '" + joint + "'");
       }
       o.expectMap({"lower", "upper", "velocity", "effort"});
+      // A continuous joint has no position limits (pemo reads it as unbounded and keeps no
+      // position rows for it); bounding it silently would contradict the URDF.
+      for (const char* bound : {"lower", "upper"})
+        if (model.joints[i].continuous && o.has(bound))
+          o[bound].fail("joint '" + joint +
+                        "' is continuous and has no position limits (make it revolute in the "
+                        "URDF to bound it)");
       if (o.has("lower")) limits.lower[i] = o["lower"].number();
       if (o.has("upper")) limits.upper[i] = o["upper"].number();
       if (o.has("velocity")) limits.velocity[i] = o["velocity"].positive();
@@ -184,10 +195,9 @@ LimitSet readLimits(const multibody::Model& model, const YamlView* overrides) {
   for (int i = 0; i < n; ++i) {
     const std::string& name = model.joints[i].name;
     if (!std::isfinite(limits.velocity[i]) || !std::isfinite(limits.effort[i]))
-      throw InputError(model.source + ": joint '" + name +
-                       "': an optimized joint needs finite velocity and effort limits (set them "
-                       "in the URDF <limit> or under limits." +
-                       name + ")");
+      throw InputError(path + ": limits." + name + ": joint '" + name + "' of " + model.source +
+                       " has no finite velocity and effort limits, which an optimized joint "
+                       "needs (set them here or in the URDF <limit>)");
   }
   return limits;
 }
@@ -199,6 +209,28 @@ void checkInside(const YamlView& where, const Eigen::VectorXd& q, const LimitSet
       where.fail("joint '" + model.joints[i].name + "' = " + std::to_string(q[i]) +
                  " is outside its limits [" + std::to_string(limits.lower[i]) + ", " +
                  std::to_string(limits.upper[i]) + "]");
+}
+
+// With zero end acceleration q̇ = q̈ = 0 at both ends, so the drives must hold the arm still
+// against gravity there: a torque limit below that static torque leaves nothing feasible, which
+// no solver should be asked to find out.
+void checkHoldable(const YamlView& where, const char* end, const Eigen::VectorXd& q,
+                   const LimitSet& limits, const multibody::Model& model) {
+  multibody::Data data(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nq());
+  multibody::computeTorques(model, data, q, zero, zero);
+  for (int i = 0; i < model.nq(); ++i) {
+    if (std::abs(data.tau[i]) <= limits.effort[i]) continue;
+    const char* unit = model.joints[i].type == multibody::JointType::Prismatic ? " N" : " N m";
+    char needed[64];
+    std::snprintf(needed, sizeof needed, "%.4g%s", std::abs(data.tau[i]), unit);
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "%.4g%s", limits.effort[i], unit);
+    where.fail("joint '" + model.joints[i].name + "' needs " + needed + " to hold the " + end +
+               " against gravity (qd = qdd = 0 there with trajectory.zero_end_acceleration), "
+               "more than its effort limit " +
+               limit + ": nothing is feasible");
+  }
 }
 
 constexpr int kMaxParameterNodes = 10000;
@@ -291,7 +323,8 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + yamlErrorText(e));
   }
   for (const auto& o : overrides) applyOverride(root, o, path);
   const YamlView top(root, path, "");
@@ -331,9 +364,9 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
               std::to_string(static_cast<long long>(kMaxJacobianEntries)));
   if (top.has("limits")) {
     const auto l = top["limits"];
-    spec.limits = readLimits(model, &l);
+    spec.limits = readLimits(model, &l, path);
   } else {
-    spec.limits = readLimits(model, nullptr);
+    spec.limits = readLimits(model, nullptr, path);
   }
   spec.start = jointVector(top["start"], model);
   spec.goal = jointVector(top["goal"], model);
@@ -372,6 +405,10 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
     if (c.has("torque")) cs.torque = c["torque"].boolean();
     if (c.has("position_hull")) cs.positionHull = c["position_hull"].boolean();
     if (c.has("velocity_hull")) cs.velocityHull = c["velocity_hull"].boolean();
+  }
+  if (spec.trajectory.zeroEndAcceleration && spec.constraints.torque) {
+    checkHoldable(top["start"], "start", spec.start, spec.limits, model);
+    checkHoldable(top["goal"], "goal", spec.goal, spec.limits, model);
   }
 
   const auto c = top["cost"];
