@@ -88,29 +88,14 @@ Data::Data(const Model& model) {
     k.parentRevolute = joint.parent < 0 || model.joints[joint.parent].type == JointType::Revolute;
   }
 
-  // Derivative pass: one node per body, then one per rotor (a rotor hangs on its joint's
-  // parent body and turns with gain = gear ratio times the joint's coordinate).
+  // Derivative pass: one node per joint; a rotor is folded into its joint's node.
   nodes.resize(n);
-  rotorNode.assign(n, -1);
-  for (int j = 0; j < n; ++j) {
-    nodes[j].joint = j;
-    nodes[j].parent = model.joints[j].parent;
-  }
-  for (int j = 0; j < n; ++j) {
-    const Actuator& act = model.joints[j].actuator;
-    if (act.rotorInertia == 0.0) continue;
-    Node rotor;
-    rotor.joint = j;
-    rotor.parent = model.joints[j].parent;
-    rotor.gain = act.gearRatio;
-    rotorNode[j] = static_cast<int>(nodes.size());
-    nodes.push_back(rotor);
-  }
-  const std::size_t nn = nodes.size();
-  ancestorOrSelf.assign(nn * nn, 0);
-  for (std::size_t k = 0; k < nn; ++k) {
-    ancestorOrSelf[k * nn + k] = 1;
-    for (int a = nodes[k].parent; a >= 0; a = nodes[a].parent) ancestorOrSelf[a * nn + k] = 1;
+  rotors.resize(n);
+  for (int j = 0; j < n; ++j) nodes[j].parent = model.joints[j].parent;
+  ancestorOrSelf.assign(static_cast<std::size_t>(n) * n, 0);
+  for (int k = 0; k < n; ++k) {
+    ancestorOrSelf[k * n + k] = 1;
+    for (int a = nodes[k].parent; a >= 0; a = nodes[a].parent) ancestorOrSelf[a * n + k] = 1;
   }
 }
 

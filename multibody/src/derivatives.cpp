@@ -33,60 +33,43 @@ Matrix6d spatialInertia(double m, const Vector3d& h, const Matrix3d& theta) {
   return inertia;
 }
 
-// Velocity, acceleration, force and B = (v×*) I - I (v×) of one node; B is symmetric because
-// (v×*) = -(v×)^T, and it is what a velocity change contributes to the force through
-// both factors of v ×* (I v).
+// Velocity, acceleration, force and B = (v×*) I - I (v×) of one body node whose Ic holds its
+// own inertia I; B is symmetric because (v×*) = -(v×)^T, and it is what a velocity change
+// contributes to the force through both factors of v ×* (I v).
 void nodeDynamics(Data::Node& node, const Vector6d& vp, const Vector6d& ap, double qd, double qdd) {
-  node.v = vp + node.S * qd;
-  node.a = ap + node.S * qdd + crossMotion(vp, node.S) * qd;
   node.cv = crossMotion(vp, node.S);
+  node.v = vp + node.S * qd;
+  node.a = ap + node.S * qdd + node.cv * qd;
   node.ca = crossMotion(ap, node.S) - crossMotion(node.cv, vp);
-  node.h.noalias() = node.I * node.v;
-  node.f.noalias() = node.I * node.a;
-  node.f += crossForce(node.v, node.h);
+  node.Hc.noalias() = node.Ic * node.v;
+  node.F.noalias() = node.Ic * node.a;
+  node.F += crossForce(node.v, node.Hc);
   // First moment h from the lower-left block h~ of I.
-  const Vector3d h(node.I(5, 1), node.I(3, 2), node.I(4, 0));
+  const Vector3d h(node.Ic(5, 1), node.Ic(3, 2), node.Ic(4, 0));
   node.Bc =
-      detail::velocityProductMatrix(node.I(0, 0), h, node.I.bottomRightCorner<3, 3>(), node.v);
-  node.Ic = node.I;
-  node.Hc = node.h;
-  node.F = node.f;
+      detail::velocityProductMatrix(node.Ic(0, 0), h, node.Ic.bottomRightCorner<3, 3>(), node.v);
 }
 
-// A rotor node: axial inertia only, I = [0 0; 0 J a a^T] with a its world axis, and a leaf.
-// With that rank-one inertia every product of the generic node is a multiple of a or of
-// u = w × a, so the rotor's whole contribution (its dynamics, composites and projections)
-// is written out here instead of going through the 6 x 6 algebra of a body node.
-void rotorDynamics(Data::Node& rotor, double inertia, const Vector3d& axis, const Vector6d& vp,
-                   const Vector6d& ap, double qd, double qdd) {
-  rotor.cv = crossMotion(vp, rotor.S);
-  rotor.v = vp + rotor.S * qd;
-  rotor.a = ap + rotor.S * qdd + rotor.cv * qd;
-  rotor.ca = crossMotion(ap, rotor.S) - crossMotion(rotor.cv, vp);
-  const Vector3d w = rotor.v.tail<3>();
-  const Vector3d u = w.cross(axis);
-  const double spin = inertia * axis.dot(w);  // axial angular momentum
-  const Matrix3d jaa = inertia * axis * axis.transpose();
-  // Momentum (0, spin a); force I a + v ×* h = (0, J (a . dw) a + spin u).
-  rotor.h << Vector3d::Zero(), spin * axis;
-  rotor.f << Vector3d::Zero(), (inertia * axis.dot(rotor.a.tail<3>())) * axis + spin * u;
-  // B = (v×*) I - I (v×) has only the block w~ Θ - Θ w~ = J (u a^T + a u^T).
-  rotor.I.bottomRightCorner<3, 3>() = jaa;
-  const Matrix3d ua = inertia * u * axis.transpose();
-  rotor.Bc.bottomRightCorner<3, 3>() = ua + ua.transpose();
-  rotor.Ic = rotor.I;
-  rotor.Hc = rotor.h;
-  rotor.F = rotor.f;
-  // Projections of the generic node with S's angular part = a (unit) and a . u = 0:
-  // Y = Ic S, Z = Bc S - S ×* Hc, Dq, Dv = 2 Ic cv + Bc S + S ×* Hc (S ×* Hc = 0).
-  const Vector3d cw = rotor.cv.tail<3>();
-  rotor.Y << Vector3d::Zero(), inertia * axis;
-  rotor.Z << Vector3d::Zero(), inertia * u;
-  rotor.Dq << Vector3d::Zero(), jaa * rotor.ca.tail<3>() +
-                                    inertia * (axis.dot(cw) * u + u.dot(cw) * axis) +
-                                    spin * cw.cross(axis) + axis.cross(rotor.F.tail<3>());
-  rotor.Dv << Vector3d::Zero(), (2.0 * inertia * axis.dot(cw)) * axis + inertia * u;
-  rotor.Da = rotor.Y;
+// A rotor of axial inertia J about the world axis a through the joint origin, turning at
+// i qd relative to the parent (angular velocity w, acceleration dw): its spatial inertia is
+// [0 0; 0 J a a^T], so its momentum is (0, spin a) and its force the pure moment
+// J (a . dw_r) a + spin (w × a), with a . dw_r = a . dw + i qdd (a . (w × a) = 0).
+void rotorDynamics(Data::RotorState& rotor, double inertia, double gear, const Vector3d& axis,
+                   const Vector3d& w, const Vector3d& dw, double qd, double qdd) {
+  rotor.axis = axis;
+  rotor.u = w.cross(axis);
+  rotor.spin = inertia * (axis.dot(w) + gear * qd);
+  rotor.moment = (inertia * (axis.dot(dw) + gear * qdd)) * axis + rotor.spin * rotor.u;
+}
+
+// Adds a rotor's composites to a node's: inertia J a a^T, momentum, force and
+// B = w~ Θ - Θ w~ = J (u a^T + a u^T), all in the angular blocks.
+void addRotor(Matrix6d& ic, Matrix6d& bc, Vector6d& hc, const Data::RotorState& rotor,
+              double inertia) {
+  const Matrix3d ua = inertia * rotor.u * rotor.axis.transpose();
+  ic.bottomRightCorner<3, 3>().noalias() += inertia * rotor.axis * rotor.axis.transpose();
+  bc.bottomRightCorner<3, 3>() += ua + ua.transpose();
+  hc.tail<3>() += rotor.spin * rotor.axis;
 }
 
 // Root-frame force change -> change of the wrench in a joint frame (R, p) fixed in the root.
@@ -113,7 +96,6 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
   if (wrenchJoints != data.wrenchJoints) data.requestWrenchDerivatives(wrenchJoints);
 
   const int nq = model.nq();
-  const int nn = static_cast<int>(data.nodes.size());
   Vector6d rootAcc;
   rootAcc << -model.gravity, Vector3d::Zero();
 
@@ -125,35 +107,29 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
     const Eigen::Isometry3d& pose = data.framePose[j];
 
     const Vector3d axis = frame.linear() * joint.axis;
-    const Vector3d at = frame.translation();
-    Vector6d rotation;  // rotation about the axis through the joint origin
-    rotation << at.cross(axis), axis;
     Data::Node& body = data.nodes[j];
     if (joint.type == JointType::Revolute) {
-      body.S = rotation;
+      body.S << frame.translation().cross(axis), axis;  // about the axis through the origin
     } else {
       body.S << axis, Vector3d::Zero();
     }
     const Body& b = joint.body;
     const Vector3d com = pose * b.com;
     const Matrix3d rot = pose.linear() * b.inertia * pose.linear().transpose();
-    body.I = spatialInertia(
+    body.Ic = spatialInertia(
         b.mass, b.mass * com,
         rot + b.mass * (com.squaredNorm() * Matrix3d::Identity() - com * com.transpose()));
     const Vector6d& vp = joint.parent < 0 ? Vector6d::Zero().eval() : data.nodes[joint.parent].v;
     const Vector6d& ap = joint.parent < 0 ? rootAcc : data.nodes[joint.parent].a;
     nodeDynamics(body, vp, ap, qd[j], qdd[j]);
-
-    const int r = data.rotorNode[j];
-    if (r >= 0) {
-      Data::Node& rotor = data.nodes[r];
-      rotor.S = rotation;
-      rotorDynamics(rotor, joint.actuator.rotorInertia, axis, vp, ap, rotor.gain * qd[j],
-                    rotor.gain * qdd[j]);
+    const Data::JointConstants& k = data.recursion[j];
+    if (k.rotorInertia != 0.0) {
+      rotorDynamics(data.rotors[j], k.rotorInertia, k.gear, axis, vp.tail<3>(), ap.tail<3>(), qd[j],
+                    qdd[j]);
     }
   }
 
-  // Backward pass: composites of every body subtree (rotors hang on their joint's parent).
+  // Backward pass: composites of every body subtree; a rotor hangs on its joint's parent.
   for (int j = nq - 1; j >= 0; --j) {
     const int p = model.joints[j].parent;
     if (p < 0) continue;
@@ -163,16 +139,21 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
     parent.Hc += child.Hc;
     parent.F += child.F;
     parent.Bc += child.Bc;
-    if (data.rotorNode[j] >= 0) {  // a rotor has angular parts only
-      const Data::Node& rotor = data.nodes[data.rotorNode[j]];
-      parent.Ic.bottomRightCorner<3, 3>() += rotor.Ic.bottomRightCorner<3, 3>();
-      parent.Hc.tail<3>() += rotor.Hc.tail<3>();
-      parent.F.tail<3>() += rotor.F.tail<3>();
-      parent.Bc.bottomRightCorner<3, 3>() += rotor.Bc.bottomRightCorner<3, 3>();
+    const double inertia = data.recursion[j].rotorInertia;
+    if (inertia != 0.0) {
+      addRotor(parent.Ic, parent.Bc, parent.Hc, data.rotors[j], inertia);
+      parent.F.tail<3>() += data.rotors[j].moment;
     }
   }
 
-  // Body projections (rotor nodes have theirs already).
+  // Projections of each joint's node and the diagonal of the dtau blocks. A joint's own rotor
+  // is folded in here: with Y_r = (0, J a), Z_r = (0, J u), Dv_r = (0, J u) and Dq_r = 0
+  // (turning an axisymmetric rotor about its axis changes nothing), it adds i Y_r, i Z_r,
+  // i Dv_r to the node's projections, and on the diagonal only i^2 J to M: its own pair
+  // terms in q and qd vanish (a . u = 0, a . dca = -|u|^2 = -u . cv).
+  data.dtau_dq.setZero();
+  data.dtau_dqd.setZero();
+  data.dtau_dqdd.setZero();
   for (int j = 0; j < nq; ++j) {
     Data::Node& n = data.nodes[j];
     n.Y.noalias() = n.Ic * n.S;
@@ -185,64 +166,56 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
     // 2 Ic cv + Bc S + S ×* Hc, with Bc S = Z + S ×* Hc.
     n.Dv.noalias() = 2.0 * (n.Ic * n.cv);
     n.Dv += n.Z + 2.0 * sh;
-    n.Da = n.Y;
-  }
+    data.dtau_dq(j, j) = n.Y.dot(n.ca) + n.Z.dot(n.cv);
+    data.dtau_dqd(j, j) = 2.0 * n.Y.dot(n.cv) + n.Z.dot(n.S);
+    data.dtau_dqdd(j, j) = n.Y.dot(n.S);
 
-  // Values: tau_j = sum over the joint's nodes of gain * S . F; W_J in J's frame.
-  for (int j = 0; j < nq; ++j) {
-    const Data::Node& body = data.nodes[j];
-    Vector6d total = body.F;
-    double tau = body.S.dot(body.F);
-    const int r = data.rotorNode[j];
-    if (r >= 0) {
-      total += data.nodes[r].F;
-      tau += data.nodes[r].gain * data.nodes[r].S.dot(data.nodes[r].F);
+    // Values: tau_j = S . F + i a . (rotor moment); W_J in J's frame.
+    const Data::JointConstants& k = data.recursion[j];
+    Vector6d total = n.F;
+    double tau = n.S.dot(n.F);
+    if (k.rotorInertia != 0.0) {
+      const Data::RotorState& r = data.rotors[j];
+      const double gj = k.gear * k.rotorInertia;
+      n.Y.tail<3>() += gj * r.axis;
+      n.Z.tail<3>() += gj * r.u;
+      n.Dv.tail<3>() += gj * r.u;
+      data.dtau_dqdd(j, j) += k.gear * gj;
+      total.tail<3>() += r.moment;
+      tau += k.gear * r.axis.dot(r.moment);
     }
     data.tau[j] = tau;
     data.wrench[j] = toJointFrame(data.jointFramePose[j], total);
     data.Qc[j] << data.wrench[j], tau;
   }
 
-  // dtau: node pairs. Above-or-self m of n sees n's subtree moved rigidly (pulled-back
-  // change); n strictly above m sees m's subtree force change in the root frame.
-  data.dtau_dq.setZero();
-  data.dtau_dqd.setZero();
-  data.dtau_dqdd.setZero();
-  for (int n = 0; n < nn; ++n) {
-    const Data::Node& a = data.nodes[n];
-    for (int m = 0; m < nn; ++m) {
+  // dtau off the diagonal: joint pairs (k, m) with m strictly above k. Row k sees k's
+  // subsystem moved rigidly by m (pulled-back change); row m sees the root-frame change of
+  // k's subsystem force.
+  for (int k = 0; k < nq; ++k) {
+    const Data::Node& a = data.nodes[k];
+    for (int m = a.parent; m >= 0; m = data.nodes[m].parent) {
       const Data::Node& b = data.nodes[m];
-      double tq, tv, ta;
-      if (data.ancestorOrSelf[m * nn + n]) {
-        tq = a.Y.dot(b.ca) + a.Z.dot(b.cv);
-        tv = 2.0 * a.Y.dot(b.cv) + a.Z.dot(b.S);
-        ta = a.Y.dot(b.S);
-      } else if (data.ancestorOrSelf[n * nn + m]) {
-        tq = a.S.dot(b.Dq);
-        tv = a.S.dot(b.Dv);
-        ta = a.S.dot(b.Da);
-      } else {
-        continue;
-      }
-      const double g = a.gain * b.gain;
-      data.dtau_dq(a.joint, b.joint) += g * tq;
-      data.dtau_dqd(a.joint, b.joint) += g * tv;
-      data.dtau_dqdd(a.joint, b.joint) += g * ta;
+      data.dtau_dq(k, m) = a.Y.dot(b.ca) + a.Z.dot(b.cv);
+      data.dtau_dqd(k, m) = 2.0 * a.Y.dot(b.cv) + a.Z.dot(b.S);
+      data.dtau_dqdd(k, m) = a.Y.dot(b.S);
+      data.dtau_dq(m, k) = b.S.dot(a.Dq);
+      data.dtau_dqd(m, k) = b.S.dot(a.Dv);
+      data.dtau_dqdd(m, k) = b.S.dot(a.Y);
     }
   }
 
-  // Wrench derivatives: the subsystem of k = body subtree of k plus k's rotor.
+  // Wrench derivatives: the subsystem of k = body subtree of k plus k's rotor. Columns of
+  // joints above k: pulled-back change of the subsystem (the joint frame moves with it);
+  // k and joints below: root-frame change, then resolved in the fixed joint frame.
   for (std::size_t t = 0; t < wrenchJoints.size(); ++t) {
     const int k = wrenchJoints[t];
-    const int rk = data.rotorNode[k];
-    Matrix6d ic = data.nodes[k].Ic;
-    Matrix6d bc = data.nodes[k].Bc;
-    Vector6d hc = data.nodes[k].Hc;
-    if (rk >= 0) {
-      ic += data.nodes[rk].Ic;
-      bc += data.nodes[rk].Bc;
-      hc += data.nodes[rk].Hc;
-    }
+    const Data::Node& nk = data.nodes[k];
+    Matrix6d ic = nk.Ic;
+    Matrix6d bc = nk.Bc;
+    Vector6d hc = nk.Hc;
+    const double inertia = data.recursion[k].rotorInertia;
+    if (inertia != 0.0) addRotor(ic, bc, hc, data.rotors[k], inertia);
     Matrix6Xd& dq = data.dwrench_dq[t];
     Matrix6Xd& dv = data.dwrench_dqd[t];
     Matrix6Xd& da = data.dwrench_dqdd[t];
@@ -250,32 +223,23 @@ PEMO_FLATTEN void computeInverseDynamicsDerivatives(const Model& model, Data& da
     dv.setZero();
     da.setZero();
     const Eigen::Isometry3d& frame = data.jointFramePose[k];
-    for (int m = 0; m < nn; ++m) {
+    for (int m = nk.parent; m >= 0; m = data.nodes[m].parent) {
       const Data::Node& b = data.nodes[m];
-      Vector6d cq, cv, ca;
-      if (m != k && data.ancestorOrSelf[m * nn + k]) {
-        // m above k: the joint frame moves with the subsystem, only the pulled-back change.
-        cq.noalias() = ic * b.ca + bc * b.cv;
-        cq += crossForce(b.cv, hc);
-        cv.noalias() = 2.0 * (ic * b.cv) + bc * b.S;
-        cv += crossForce(b.S, hc);
-        ca.noalias() = ic * b.S;
-      } else if (m == rk || data.ancestorOrSelf[k * nn + m]) {
-        cq = b.Dq;
-        cv = b.Dv;
-        ca = b.Da;
-      } else {
-        continue;
-      }
-      // Root-frame changes first: a joint's body and rotor share one column.
-      dq.col(b.joint) += b.gain * cq;
-      dv.col(b.joint) += b.gain * cv;
-      da.col(b.joint) += b.gain * ca;
+      Vector6d cq, cv;
+      cq.noalias() = ic * b.ca + bc * b.cv;
+      cq += crossForce(b.cv, hc);
+      cv.noalias() = 2.0 * (ic * b.cv) + bc * b.S;
+      cv += crossForce(b.S, hc);
+      dq.col(m) = toJointFrame(frame, cq);
+      dv.col(m) = toJointFrame(frame, cv);
+      da.col(m) = toJointFrame(frame, ic * b.S);
     }
-    for (int j = 0; j < nq; ++j) {
-      dq.col(j) = toJointFrame(frame, dq.col(j));
-      dv.col(j) = toJointFrame(frame, dv.col(j));
-      da.col(j) = toJointFrame(frame, da.col(j));
+    for (int m = k; m < nq; ++m) {
+      if (!data.ancestorOrSelf[k * nq + m]) continue;
+      const Data::Node& b = data.nodes[m];
+      dq.col(m) = toJointFrame(frame, b.Dq);
+      dv.col(m) = toJointFrame(frame, b.Dv);
+      da.col(m) = toJointFrame(frame, b.Y);
     }
   }
 }

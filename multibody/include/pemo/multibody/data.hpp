@@ -80,26 +80,31 @@ struct Data {
   std::vector<Matrix7d> Mn;   ///< subsystem mass matrices (constant)
   Matrix7Xd MnFn;             ///< M_n F_n scratch
 
-  /// Node of the world-frame derivative pass: a body (one per joint) or a rotor.
+  /// Node of the world-frame derivative pass: one per joint, its body subtree plus, in the
+  /// projections, the joint's own rotor (which hangs on the parent body).
   struct Node {
-    int joint = 0;      ///< generalized coordinate it moves with
-    int parent = -1;    ///< parent node (always a body node), -1 = root
-    double gain = 1.0;  ///< node coordinate = gain * q_joint (gear ratio for rotors)
+    int parent = -1;  ///< parent node (= parent joint), -1 = root
     // Motion subspace, velocity, acceleration (world, at origin), parent-motion terms.
     Vector6d S = Vector6d::Zero(), v = Vector6d::Zero(), a = Vector6d::Zero();
     Vector6d cv = Vector6d::Zero(), ca = Vector6d::Zero();
-    // Spatial inertia, composite inertia, composite velocity-product matrix B.
-    Matrix6d I = Matrix6d::Zero(), Ic = Matrix6d::Zero(), Bc = Matrix6d::Zero();
-    // Momentum, composite momentum, force, composite force.
-    Vector6d h = Vector6d::Zero(), Hc = Vector6d::Zero(), f = Vector6d::Zero();
-    Vector6d F = Vector6d::Zero();
-    // Per-node projections used by the pair terms.
+    // Composite spatial inertia and velocity-product matrix B of the body subtree.
+    Matrix6d Ic = Matrix6d::Zero(), Bc = Matrix6d::Zero();
+    // Composite momentum and force of the body subtree.
+    Vector6d Hc = Vector6d::Zero(), F = Vector6d::Zero();
+    // Projections used by the pair terms (Y is also dF/dqdd of the node's coordinate).
     Vector6d Y = Vector6d::Zero(), Z = Vector6d::Zero(), Dq = Vector6d::Zero();
-    Vector6d Dv = Vector6d::Zero(), Da = Vector6d::Zero();
+    Vector6d Dv = Vector6d::Zero();
   };
   std::vector<Node> nodes;
-  std::vector<int> rotorNode;        ///< per joint: index of its rotor node, -1 if none
-  std::vector<char> ancestorOrSelf;  ///< nodes x nodes: [m * nodes + n] = m is n or above n
+  /// Rotor of a joint in the derivative pass (world frame); unused where J_r = 0.
+  struct RotorState {
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();    ///< world axis a
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();       ///< w_parent x a [1/s]
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< its force: a pure moment [N m]
+    double spin = 0;                                   ///< axial angular momentum [kg m^2/s]
+  };
+  std::vector<RotorState> rotors;
+  std::vector<char> ancestorOrSelf;               ///< N x N: [m * N + n] = joint m is n or above n
   std::vector<Eigen::Isometry3d> jointFramePose;  ///< joint frames before motion, in the root
 };
 
