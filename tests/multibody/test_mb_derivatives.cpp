@@ -98,6 +98,18 @@ TEST(MultibodyDerivatives, RequestedSubsetInGivenOrder) {
   EXPECT_TRUE(nearRelative(some.dtau_dq, all.dtau_dq, 1e-14));
 }
 
+// The paper arm has a geared rotor on every joint, each on a moving parent (reflected inertia,
+// coupling and gyroscopic terms all enter the derivatives).
+TEST(MultibodyDerivatives, PaperArmWithRotorsMatchesCentralDifferences) {
+  const Model model =
+      loadUrdf(std::string(PEMO_SOURCE_DIR) + "/examples/humanoid_arm/humanoid_arm.urdf");
+  int rotors = 0;
+  for (const Joint& joint : model.joints) rotors += joint.actuator.rotorInertia > 0.0;
+  ASSERT_EQ(rotors, model.nq());
+  std::mt19937 rng(17);
+  checkDerivatives(model, rng);
+}
+
 TEST(MultibodyDerivatives, SharedRobotsMatchCentralDifferences) {
   const std::string dir = PEMO_SHARED_ROBOTS_DIR;
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no robots folder at " << dir;
