@@ -18,6 +18,13 @@ if(PEMO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${PEMO_CCACHE})
 endif()
 
+# Sanitizer runtimes own malloc: tests that interpose it to count allocations are left out.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(PEMO_SANITIZED ON)
+else()
+  set(PEMO_SANITIZED OFF)
+endif()
+
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(PemoDependencies)

@@ -12,7 +12,10 @@ add_test(NAME consumer.build_and_run
                  -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/app
                  -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/app-build
                  -DGENERATOR=${CMAKE_GENERATOR}
-
+                 # An executable linking sanitized pemo libraries needs the sanitizer runtime
+                 # first (asan preset): it is built with the flags pemo was built with.
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DEXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_and_run.cmake)
 set_tests_properties(consumer.build_and_run PROPERTIES FIXTURES_REQUIRED pemo_installed
                      PASS_REGULAR_EXPRESSION "consumer ok")

@@ -23,8 +23,9 @@ pemo_add_gtest(test_mb_identities
   SOURCES test_mb_identities.cpp ${_mb_support}
   LIBS pemo::multibody)
 
-# Counting allocations interposes malloc, which a sanitizer's runtime owns: not under asan.
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+# The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
+# away from ASan while ASan's free() still gets the pointers: not under asan.
+if(NOT PEMO_SANITIZED)
   pemo_add_gtest(test_mb_allocation
     SOURCES test_mb_allocation.cpp ${_mb_support} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
     LIBS pemo::multibody)

@@ -19,8 +19,9 @@ pemo_add_gtest(test_tasks_costs SOURCES test_tasks_costs.cpp task_fixtures.cpp L
 target_compile_definitions(test_tasks_costs PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_costs pemo_cost_plugins)
 
-# Counting allocations interposes malloc, which a sanitizer's runtime owns: not under asan.
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+# The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
+# away from ASan while ASan's free() still gets the pointers: not under asan.
+if(NOT PEMO_SANITIZED)
   pemo_add_gtest(test_tasks_allocation
                  SOURCES test_tasks_allocation.cpp task_fixtures.cpp
                          ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
