@@ -11,6 +11,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(PEMO_WERROR "Treat warnings in pemo's own code as errors" OFF)
 option(PEMO_BUILD_TESTS "Build the test suite" ON)
 option(BUILD_SHARED_LIBS "Build pemo's libraries as shared objects" ON)
+option(PEMO_FUZZ "Instrument every target for libFuzzer, ASan and UBSan and build tests/fuzz (clang)"
+       OFF)
 
 # Rebuilds of an unchanged tree (CI runs on the same machine as the developer) come from the cache.
 find_program(PEMO_CCACHE ccache)
@@ -18,8 +20,18 @@ if(PEMO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${PEMO_CCACHE})
 endif()
 
+if(PEMO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PEMO_FUZZ=ON needs clang (libFuzzer); use `cmake --preset fuzz`")
+  endif()
+  # Coverage feedback and the sanitizers in the libraries too, not only in the fuzz targets:
+  # the code under test is there. The fuzz executables add -fsanitize=fuzzer (libFuzzer's main).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Sanitizer runtimes own malloc: tests that interpose it to count allocations are left out.
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+if(PEMO_FUZZ OR CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(PEMO_SANITIZED ON)
 else()
   set(PEMO_SANITIZED OFF)

@@ -1,11 +1,12 @@
 # The front door: thin wrappers over `cmake --preset`. Every target installs missing Debian
 # packages first (scripts/debian-packages.txt), so a fresh Debian 12 machine needs nothing else.
-.PHONY: all deps build demo test bench debug asan test-asan install format clean
+.PHONY: all deps build demo test bench debug asan test-asan fuzz install format clean
 
 OUT ?= out
 # ccache hits across clones in other folders (CI clones afresh): hash paths relative to here.
 export CCACHE_BASEDIR ?= $(CURDIR)
 PREFIX ?= $(CURDIR)/build/install
+FUZZ_SECONDS ?= 60
 
 all: build
 
@@ -39,6 +40,12 @@ asan: deps
 # The asan test preset sets ASAN_OPTIONS/UBSAN_OPTIONS (docs/robustness-fuzzing.md says why).
 test-asan: asan
 	ctest --preset asan
+
+# libFuzzer targets of tests/fuzz, FUZZ_SECONDS each (clang; findings in build/fuzz/fuzz-work/).
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz
+	scripts/run-fuzz.sh build/fuzz $(FUZZ_SECONDS)
 
 install: build
 	cmake --install build/release --prefix $(PREFIX)

@@ -1,7 +1,7 @@
 # Benchmarks are not part of `all`; `make bench` builds this target and runs what it holds.
 add_custom_target(benchmarks)
 
-foreach(suite core multibody spline solvers tasks plugins apps consumer bench sanitizers)
+foreach(suite core multibody spline solvers tasks plugins apps consumer bench fuzz sanitizers)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

@@ -24,7 +24,7 @@ pemo_add_gtest(test_mb_identities
   LIBS pemo::multibody)
 
 # The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
-# away from ASan while ASan's free() still gets the pointers: not under asan.
+# away from ASan while ASan's free() still gets the pointers: not under asan or fuzz.
 if(NOT PEMO_SANITIZED)
   pemo_add_gtest(test_mb_allocation
     SOURCES test_mb_allocation.cpp ${_mb_support} ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp

@@ -20,7 +20,7 @@ target_compile_definitions(test_tasks_costs PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_costs pemo_cost_plugins)
 
 # The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
-# away from ASan while ASan's free() still gets the pointers: not under asan.
+# away from ASan while ASan's free() still gets the pointers: not under asan or fuzz.
 if(NOT PEMO_SANITIZED)
   pemo_add_gtest(test_tasks_allocation
                  SOURCES test_tasks_allocation.cpp task_fixtures.cpp
