@@ -13,6 +13,7 @@
 
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
+#include "pemo/core/utf8.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "urdf_inertia.hpp"
 #include "urdf_text.hpp"
@@ -384,6 +385,10 @@ Model loadUrdfString(const std::string& xml, const std::string& sourceName,
   if (xml.size() > kMaxUrdfBytes) {
     throw InputError(sourceName + ": " + std::to_string(xml.size()) +
                      " bytes is more than the URDF size limit of 16 MiB");
+  }
+  // TinyXML passes any bytes through into names, which `pemo inspect` then cannot write as JSON.
+  if (const std::string problem = utf8Problem(xml); !problem.empty()) {
+    throw ModelError(sourceName + ":" + problem + " (pemo reads URDF text as UTF-8)");
   }
   TiXmlDocument document;
   document.Parse(xml.c_str());

@@ -7,6 +7,7 @@
 
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
+#include "pemo/core/utf8.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "pemo/solvers/registry.hpp"
 #include "yaml_view.hpp"
@@ -287,6 +288,15 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
 
 ParsedProblem parseProblemText(const std::string& text, const std::string& path,
                                const std::vector<std::string>& overrides) {
+  // YAML text is Unicode, but yaml-cpp passes any bytes through; the JSON writer behind plugin
+  // parameters and summaries throws on them, too late to name the line.
+  if (const std::string problem = utf8Problem(text); !problem.empty())
+    throw InputError(path + ":" + problem);
+  // An override is named by its position: quoting it would put the bad bytes in the message.
+  for (std::size_t i = 0; i < overrides.size(); ++i)
+    if (const std::string problem = utf8Problem(overrides[i]); !problem.empty())
+      throw InputError(path + ": override " + std::to_string(i + 1) + ": " +
+                       problem.substr(problem.find(' ') + 1));
   YAML::Node root;
   try {
     root = YAML::Load(text);

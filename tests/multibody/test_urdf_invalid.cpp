@@ -84,6 +84,16 @@ TEST(UrdfInvalid, NotXml) {
   expectRejected("<robot name='x'><link name='a'></robot>", ErrorCategory::Model, {"XML"});
 }
 
+// TinyXML would carry the bytes into the names, which no JSON writer accepts (`pemo inspect`).
+TEST(UrdfInvalid, NotUtf8NamesTheLine) {
+  const std::string xml = withLink(urdfLink("l1"));
+  const std::string bad = "<!-- caf\xE9 in Latin-1 -->\n" + xml;
+  expectRejected(bad, ErrorCategory::Model, {"bad.urdf:1:", "0xE9", "UTF-8"});
+  std::string name = xml;
+  name.replace(name.find("\"j1\""), 4, "\"j\xFF\"");
+  expectRejected(name, ErrorCategory::Model, {"0xFF", "UTF-8"});
+}
+
 TEST(UrdfInvalid, XmlButNotUrdf) {
   expectRejected("<?xml version='1.0'?><sdf/>", ErrorCategory::Model, {"<sdf>", "<robot>"});
 }

@@ -89,6 +89,16 @@ TEST(TasksProblemFile, NotYamlNamesTheLine) {
   expectInputError("model: [unclosed\n", {"not valid YAML"});
 }
 
+// Found by fuzz_problem_file: a byte 0xFF in a cost parameter reached the JSON writer, which
+// threw a non-pemo exception (the CLI's "internal error").
+TEST(TasksProblemFile, NotUtf8NamesTheLine) {
+  const std::string bad =
+      replace(kValid, "plugin: joint_load", "plugin: joint_load\n  parameters: {joint: \"\xFF\"}");
+  expectInputError(bad, {"test_problem.yaml:10:", "0xFF", "not valid UTF-8"});
+  expectInputError(kValid, {"override 2", "0xC3", "not valid UTF-8"},
+                   {"trajectory.samples=40", "name=caf\xC3"});
+}
+
 TEST(TasksProblemFile, UnknownTopLevelKey) {
   expectInputError(kValid + "colour: blue\n", {"colour", "unknown key"});
 }
