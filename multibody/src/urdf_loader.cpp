@@ -13,6 +13,7 @@
 
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
+#include "pemo/core/utf8.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "urdf_inertia.hpp"
 #include "urdf_prescan.hpp"
@@ -387,6 +388,10 @@ Model loadUrdfString(const std::string& xml, const std::string& sourceName,
                      " bytes is more than the URDF size limit of 16 MiB");
   }
   detail::prescanUrdf(xml, sourceName);
+  // TinyXML passes any bytes through into names, which `pemo inspect` then cannot write as JSON.
+  if (const std::string problem = utf8Problem(xml); !problem.empty()) {
+    throw ModelError(sourceName + ":" + problem + " (pemo reads URDF text as UTF-8)");
+  }
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {
