@@ -3,36 +3,10 @@
 #include <cstdio>
 #include <iostream>
 
+#include "pemo/core/utf8.hpp"
+
 namespace pemo {
 namespace {
-
-// Length of the valid UTF-8 sequence starting at text[i], or 0 if there is none (stray
-// continuation bytes, overlong forms, surrogates, beyond U+10FFFF, cut off at the end).
-std::size_t utf8Length(const std::string& text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  std::size_t length = 0;
-  unsigned char low = 0x80;  // allowed range of the second byte
-  unsigned char high = 0xbf;
-  if (lead >= 0xc2 && lead <= 0xdf) {
-    length = 2;
-  } else if (lead >= 0xe0 && lead <= 0xef) {
-    length = 3;
-    if (lead == 0xe0) low = 0xa0;
-    if (lead == 0xed) high = 0x9f;
-  } else if (lead >= 0xf0 && lead <= 0xf4) {
-    length = 4;
-    if (lead == 0xf0) low = 0x90;
-    if (lead == 0xf4) high = 0x8f;
-  } else {
-    return 0;
-  }
-  if (i + length > text.size()) return 0;
-  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
-  for (std::size_t k = 2; k < length; ++k)
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xbf) return 0;
-  return length;
-}
 
 // Errors and warnings quote user input (YAML keys, file names, XML text, bytes of a binary
 // file), which may hold line breaks, terminal control bytes or invalid UTF-8; escaping them
@@ -56,7 +30,7 @@ std::string oneLine(const std::string& message) {
     } else if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
       escape(byte);
     } else if (byte >= 0x80) {
-      const std::size_t length = utf8Length(message, i);
+      const std::size_t length = utf8SequenceLength(message, i);
       if (length == 0) {
         escape(byte);
       } else {

@@ -10,6 +10,10 @@
 
 namespace pemo {
 
+/// Length [bytes] of the well-formed UTF-8 sequence that starts at @p text[i] (1 for ASCII), or
+/// 0 if none starts there. @p i < text.size().
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i);
+
 /// Offset [bytes] of the first byte of @p text that does not start a well-formed UTF-8
 /// sequence (stray continuation bytes, overlong forms, surrogates, code points past U+10FFFF,
 /// sequences cut off by the end), or std::string_view::npos if the whole text is well formed.
