@@ -242,11 +242,19 @@ std::string toJson(const YAML::Node& node, const YamlView& where, int depth, int
                std::to_string(kMaxParameterNodes) + " values (aliases included)");
   // Scalars become numbers when they read as one (pi expressions included) so plugins get
   // typed parameters; everything else keeps its YAML shape.
+  // The file is checked for UTF-8 as a whole, yet yaml-cpp can turn control bytes in a plain
+  // scalar into bytes that are not UTF-8, and the JSON writer throws on those (found by
+  // fuzz_problem_file: tests/fuzz/regressions/problem_file/control_bytes_in_cost_parameter.yaml).
+  const auto text = [&where](const std::string& value) -> const std::string& {
+    if (firstInvalidUtf8(value) != std::string_view::npos)
+      where.fail("text '" + value + "' is not valid UTF-8 once its YAML escapes are applied");
+    return value;
+  };
   nlohmann::json out;
   if (node.IsMap()) {
     out = nlohmann::json::object();
     for (const auto& item : node)
-      out[item.first.Scalar()] =
+      out[text(item.first.Scalar())] =
           nlohmann::json::parse(toJson(item.second, where, depth + 1, budget));
   } else if (node.IsSequence()) {
     out = nlohmann::json::array();
@@ -263,7 +271,7 @@ std::string toJson(const YAML::Node& node, const YamlView& where, int depth, int
     } else if (s == "true" || s == "false") {
       out = s == "true";
     } else {
-      out = s;
+      out = text(s);
     }
   }
   return out.dump();
