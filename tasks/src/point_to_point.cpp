@@ -150,19 +150,15 @@ void PointToPointProblem::buildRows(const std::vector<RefinementRow>& refinement
       if (std::abs(r.tau - samples_.taus[k]) < kSameTime && r.joint >= 0 && r.joint < J)
         wanted[static_cast<std::size_t>(static_cast<int>(r.kind) * J + r.joint)] = true;
     const auto want = [&](LimitKind kind, int i) {
-      return wanted[static_cast<std::size_t>(static_cast<int>(kind) * J + i)];
+      return samplesLimit(kind, i) &&
+             wanted[static_cast<std::size_t>(static_cast<int>(kind) * J + i)];
     };
-    if (interior && c.position)
-      for (int i = 0; i < J; ++i)
-        if ((std::isfinite(lim.lower[i]) || std::isfinite(lim.upper[i])) &&
-            want(LimitKind::Position, i))
-          add(RowKind::Position, k, i, lim.lower[i], lim.upper[i]);
-    if (interior && c.velocity)
-      for (int i = 0; i < J; ++i)
-        if (want(LimitKind::Velocity, i)) add(RowKind::Velocity, k, i, -1.0, 1.0);
-    if (c.torque)
-      for (int i = 0; i < J; ++i)
-        if (want(LimitKind::Torque, i)) add(RowKind::Torque, k, i, -1.0, 1.0);
+    for (int i = 0; interior && i < J; ++i)
+      if (want(LimitKind::Position, i)) add(RowKind::Position, k, i, lim.lower[i], lim.upper[i]);
+    for (int i = 0; interior && i < J; ++i)
+      if (want(LimitKind::Velocity, i)) add(RowKind::Velocity, k, i, -1.0, 1.0);
+    for (int i = 0; i < J; ++i)
+      if (want(LimitKind::Torque, i)) add(RowKind::Torque, k, i, -1.0, 1.0);
   }
   if (c.velocityHull)
     for (int i = 0; i < J; ++i)
@@ -215,6 +211,20 @@ void PointToPointProblem::buildStructure() {
     // Position rows do not depend on t_f: the samples sit at fixed normalized times.
     if (finalTimeIndex_ >= 0 && w.kind != RowKind::Position) add(row, finalTimeIndex_, -1, -1);
   }
+}
+
+bool PointToPointProblem::samplesLimit(LimitKind kind, int joint) const {
+  const auto& c = spec_.constraints;
+  const auto& lim = spec_.limits;
+  switch (kind) {
+    case LimitKind::Position:
+      return c.position && (std::isfinite(lim.lower[joint]) || std::isfinite(lim.upper[joint]));
+    case LimitKind::Velocity:
+      return c.velocity;
+    case LimitKind::Torque:
+      return c.torque;
+  }
+  return false;
 }
 
 bool PointToPointProblem::constrains(double tau, LimitKind kind, int joint) const {

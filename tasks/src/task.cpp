@@ -40,19 +40,26 @@ std::vector<RefinementRow> refinementRows(const std::vector<GridViolation>& viol
                                           int density) {
   const int intervals = samples - 1;
   const double gridPoints = static_cast<double>(density) * intervals;
-  std::vector<RefinementRow> touched;  // tau holds the interval index here
+  struct Touched {
+    int interval;
+    LimitKind kind;
+    int joint;
+    bool operator==(const Touched& o) const {
+      return interval == o.interval && kind == o.kind && joint == o.joint;
+    }
+  };
+  std::vector<Touched> touched;
   for (const auto& v : violations) {
-    // A violation at a constrained time cannot be fixed by sampling it again.
-    if (problem.constrains(v.tau, v.kind, v.joint)) continue;
-    const int interval = std::min(intervals - 1, static_cast<int>(v.tau * intervals));
-    const bool seen = std::any_of(touched.begin(), touched.end(), [&](const RefinementRow& t) {
-      return t.tau == interval && t.kind == v.kind && t.joint == v.joint;
-    });
-    if (!seen) touched.push_back({static_cast<double>(interval), v.kind, v.joint});
+    // A limit the spec does not sample (e.g. velocity bounded by its hull) cannot be refined,
+    // and a violation at a constrained time cannot be fixed by sampling it again.
+    if (!problem.samplesLimit(v.kind, v.joint) || problem.constrains(v.tau, v.kind, v.joint))
+      continue;
+    const Touched t{std::min(intervals - 1, static_cast<int>(v.tau * intervals)), v.kind, v.joint};
+    if (std::find(touched.begin(), touched.end(), t) == touched.end()) touched.push_back(t);
   }
   std::vector<RefinementRow> added;
   for (const auto& t : touched) {
-    const int interval = static_cast<int>(t.tau);
+    const int interval = t.interval;
     for (int g = interval * density + 1; g < (interval + 1) * density; ++g) {
       const double tau = g / gridPoints;
       if (!problem.constrains(tau, t.kind, t.joint)) added.push_back({tau, t.kind, t.joint});

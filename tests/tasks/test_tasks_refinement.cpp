@@ -71,6 +71,8 @@ TEST(TasksRefinement, ProblemAddsExactlyTheRequestedRows) {
   EXPECT_TRUE(base.constrains(33.0 / 99.0, LimitKind::Torque, 1))
       << "uniform samples (k / 99) constrain every limit";
   EXPECT_FALSE(base.constrains(0.123, LimitKind::Torque, 0));
+  EXPECT_TRUE(base.samplesLimit(LimitKind::Torque, 1));
+  EXPECT_FALSE(base.samplesLimit(LimitKind::Velocity, 1)) << "joint_load bounds q̇ by its hull";
 }
 
 }  // namespace

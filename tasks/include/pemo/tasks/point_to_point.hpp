@@ -67,6 +67,8 @@ class PointToPointProblem final : public solvers::NlpProblem {
   Eigen::VectorXd variables(const spline::JointTrajectory& trajectory) const;
   /// Sample times (normalized) of the constraints, sorted.
   const Eigen::VectorXd& sampleTaus() const { return samples_.taus; }
+  /// True when the spec samples this limit of this joint (its rows exist at sample times).
+  bool samplesLimit(LimitKind kind, int joint) const;
   /// True when the problem has a row for this limit at this sample time.
   bool constrains(double tau, LimitKind kind, int joint) const;
   /// The NLP minimizes objectiveScale() * J, with the scale 1 / max(1, |J(x0)|) at the paper's
