@@ -14,3 +14,7 @@ cost:
   parameters: {joint: shoulder_flexion}
 solver:
   backend: slsqp
+  # For `--solver ipopt`: pemo's per-sample SR1 Hessian instead of Ipopt's L-BFGS. This cost is
+  # smooth and nearly flat, and L-BFGS needs ~1500 iterations here, SR1 ~150 (docs/benchmarks.md).
+  # SLSQP ignores it.
+  hessian: partitioned_sr1

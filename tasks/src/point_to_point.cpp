@@ -1,7 +1,6 @@
 #include "pemo/tasks/point_to_point.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -11,25 +10,15 @@
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/spline/hodograph.hpp"
 #include "pemo/spline/initial_guess.hpp"
+#include "problem_helpers.hpp"
 
 namespace pemo::tasks {
 namespace {
 
+using detail::basisAt;
+using detail::ScopedTimer;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Adds the wall time of a scope to a counter: pemo bench reports evaluation time separately.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedTimer() {
-    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 constexpr double kSameTime = 1e-12;
 
 Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra) {
@@ -45,11 +34,6 @@ Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra)
                          [](double a, double b) { return std::abs(a - b) < kSameTime; }),
              taus.end());
   return Eigen::Map<const Eigen::VectorXd>(taus.data(), static_cast<Eigen::Index>(taus.size()));
-}
-
-// Value of row `k`, entry `r` of a row-major sampled basis matrix (each row has p + 1 entries).
-double basisAt(const spline::SampledBasis::Matrix& N, int k, int r) {
-  return N.valuePtr()[N.outerIndexPtr()[k] + r];
 }
 
 }  // namespace
@@ -109,6 +93,9 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   dtau_.assign(S, Eigen::MatrixXd::Zero(J, 3 * J));
   costSample_ = cost.makeSample();
   costGradient_ = cost.makeGradient();
+  elementSize_ = 3 * J + (finalTimeIndex_ >= 0 ? 1 : 0);
+  costBasis_ = Eigen::MatrixXd::Zero(elementSize_, S);
+  buildHessianStructure();
   x0_ = initialVariables();
   double f0 = 0.0;
   Eigen::VectorXd c0(numConstraints());
@@ -339,6 +326,7 @@ void PointToPointProblem::exactDerivatives(const Eigen::VectorXd& x,
   const int p = basis_.degree();
   const auto& indices = cost_.wrenchJointIndices();
   grad.setZero();
+  costBasis_.setZero();
   for (int k = 0; k < S; ++k) {
     stateAt(k, tf);
     multibody::computeInverseDynamicsDerivatives(model_, data_, q_, qd_, qdd_, indices);
@@ -374,6 +362,11 @@ void PointToPointProblem::exactDerivatives(const Eigen::VectorXd& x,
         gqd_.noalias() += data_.dwrench_dqd[w].transpose() * gw;
         gqdd_.noalias() += data_.dwrench_dqdd[w].transpose() * gw;
       }
+      // The same gradient in the sample's spline coordinates, for the partitioned Hessian.
+      auto basis = costBasis_.col(k);
+      basis.head(J) += factor * gq_;
+      basis.segment(J, J) += factor / tf * gqd_;
+      basis.segment(2 * J, J) += factor / (tf * tf) * gqdd_;
       const int first = samples_.first[k];
       for (int i = 0; i < J; ++i)
         for (int r = 0; r <= p; ++r) {
@@ -387,12 +380,15 @@ void PointToPointProblem::exactDerivatives(const Eigen::VectorXd& x,
         // At fixed τ: dt/dt_f = τ, dq̇/dt_f = -q̇/t_f, dq̈/dt_f = -2 q̈/t_f.
         const double chain =
             g.t * samples_.taus[k] - gqd_.dot(qd_) / tf - 2.0 * gqdd_.dot(qdd_) / tf;
-        grad[finalTimeIndex_] += (running ? weights_[k] * value : 0.0) + factor * chain;
+        const double dtf = (running ? weights_[k] * value : 0.0) + factor * chain;
+        grad[finalTimeIndex_] += dtf;
+        basis[3 * J] += dtf;
       }
     }
   }
 
   grad *= objectiveScale_;
+  costBasis_ *= objectiveScale_;
   const auto& lim = spec_.limits;
   for (std::size_t e = 0; e < entries_.size(); ++e) {
     const Row& w = rows_[structure_[e].row];

@@ -278,7 +278,7 @@ std::string toJson(const YAML::Node& node, const YamlView& where, int depth, int
 }
 
 void readSolver(const YamlView& s, TaskSpec& spec) {
-  s.expectMap({"backend", "options", "derivatives"});
+  s.expectMap({"backend", "options", "derivatives", "hessian"});
   if (s.has("backend")) spec.solver = s["backend"].string();
   const auto names = solvers::solverNames();
   if (std::find(names.begin(), names.end(), spec.solver) == names.end()) {
@@ -292,6 +292,13 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
     if (d != "exact" && d != "finite_difference")
       s["derivatives"].fail("expected 'exact' or 'finite_difference'");
     spec.finiteDifferences = d == "finite_difference";
+  }
+  if (s.has("hessian")) {
+    const std::string h = s["hessian"].string();
+    if (h != "limited_memory" && h != "partitioned_sr1")
+      s["hessian"].fail("expected 'limited_memory' or 'partitioned_sr1'");
+    spec.hessian = h == "partitioned_sr1" ? HessianApproximation::PartitionedSr1
+                                          : HessianApproximation::LimitedMemory;
   }
   auto& o = spec.solverOptions;
   if (!s.has("options")) return;

@@ -35,3 +35,8 @@ pemo_add_gtest(test_tasks_refinement SOURCES test_tasks_refinement.cpp task_fixt
                LIBS pemo::tasks)
 target_compile_definitions(test_tasks_refinement PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_refinement pemo_cost_plugins)
+
+pemo_add_gtest(test_tasks_hessian SOURCES test_tasks_hessian.cpp task_fixtures.cpp
+               LIBS pemo::tasks)
+target_compile_definitions(test_tasks_hessian PRIVATE ${tasks_defs})
+add_dependencies(test_tasks_hessian pemo_cost_plugins)

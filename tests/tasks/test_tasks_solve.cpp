@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
+#include <string>
 
 #include "pemo/tasks/task.hpp"
 #include "task_fixtures.hpp"
@@ -47,5 +49,26 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"vertical_torque", "slsqp"}, Case{"time_optimal", "ipopt"},
                       Case{"joint_load", "ipopt"}, Case{"vertical_torque", "ipopt"}),
     [](const auto& info) { return info.param.problem + "_" + info.param.backend; });
+
+// Ipopt with pemo's partitioned SR1 Hessian (free t_f with active torque limits; a smooth cost;
+// a non-convex one) must reach a verified solution, and on joint_load the optimum SLSQP finds.
+TEST(TasksSolvePartitionedSr1, IpoptSolvesEveryExampleAndAgreesWithSlsqpOnJointLoad) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  double jointLoad = 0.0;
+  for (const char* problem : {"time_optimal", "joint_load", "vertical_torque"}) {
+    SCOPED_TRACE(problem);
+    auto task = pemo::test::exampleTask(std::string("humanoid_arm/") + problem + ".yaml",
+                                        {"solver.backend=ipopt", "solver.hessian=partitioned_sr1"});
+    const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+    EXPECT_TRUE(result.solve.success()) << pemo::solvers::toString(result.solve.status);
+    EXPECT_LE(result.verification.worst(), 1e-6);
+    if (std::string(problem) == "joint_load") jointLoad = result.cost;
+  }
+  auto task = pemo::test::exampleTask("humanoid_arm/joint_load.yaml", {"solver.backend=slsqp"});
+  const auto reference = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+  ASSERT_TRUE(reference.solve.success());
+  EXPECT_NEAR(jointLoad, reference.cost, 1e-5 * std::abs(reference.cost));
+}
 
 }  // namespace

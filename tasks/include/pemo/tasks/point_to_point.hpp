@@ -12,6 +12,7 @@
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
 #include "pemo/solvers/nlp_problem.hpp"
+#include "pemo/solvers/sr1_matrix.hpp"
 #include "pemo/spline/boundary_map.hpp"
 #include "pemo/spline/bspline_basis.hpp"
 #include "pemo/spline/joint_trajectory.hpp"
@@ -55,6 +56,25 @@ class PointToPointProblem final : public solvers::NlpProblem {
   void evalValues(const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) override;
   void evalDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
                        Eigen::Ref<Eigen::VectorXd> jacValues) override;
+
+  /// Lagrangian Hessian for backends that take one (Ipopt), when spec.hessian is
+  /// PartitionedSr1: a partitioned quasi-Newton approximation. Every sample k is one element, a
+  /// function of its spline coordinates u_k = (q, t_f q̇, t_f² q̈ [, t_f]), which are linear in x;
+  /// its element gathers the running cost and the torque and velocity rows of that sample. An
+  /// element matrix B_k (3J or 3J + 1 square, SR1) learns from the change of the element's
+  /// gradient between successive evalHessian() points, at the multipliers of the later call,
+  /// and H = Σ_k A_kᵀ B_k A_k. The velocity hull rows, linear but for 1 / t_f, add their exact
+  /// second derivatives. The first call has no curvature yet and returns those exact terms only.
+  bool hasHessian() const override;
+  std::vector<solvers::SparseEntry> hessianStructure() const override { return hessianStructure_; }
+  void evalHessian(const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd& lambda,
+                   Eigen::Ref<Eigen::VectorXd> values) override;
+  /// Element updates applied and skipped so far, summed over elements and calls.
+  struct HessianUpdates {
+    int applied = 0;
+    int skipped = 0;
+  };
+  const HessianUpdates& hessianUpdates() const { return hessianUpdates_; }
 
   /// Replaces the starting point (size numVariables()).
   void setInitialGuess(const Eigen::VectorXd& x0);
@@ -104,6 +124,13 @@ class PointToPointProblem final : public solvers::NlpProblem {
   void buildRows(const std::vector<RefinementRow>& refinement);
   bool uniformSample(int k) const;
   void buildStructure();
+  void buildHessianStructure();
+  /// Spline coordinates and the Lagrangian-gradient pieces per sample at the last
+  /// exactDerivatives() point, into coords_ and rowBasis_ (costBasis_ is filled there).
+  void elementGradients(double tf);
+  void updateElements(const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd& lambda);
+  void assembleHessian(double tf, const Eigen::VectorXd& lambda,
+                       Eigen::Ref<Eigen::VectorXd> values);
   void finiteDifferenceDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
                                    Eigen::Ref<Eigen::VectorXd> jacValues);
   void exactDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
@@ -133,6 +160,21 @@ class PointToPointProblem final : public solvers::NlpProblem {
   CostSample costSample_;
   CostGradient costGradient_;
   Eigen::VectorXd fdValues_, fdPlus_, fdMinus_;
+  // partitioned Hessian; a knot span is the set of samples with the same first control point
+  int elementSize_ = 0;
+  std::vector<solvers::Sr1Matrix> elements_;
+  /// per span: local variables as (joint, r) with r < 0 for t_f, and their columns of x
+  std::vector<std::vector<Entry>> spanLocals_;
+  std::vector<std::vector<int>> spanColumns_;
+  std::vector<std::vector<int>> spanPositions_;  ///< L x L, position in hessianStructure_
+  std::vector<int> finalTimePositions_;          ///< (t_f, column) per column of x
+  std::vector<solvers::SparseEntry> hessianStructure_;
+  Eigen::MatrixXd costBasis_, rowBasis_, coords_;  ///< at the latest derivative point
+  Eigen::MatrixXd prevCostBasis_, prevRowBasis_, prevCoords_;
+  Eigen::MatrixXd gNew_, gOld_, localA_, localBA_, localM_;
+  Eigen::VectorXd prevX_, hessianGrad_, hessianJac_;
+  bool hessianStarted_ = false;
+  HessianUpdates hessianUpdates_;
   double evaluationTime_ = 0.0;
   double objectiveScale_ = 1.0;
 };

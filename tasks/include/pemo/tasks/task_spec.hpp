@@ -77,6 +77,13 @@ struct VerifySpec {
   double tolerance = 1e-6;  ///< normalized violation accepted on the dense grid
 };
 
+/// Where a backend that takes second derivatives (Ipopt) gets them; NLopt's SLSQP keeps its
+/// own dense BFGS matrix either way.
+enum class HessianApproximation {
+  LimitedMemory,   ///< the backend's own limited-memory quasi-Newton (Ipopt's L-BFGS)
+  PartitionedSr1,  ///< one SR1 matrix per sample, from pemo (see PointToPointProblem)
+};
+
 /// Everything needed to build and solve the task except the model itself.
 struct TaskSpec {
   std::string file;             ///< the problem file (for messages and relative paths)
@@ -94,6 +101,7 @@ struct TaskSpec {
   /// Central finite differences instead of the exact derivatives; kept only so `pemo bench`
   /// can show what exact derivatives buy.
   bool finiteDifferences = false;
+  HessianApproximation hessian = HessianApproximation::LimitedMemory;
   VerifySpec verify;
 };
 

@@ -1,0 +1,220 @@
+// The partitioned quasi-Newton Hessian of PointToPointProblem (see its header). Ipopt with its
+// limited-memory BFGS needs about 1 500 iterations on the joint-load task: six pairs cannot
+// hold the curvature of a hundred samples. A sample's Lagrangian terms depend on only 3J spline
+// coordinates (and t_f), so one small matrix per sample learns its curvature from few steps.
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "pemo/tasks/point_to_point.hpp"
+
+#include "pemo/core/error.hpp"
+#include "problem_helpers.hpp"
+
+namespace pemo::tasks {
+
+using detail::basisAt;
+
+bool PointToPointProblem::hasHessian() const {
+  return spec_.hessian == HessianApproximation::PartitionedSr1;
+}
+
+void PointToPointProblem::buildHessianStructure() {
+  if (!hasHessian()) return;
+  const int J = model_.nq();
+  const int p = basis_.degree();
+  const int S = samples_.numSamples();
+  const int spans = basis_.numControlPoints() - p;
+  spanLocals_.assign(static_cast<std::size_t>(spans), {});
+  spanColumns_.assign(static_cast<std::size_t>(spans), {});
+  std::map<std::pair<int, int>, int> position;  // (row, col) of the lower triangle
+  for (int span = 0; span < spans; ++span) {
+    auto& locals = spanLocals_[static_cast<std::size_t>(span)];
+    auto& columns = spanColumns_[static_cast<std::size_t>(span)];
+    for (int j = 0; j < J; ++j)
+      for (int r = 0; r <= p; ++r) {
+        const int col = boundary_.freeIndex(j, span + r);
+        if (col < 0) continue;
+        locals.push_back({j, r});
+        columns.push_back(col);
+      }
+    if (finalTimeIndex_ >= 0) {
+      locals.push_back({-1, -1});
+      columns.push_back(finalTimeIndex_);
+    }
+    for (const int a : columns)
+      for (const int b : columns)
+        if (a >= b) position.emplace(std::make_pair(a, b), 0);
+  }
+  hessianStructure_.clear();
+  for (auto& [entry, index] : position) {
+    index = static_cast<int>(hessianStructure_.size());
+    hessianStructure_.push_back({entry.first, entry.second});
+  }
+  std::size_t widest = 0;
+  spanPositions_.assign(static_cast<std::size_t>(spans), {});
+  for (int span = 0; span < spans; ++span) {
+    const auto& columns = spanColumns_[static_cast<std::size_t>(span)];
+    auto& positions = spanPositions_[static_cast<std::size_t>(span)];
+    for (const int a : columns)
+      for (const int b : columns)
+        positions.push_back(position.count({a, b}) ? position.at({a, b}) : position.at({b, a}));
+    widest = std::max(widest, columns.size());
+  }
+  finalTimePositions_.assign(static_cast<std::size_t>(numVariables_), -1);
+  if (finalTimeIndex_ >= 0)
+    for (int col = 0; col < numVariables_; ++col) {
+      const auto it = position.find({finalTimeIndex_, col});
+      if (it != position.end()) finalTimePositions_[static_cast<std::size_t>(col)] = it->second;
+    }
+
+  const int E = elementSize_;
+  const auto L = static_cast<Eigen::Index>(widest);
+  elements_.assign(static_cast<std::size_t>(S), solvers::Sr1Matrix(E));
+  coords_.resize(E, S);
+  prevCoords_.resize(E, S);
+  prevCostBasis_.resize(E, S);
+  rowBasis_ = Eigen::MatrixXd::Zero(E, numConstraints());
+  prevRowBasis_ = rowBasis_;
+  gNew_.resize(E, S);
+  gOld_.resize(E, S);
+  localA_.resize(E, L);
+  localBA_.resize(E, L);
+  localM_.resize(L, L);
+  prevX_.resize(numVariables_);
+  hessianGrad_.resize(numVariables_);
+  hessianJac_.resize(static_cast<Eigen::Index>(structure_.size()));
+}
+
+void PointToPointProblem::elementGradients(double tf) {
+  const int J = model_.nq();
+  const int S = samples_.numSamples();
+  const bool freeTime = finalTimeIndex_ >= 0;
+  for (int k = 0; k < S; ++k) {
+    auto u = coords_.col(k);
+    u.head(J) = stateQ_.col(k);
+    u.segment(J, J) = tf * stateQd_.col(k);
+    u.segment(2 * J, J) = tf * tf * stateQdd_.col(k);
+    if (freeTime) u[3 * J] = tf;
+  }
+  const auto& lim = spec_.limits;
+  for (int row = 0; row < numConstraints(); ++row) {
+    const Row& w = rows_[row];
+    auto g = rowBasis_.col(row);
+    const int k = w.sample;
+    // Position and hull rows are linear in u (hull rows get exact terms in assembleHessian).
+    if (w.kind == RowKind::Velocity) {
+      const double scale = 1.0 / (tf * lim.velocity[w.joint]);
+      g[J + w.joint] = scale;
+      if (freeTime) g[3 * J] = -stateQd_(w.joint, k) * scale;
+    } else if (w.kind == RowKind::Torque) {
+      const auto d = dtau_[k].row(w.joint);
+      const double scale = 1.0 / lim.effort[w.joint];
+      g.head(J) = scale * d.head(J).transpose();
+      g.segment(J, J) = scale / tf * d.segment(J, J).transpose();
+      g.segment(2 * J, J) = scale / (tf * tf) * d.tail(J).transpose();
+      if (freeTime)
+        g[3 * J] = -scale / tf *
+                   (d.segment(J, J).dot(stateQd_.col(k)) + 2.0 * d.tail(J).dot(stateQdd_.col(k)));
+    }
+  }
+}
+
+void PointToPointProblem::updateElements(const Eigen::VectorXd& x, double objFactor,
+                                         const Eigen::VectorXd& lambda) {
+  if (hessianStarted_ && x != prevX_) {
+    // Both gradients at the multipliers of this call, so y is the change of one function.
+    gNew_.noalias() = objFactor * costBasis_;
+    gOld_.noalias() = objFactor * prevCostBasis_;
+    for (int row = 0; row < numConstraints(); ++row) {
+      const RowKind kind = rows_[row].kind;
+      if (kind != RowKind::Velocity && kind != RowKind::Torque) continue;
+      gNew_.col(rows_[row].sample) += lambda[row] * rowBasis_.col(row);
+      gOld_.col(rows_[row].sample) += lambda[row] * prevRowBasis_.col(row);
+    }
+    gNew_ -= gOld_;
+    prevCoords_ = coords_ - prevCoords_;
+    for (int k = 0; k < samples_.numSamples(); ++k) {
+      if (elements_[static_cast<std::size_t>(k)].update(prevCoords_.col(k), gNew_.col(k)))
+        ++hessianUpdates_.applied;
+      else
+        ++hessianUpdates_.skipped;
+    }
+  }
+  prevX_ = x;
+  prevCoords_.swap(coords_);
+  prevCostBasis_.swap(costBasis_);
+  prevRowBasis_.swap(rowBasis_);
+  hessianStarted_ = true;
+}
+
+void PointToPointProblem::evalHessian(const Eigen::VectorXd& x, double objFactor,
+                                      const Eigen::VectorXd& lambda,
+                                      Eigen::Ref<Eigen::VectorXd> values) {
+  if (!hasHessian()) throw InputError("point-to-point problem: no Hessian (limited memory)");
+  if (lambda.size() != numConstraints())
+    throw InputError("point-to-point problem: lambda has the wrong size");
+  detail::ScopedTimer timer(evaluationTime_);
+  exactDerivatives(x, hessianGrad_, hessianJac_);
+  const double tf = finalTime(x);
+  elementGradients(tf);
+  updateElements(x, objFactor, lambda);
+  assembleHessian(tf, lambda, values);
+}
+
+void PointToPointProblem::assembleHessian(double tf, const Eigen::VectorXd& lambda,
+                                          Eigen::Ref<Eigen::VectorXd> values) {
+  const int J = model_.nq();
+  values.setZero();
+  for (int k = 0; k < samples_.numSamples(); ++k) {
+    const auto& element = elements_[static_cast<std::size_t>(k)];
+    if (!element.started()) continue;
+    const Eigen::MatrixXd& B = element.matrix();
+    const auto span = static_cast<std::size_t>(samples_.first[k]);
+    const auto& locals = spanLocals_[span];
+    const auto L = static_cast<Eigen::Index>(locals.size());
+    auto A = localA_.leftCols(L);
+    A.setZero();
+    for (Eigen::Index a = 0; a < L; ++a) {
+      const Entry& en = locals[static_cast<std::size_t>(a)];
+      if (en.r < 0) {
+        A(3 * J, a) = 1.0;
+        continue;
+      }
+      A(en.joint, a) = basisAt(samples_.N[0], k, en.r);
+      A(J + en.joint, a) = basisAt(samples_.N[1], k, en.r);
+      A(2 * J + en.joint, a) = basisAt(samples_.N[2], k, en.r);
+    }
+    auto BA = localBA_.leftCols(L);
+    BA.noalias() = B * A;
+    auto M = localM_.topLeftCorner(L, L);
+    M.noalias() = A.transpose() * BA;
+    const auto& positions = spanPositions_[span];
+    for (Eigen::Index a = 0; a < L; ++a)
+      for (Eigen::Index b = 0; b <= a; ++b)
+        values[positions[static_cast<std::size_t>(a * L + b)]] += M(a, b);
+  }
+  if (finalTimeIndex_ < 0) return;
+  // Hull row h·d_j / (t_f q̇_max) with c = h·d_j: ∂²/∂d∂t_f = -h / (t_f² q̇_max) and
+  // ∂²/∂t_f² = 2c / (t_f³ q̇_max).
+  const auto& lim = spec_.limits;
+  const int tfPosition = finalTimePositions_[static_cast<std::size_t>(finalTimeIndex_)];
+  for (int row = 0; row < numConstraints(); ++row) {
+    const Row& w = rows_[row];
+    if (w.kind != RowKind::VelocityHull || lambda[row] == 0.0) continue;
+    const double scale = lambda[row] / (tf * tf * lim.velocity[w.joint]);
+    double c = 0.0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(hodograph_, w.sample); it;
+         ++it) {
+      const int cp = static_cast<int>(it.col());
+      c += it.value() * D_(w.joint, cp);
+      const int col = boundary_.freeIndex(w.joint, cp);
+      if (col >= 0)
+        values[finalTimePositions_[static_cast<std::size_t>(col)]] -= scale * it.value();
+    }
+    values[tfPosition] += 2.0 * scale * c / tf;
+  }
+}
+
+}  // namespace pemo::tasks

@@ -1,0 +1,176 @@
+// The partitioned quasi-Newton Hessian of the point-to-point problem: its structure, the exact
+// terms of the velocity hull rows, and that every element learns from the true change of its
+// gradient (the secant condition summed over the elements).
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "pemo/core/error.hpp"
+#include "pemo/tasks/point_to_point.hpp"
+#include "task_fixtures.hpp"
+
+namespace {
+
+using pemo::tasks::PointToPointProblem;
+
+Eigen::MatrixXd denseHessian(PointToPointProblem& problem, const Eigen::VectorXd& x,
+                             double objFactor, const Eigen::VectorXd& lambda) {
+  const auto structure = problem.hessianStructure();
+  Eigen::VectorXd values(static_cast<Eigen::Index>(structure.size()));
+  problem.evalHessian(x, objFactor, lambda, values);
+  const int n = problem.numVariables();
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t e = 0; e < structure.size(); ++e) {
+    H(structure[e].row, structure[e].col) += values[static_cast<Eigen::Index>(e)];
+    if (structure[e].row != structure[e].col)
+      H(structure[e].col, structure[e].row) += values[static_cast<Eigen::Index>(e)];
+  }
+  return H;
+}
+
+// ∇ of objFactor f + λᵀc from the exact first derivatives.
+Eigen::VectorXd lagrangianGradient(PointToPointProblem& problem, const Eigen::VectorXd& x,
+                                   double objFactor, const Eigen::VectorXd& lambda) {
+  const auto structure = problem.jacobianStructure();
+  Eigen::VectorXd grad(problem.numVariables()), jac(static_cast<Eigen::Index>(structure.size()));
+  problem.evalDerivatives(x, grad, jac);
+  grad *= objFactor;
+  for (std::size_t e = 0; e < structure.size(); ++e)
+    grad[structure[e].col] += lambda[structure[e].row] * jac[static_cast<Eigen::Index>(e)];
+  return grad;
+}
+
+constexpr const char* kSr1 = "solver.hessian=partitioned_sr1";
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+Eigen::VectorXd perturbedGuess(const PointToPointProblem& problem, std::mt19937& rng,
+                               bool freeTime) {
+  std::normal_distribution<double> noise(0.0, 0.05);
+  Eigen::VectorXd x = problem.initialGuess();
+  for (int v = 0; v < x.size(); ++v) x[v] += noise(rng);
+  if (freeTime) x[x.size() - 1] = 0.8;
+  return x;
+}
+
+TEST(TasksHessian, StructureIsTheLowerTriangleWithoutDuplicates) {
+  auto task = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {kSr1});
+  PointToPointProblem problem(task.model, task.spec, *task.cost);
+  ASSERT_TRUE(problem.hasHessian());
+  const auto structure = problem.hessianStructure();
+  std::set<std::pair<int, int>> seen;
+  const int n = problem.numVariables();
+  for (const auto& e : structure) {
+    EXPECT_GE(e.row, e.col);
+    EXPECT_LT(e.row, n);
+    EXPECT_GE(e.col, 0);
+    EXPECT_TRUE(seen.insert({e.row, e.col}).second) << e.row << ", " << e.col;
+  }
+  // t_f couples with every variable, and each diagonal entry is there.
+  for (int v = 0; v < n; ++v) {
+    EXPECT_TRUE(seen.count({n - 1, v})) << v;
+    EXPECT_TRUE(seen.count({v, v})) << v;
+  }
+}
+
+TEST(TasksHessian, LimitedMemoryByDefaultLeavesTheHessianToTheBackend) {
+  auto task = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml");
+  PointToPointProblem problem(task.model, task.spec, *task.cost);
+  EXPECT_FALSE(problem.hasHessian());
+  EXPECT_THROW(pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=exact"}),
+               pemo::InputError);
+}
+
+// With only velocity hull rows (linear but for 1 / t_f) the first call, which has no curvature
+// pairs yet, returns exactly their second derivatives: compare with central differences of the
+// exact gradient.
+TEST(TasksHessian, HullRowsGiveTheirExactSecondDerivatives) {
+  auto task = pemo::test::exampleTask(
+      "humanoid_arm/time_optimal.yaml",
+      {"constraints.torque=false", "constraints.velocity=false", "constraints.position=false",
+       "constraints.velocity_hull=true", kSr1});
+  PointToPointProblem problem(task.model, task.spec, *task.cost);
+  ASSERT_GT(problem.numConstraints(), 0);
+  std::mt19937 rng(3);
+  const Eigen::VectorXd x = perturbedGuess(problem, rng, true);
+  std::uniform_real_distribution<double> multiplier(-1.0, 1.0);
+  Eigen::VectorXd lambda(problem.numConstraints());
+  for (int r = 0; r < lambda.size(); ++r) lambda[r] = multiplier(rng);
+  const Eigen::MatrixXd H = denseHessian(problem, x, 0.0, lambda);
+  const int n = problem.numVariables();
+  Eigen::MatrixXd fd(n, n);
+  for (int v = 0; v < n; ++v) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[v] += h;
+    xm[v] -= h;
+    fd.col(v) = (lagrangianGradient(problem, xp, 0.0, lambda) -
+                 lagrangianGradient(problem, xm, 0.0, lambda)) /
+                (2 * h);
+  }
+  ASSERT_GT(fd.cwiseAbs().maxCoeff(), 1e-3);  // the t_f terms are there to check
+  EXPECT_LE((H - fd).cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff());
+}
+
+struct SecantCase {
+  std::string problem;
+  std::vector<std::string> overrides;
+  bool freeTime;
+  std::string label;
+};
+
+class TasksHessianSecant : public ::testing::TestWithParam<SecantCase> {};
+
+// One step from x0 to x1 at the same multipliers. Every element starts at zero, so when every
+// element applied its pair, H(x1) s = Σ_k A_kᵀ y_k must equal the change of the exact
+// Lagrangian gradient; a wrong element gradient, coordinate map or assembly breaks it.
+TEST_P(TasksHessianSecant, OneStepReproducesTheGradientChange) {
+  const auto& c = GetParam();
+  // Sampled velocity rows instead of the hull: the hull rows' exact terms meet the identity
+  // only to O(|s|²) (HullRowsGiveTheirExactSecondDerivatives checks them).
+  auto task = pemo::test::exampleTask(
+      c.problem,
+      with(c.overrides, {kSr1, "constraints.velocity_hull=false", "constraints.velocity=true"}));
+  PointToPointProblem problem(task.model, task.spec, *task.cost,
+                              {{0.123, pemo::tasks::LimitKind::Torque, 0}});
+  std::mt19937 rng(11);
+  const Eigen::VectorXd x0 = perturbedGuess(problem, rng, c.freeTime);
+  std::normal_distribution<double> step(0.0, 1e-4);
+  Eigen::VectorXd s(x0.size());
+  for (int v = 0; v < s.size(); ++v) s[v] = step(rng);
+  const Eigen::VectorXd x1 = x0 + s;
+  std::uniform_real_distribution<double> multiplier(-1.0, 1.0);
+  Eigen::VectorXd lambda(problem.numConstraints());
+  for (int r = 0; r < lambda.size(); ++r) lambda[r] = multiplier(rng);
+
+  denseHessian(problem, x0, 0.7, lambda);
+  const Eigen::MatrixXd H = denseHessian(problem, x1, 0.7, lambda);
+  const auto& updates = problem.hessianUpdates();
+  ASSERT_EQ(updates.skipped, 0) << updates.applied << " applied";
+  ASSERT_GT(updates.applied, 0);
+  const Eigen::VectorXd y =
+      lagrangianGradient(problem, x1, 0.7, lambda) - lagrangianGradient(problem, x0, 0.7, lambda);
+  const Eigen::VectorXd Hs = H * s;
+  ASSERT_GT(y.cwiseAbs().maxCoeff(), 0.0);
+  for (int v = 0; v < y.size(); ++v)
+    EXPECT_NEAR(Hs[v], y[v], 1e-6 * y.cwiseAbs().maxCoeff()) << "entry " << v;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PaperArm, TasksHessianSecant,
+    ::testing::Values(
+        SecantCase{"humanoid_arm/joint_load.yaml", {}, false, "joint_load_fixed_tf"},
+        SecantCase{"humanoid_arm/joint_load.yaml",
+                   {"trajectory.final_time={free: true, initial: 1.0}"},
+                   true,
+                   "joint_load_free_tf"},
+        SecantCase{"humanoid_arm/time_optimal.yaml", {}, true, "time_optimal_free_tf"},
+        SecantCase{"humanoid_arm/vertical_torque.yaml", {}, false, "vertical_torque_fixed_tf"}),
+    [](const auto& info) { return info.param.label; });
+
+}  // namespace
