@@ -17,7 +17,9 @@ namespace pemo::tasks {
 using detail::basisAt;
 
 bool PointToPointProblem::hasHessian() const {
-  return spec_.hessian == HessianApproximation::PartitionedSr1;
+  // The elements learn from exact gradients; a finite-difference run (kept to show what exact
+  // derivatives buy) must not get them through the back door.
+  return spec_.hessian == HessianApproximation::PartitionedSr1 && !spec_.finiteDifferences;
 }
 
 void PointToPointProblem::buildHessianStructure() {

@@ -84,6 +84,10 @@ TEST(TasksHessian, LimitedMemoryByDefaultLeavesTheHessianToTheBackend) {
   EXPECT_FALSE(problem.hasHessian());
   EXPECT_THROW(pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=exact"}),
                pemo::InputError);
+  // Finite-difference runs get no Hessian built from exact gradients.
+  auto fd = pemo::test::exampleTask("humanoid_arm/joint_load.yaml",
+                                    {kSr1, "solver.derivatives=finite_difference"});
+  EXPECT_FALSE(PointToPointProblem(fd.model, fd.spec, *fd.cost).hasHessian());
 }
 
 // With only velocity hull rows (linear but for 1 / t_f) the first call, which has no curvature
