@@ -95,6 +95,7 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   costGradient_ = cost.makeGradient();
   elementSize_ = 3 * J + (finalTimeIndex_ >= 0 ? 1 : 0);
   costBasis_ = Eigen::MatrixXd::Zero(elementSize_, S);
+  derivativeX_.resize(numVariables_);
   buildHessianStructure();
   x0_ = initialVariables();
   double f0 = 0.0;
@@ -269,6 +270,7 @@ void PointToPointProblem::evalValues(const Eigen::VectorXd& x, double& f,
 
 void PointToPointProblem::computeValues(const Eigen::VectorXd& x, double& f,
                                         Eigen::Ref<Eigen::VectorXd> c) {
+  derivativesCurrent_ = false;  // the per-sample state below is overwritten
   expand(x);
   const double tf = finalTime(x);
   const int S = samples_.numSamples();
@@ -427,6 +429,8 @@ void PointToPointProblem::exactDerivatives(const Eigen::VectorXd& x,
     }
     jacValues[static_cast<Eigen::Index>(e)] = v;
   }
+  derivativeX_ = x;
+  derivativesCurrent_ = true;
 }
 
 void PointToPointProblem::finiteDifferenceDerivatives(const Eigen::VectorXd& x,

@@ -148,6 +148,7 @@ void PointToPointProblem::updateElements(const Eigen::VectorXd& x, double objFac
   prevCoords_.swap(coords_);
   prevCostBasis_.swap(costBasis_);
   prevRowBasis_.swap(rowBasis_);
+  derivativesCurrent_ = false;  // costBasis_ now holds the previous point's
   hessianStarted_ = true;
 }
 
@@ -158,7 +159,8 @@ void PointToPointProblem::evalHessian(const Eigen::VectorXd& x, double objFactor
   if (lambda.size() != numConstraints())
     throw InputError("point-to-point problem: lambda has the wrong size");
   detail::ScopedTimer timer(evaluationTime_);
-  exactDerivatives(x, hessianGrad_, hessianJac_);
+  // Ipopt asks for the Jacobian at the same point just before: its pass is still in place.
+  if (!(derivativesCurrent_ && x == derivativeX_)) exactDerivatives(x, hessianGrad_, hessianJac_);
   const double tf = finalTime(x);
   elementGradients(tf);
   updateElements(x, objFactor, lambda);

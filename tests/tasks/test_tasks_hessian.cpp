@@ -121,6 +121,52 @@ TEST(TasksHessian, HullRowsGiveTheirExactSecondDerivatives) {
   EXPECT_LE((H - fd).cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff());
 }
 
+// evalHessian reuses the derivative pass of an evalDerivatives call at the same point; whatever
+// else was evaluated in between, the Hessian must come out the same as from a fresh pass.
+TEST(TasksHessian, SameValuesWhateverWasEvaluatedBefore) {
+  // A cost whose gradient changes with x (time_optimal's does not), and free t_f.
+  auto task = pemo::test::exampleTask("humanoid_arm/joint_load.yaml",
+                                      {kSr1, "trajectory.final_time={free: true, initial: 1.0}"});
+  PointToPointProblem fresh(task.model, task.spec, *task.cost);
+  PointToPointProblem reused(task.model, task.spec, *task.cost);
+  std::mt19937 rng(5);
+  const Eigen::VectorXd x0 = perturbedGuess(fresh, rng, true);
+  const Eigen::VectorXd x1 = perturbedGuess(fresh, rng, true);
+  const Eigen::VectorXd x2 = perturbedGuess(fresh, rng, true);
+  Eigen::VectorXd lambda(fresh.numConstraints());
+  std::uniform_real_distribution<double> multiplier(-1.0, 1.0);
+  for (int r = 0; r < lambda.size(); ++r) lambda[r] = multiplier(rng);
+  // The reference: an evaluation elsewhere before each call, so that every call makes its own
+  // derivative pass.
+  double f = 0.0;
+  Eigen::VectorXd c(fresh.numConstraints());
+  const auto reference = [&](const Eigen::VectorXd& x) {
+    fresh.evalValues(x + Eigen::VectorXd::Constant(x.size(), 0.01), f, c);
+    return denseHessian(fresh, x, 1.0, lambda);
+  };
+  const Eigen::MatrixXd H0 = reference(x0);
+  const Eigen::MatrixXd H1 = reference(x1);
+  const Eigen::MatrixXd H1again = reference(x1);
+  const Eigen::MatrixXd H2 = reference(x2);
+
+  lagrangianGradient(reused, x0, 1.0, lambda);  // derivative pass at x0, then reused
+  EXPECT_EQ(denseHessian(reused, x0, 1.0, lambda), H0);
+  lagrangianGradient(reused, x1, 1.0, lambda);
+  reused.evalValues(x2, f, c);  // overwrites the per-sample state of the pass at x1
+  EXPECT_EQ(denseHessian(reused, x1, 1.0, lambda), H1);
+  lagrangianGradient(reused, x1, 1.0, lambda);
+  EXPECT_EQ(denseHessian(reused, x1, 1.0, lambda), H1again);
+
+  // A second call at the same point, with no derivative pass between, must not reuse buffers
+  // the first one has swapped away (they hold x0's pieces); the next update shows it.
+  PointToPointProblem twice(task.model, task.spec, *task.cost);
+  denseHessian(twice, x0, 1.0, lambda);
+  lagrangianGradient(twice, x1, 1.0, lambda);
+  denseHessian(twice, x1, 1.0, lambda);
+  EXPECT_EQ(denseHessian(twice, x1, 1.0, lambda), H1again);
+  EXPECT_EQ(denseHessian(twice, x2, 1.0, lambda), H2);
+}
+
 struct SecantCase {
   std::string problem;
   std::vector<std::string> overrides;

@@ -173,6 +173,9 @@ class PointToPointProblem final : public solvers::NlpProblem {
   Eigen::MatrixXd prevCostBasis_, prevRowBasis_, prevCoords_;
   Eigen::MatrixXd gNew_, gOld_, localA_, localBA_, localM_;
   Eigen::VectorXd prevX_, hessianGrad_, hessianJac_;
+  /// exactDerivatives() ran at derivativeX_ and nothing has overwritten its per-sample state
+  Eigen::VectorXd derivativeX_;
+  bool derivativesCurrent_ = false;
   bool hessianStarted_ = false;
   HessianUpdates hessianUpdates_;
   double evaluationTime_ = 0.0;
