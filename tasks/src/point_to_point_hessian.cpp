@@ -29,11 +29,11 @@ void PointToPointProblem::buildHessianStructure() {
   const int S = samples_.numSamples();
   const int spans = basis_.numControlPoints() - p;
   spanLocals_.assign(static_cast<std::size_t>(spans), {});
-  spanColumns_.assign(static_cast<std::size_t>(spans), {});
+  std::vector<std::vector<int>> spanColumns(static_cast<std::size_t>(spans));
   std::map<std::pair<int, int>, int> position;  // (row, col) of the lower triangle
   for (int span = 0; span < spans; ++span) {
     auto& locals = spanLocals_[static_cast<std::size_t>(span)];
-    auto& columns = spanColumns_[static_cast<std::size_t>(span)];
+    auto& columns = spanColumns[static_cast<std::size_t>(span)];
     for (int j = 0; j < J; ++j)
       for (int r = 0; r <= p; ++r) {
         const int col = boundary_.freeIndex(j, span + r);
@@ -57,7 +57,7 @@ void PointToPointProblem::buildHessianStructure() {
   std::size_t widest = 0;
   spanPositions_.assign(static_cast<std::size_t>(spans), {});
   for (int span = 0; span < spans; ++span) {
-    const auto& columns = spanColumns_[static_cast<std::size_t>(span)];
+    const auto& columns = spanColumns[static_cast<std::size_t>(span)];
     auto& positions = spanPositions_[static_cast<std::size_t>(span)];
     for (const int a : columns)
       for (const int b : columns)

@@ -163,9 +163,8 @@ class PointToPointProblem final : public solvers::NlpProblem {
   // partitioned Hessian; a knot span is the set of samples with the same first control point
   int elementSize_ = 0;
   std::vector<solvers::Sr1Matrix> elements_;
-  /// per span: local variables as (joint, r) with r < 0 for t_f, and their columns of x
+  /// per span: local variables as (joint, r), r < 0 for t_f
   std::vector<std::vector<Entry>> spanLocals_;
-  std::vector<std::vector<int>> spanColumns_;
   std::vector<std::vector<int>> spanPositions_;  ///< L x L, position in hessianStructure_
   std::vector<int> finalTimePositions_;          ///< (t_f, column) per column of x
   std::vector<solvers::SparseEntry> hessianStructure_;
