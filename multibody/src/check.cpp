@@ -16,6 +16,10 @@ void checkData(const Model& model, const Data& data, const char* function) {
                      std::to_string(data.tau.size()) + " joints, this one has " +
                      std::to_string(model.nq()));
   }
+  if (!kernelPathAvailable(data.kernel)) {
+    throw InputError(std::string(function) + ": Data asks for the " + toString(data.kernel) +
+                     " kernel path, which this build or CPU cannot run");
+  }
 }
 
 void checkVector(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& x, const char* name,

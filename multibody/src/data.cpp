@@ -46,6 +46,7 @@ Data::Data(const Model& model) {
       throw InputError(name + ": joint '" + joint.name + "': axis is not a unit vector");
     }
   }
+  kernel = defaultKernelPath();
   tau = Eigen::VectorXd::Zero(n);
   wrench.assign(n, Vector6d::Zero());
   Qc.assign(n, Vector7d::Zero());
@@ -86,6 +87,17 @@ Data::Data(const Model& model) {
     k.revolute = joint.type == JointType::Revolute;
     k.atParentOrigin = k.revolute && k.originOffset == Eigen::Vector3d::Zero();
     k.parentRevolute = joint.parent < 0 || model.joints[joint.parent].type == JointType::Revolute;
+    const Eigen::Matrix3d c = k.originRotation.matrix();
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row < 3; ++row) {
+        k.lanes.C[col][row] = c(row, col);
+        k.lanes.Ct[col][row] = c(col, row);
+        k.lanes.A[col][row] = a(row, col);
+        k.lanes.inertia[col][row] = k.inertiaOrigin(row, col);
+      }
+      k.lanes.offset[col] = k.originOffset[col];
+      k.lanes.mc[col] = k.mc[col];
+    }
   }
 
   // Derivative pass: one node per joint; a rotor is folded into its joint's node.

@@ -64,8 +64,11 @@ KDL::Chain toKdlChain(const Model& model) {
   return chain;
 }
 
-void torques(benchmark::State& st, const Model* model) {
+// The recursion runs on the kernel path Data picks (AVX2 where the CPU has it); the
+// *_portable rows force the portable path in the same run.
+void torques(benchmark::State& st, const Model* model, KernelPath path) {
   Data data(*model);
+  data.kernel = path;
   const State s = randomState(model->nq());
   for (auto _ : st) {
     computeTorques(*model, data, s.q, s.qd, s.qdd);
@@ -73,8 +76,9 @@ void torques(benchmark::State& st, const Model* model) {
   }
 }
 
-void torquesAndWrenches(benchmark::State& st, const Model* model) {
+void torquesAndWrenches(benchmark::State& st, const Model* model, KernelPath path) {
   Data data(*model);
+  data.kernel = path;
   const State s = randomState(model->nq());
   for (auto _ : st) {
     computeInverseDynamics(*model, data, s.q, s.qd, s.qdd);
@@ -134,8 +138,15 @@ int main(int argc, char** argv) {
   for (const Case& c : all) {
     const Model* m = &c.model;
     const std::string tag = "/" + c.name + "/N=" + std::to_string(m->nq());
-    benchmark::RegisterBenchmark(("Torques" + tag).c_str(), torques, m);
-    benchmark::RegisterBenchmark(("TorquesAndWrenches" + tag).c_str(), torquesAndWrenches, m);
+    const KernelPath best = Data(*m).kernel;
+    benchmark::RegisterBenchmark(("Torques" + tag).c_str(), torques, m, best);
+    benchmark::RegisterBenchmark(("TorquesAndWrenches" + tag).c_str(), torquesAndWrenches, m, best);
+    if (best != KernelPath::Portable) {
+      benchmark::RegisterBenchmark(("Torques_portable" + tag).c_str(), torques, m,
+                                   KernelPath::Portable);
+      benchmark::RegisterBenchmark(("TorquesAndWrenches_portable" + tag).c_str(),
+                                   torquesAndWrenches, m, KernelPath::Portable);
+    }
     benchmark::RegisterBenchmark(("Derivatives_TauAndOneWrench" + tag).c_str(), derivatives, m);
     benchmark::RegisterBenchmark(("KDL_ChainIdSolver_RNE" + tag).c_str(), kdlRne, m);
   }

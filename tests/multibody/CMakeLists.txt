@@ -23,6 +23,10 @@ pemo_add_gtest(test_mb_identities
   SOURCES test_mb_identities.cpp ${_mb_support}
   LIBS pemo::multibody)
 
+pemo_add_gtest(test_mb_kernel_paths
+  SOURCES test_mb_kernel_paths.cpp ${_mb_support}
+  LIBS pemo::multibody)
+
 # The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
 # away from ASan while ASan's free() still gets the pointers: not under asan or fuzz.
 if(NOT PEMO_SANITIZED)
@@ -35,3 +39,13 @@ endif()
 # The recursions' inlined sin/cos is internal to the module: test it through its header.
 pemo_add_gtest(test_mb_sincos SOURCES test_mb_sincos.cpp LIBS pemo::multibody)
 target_include_directories(test_mb_sincos PRIVATE ${PROJECT_SOURCE_DIR}/multibody/src)
+
+# The dynamics recursion has a portable and an AVX2 path (docs/multibody.md); Data takes the
+# AVX2 one where the CPU has it. The reference suites run once more on the portable path.
+foreach(_suite test_mb_kdl test_mb_identities test_mb_allocation)
+  if(TARGET ${_suite})
+    gtest_discover_tests(${_suite} DISCOVERY_MODE PRE_TEST TEST_PREFIX "portable."
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                         PROPERTIES ENVIRONMENT "PEMO_KERNEL=portable")
+  endif()
+endforeach()

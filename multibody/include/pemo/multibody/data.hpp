@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pemo/multibody/fixed_rotation.hpp"
+#include "pemo/multibody/kernel_path.hpp"
 #include "pemo/multibody/model.hpp"
 
 namespace pemo::multibody {
@@ -44,20 +45,24 @@ struct Data {
   std::vector<int> wrenchJoints;  ///< joints whose wrench derivatives are filled, in this order
   std::vector<Matrix6Xd> dwrench_dq, dwrench_dqd, dwrench_dqdd;  ///< per wrenchJoints, 6 x N
 
+  /// Code path of the dynamics recursion; defaultKernelPath() at construction. Both paths
+  /// give the same results to rounding; set it to compare them.
+  KernelPath kernel = KernelPath::Portable;
+
   // ---- workspace (implementation detail; layout may change) -----------------------------
   /// Per-subsystem state of the projection-equation recursion. The recursion works in the
   /// subsystem frame turned so that the joint axis is its z axis (an "axis frame"): the joint
   /// motion is then a plain rotation about z or a shift along z.
   struct Subsystem {
-    Eigen::Matrix3d Rnp;    ///< rotation parent frame -> this frame (mass matrix pass)
-    Eigen::Vector3d rpn;    ///< this frame's origin in the parent frame [m] (mass matrix pass)
-    double c = 1, s = 0;    ///< cos q, sin q of a revolute joint
-    Eigen::Vector3d r;      ///< origin in the parent's axis frame [m]
-    Eigen::Vector3d w;      ///< angular velocity (axis frame)
-    Eigen::Vector3d a, dw;  ///< absolute acceleration of the origin, angular acceleration
-    /// Accumulated _nQ^c = (force, moment about the origin, tau), axis frame.
-    Eigen::Vector3d f, m;
-    double tau = 0;
+    Eigen::Matrix3d Rnp;  ///< rotation parent frame -> this frame (mass matrix pass)
+    Eigen::Vector3d rpn;  ///< this frame's origin in the parent frame [m] (mass matrix pass)
+    double c = 1, s = 0;  ///< cos q, sin q of a revolute joint
+    // 3-vectors of the recursion, axis frame, padded to 4 lanes (the last one 0) so that
+    // the AVX2 path moves each in one register: origin in the parent's axis frame [m],
+    // angular velocity, absolute acceleration of the origin, angular acceleration, and the
+    // accumulated _nQ^c (force, moment about the origin).
+    alignas(32) double r[4]{}, w[4]{}, a[4]{}, dw[4]{}, f[4]{}, m[4]{};
+    double tau = 0;  ///< accumulated joint force of _nQ^c
   };
   std::vector<Subsystem> sub;
   /// Per-joint constants of the recursion in one record per joint (one joint's step reads
@@ -74,6 +79,11 @@ struct Data {
     bool revolute = true, parentRevolute = true;
     /// Revolute joint whose origin is the parent's (a spherical wrist): no lever arm terms.
     bool atParentOrigin = false;
+    /// C, C^T, A and the inertia as columns, and the offset and m c, padded to 4 lanes
+    /// (x, y, z, 0) for the AVX2 path.
+    struct alignas(32) Lanes {
+      double C[3][4], Ct[3][4], A[3][4], inertia[3][4], offset[4], mc[4];
+    } lanes{};
   };
   std::vector<JointConstants> recursion;
   std::vector<Matrix7Xd> Fn;  ///< dy_n/dqd (7 x N) for the mass matrix

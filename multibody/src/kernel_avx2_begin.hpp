@@ -1,0 +1,11 @@
+// No include guard: opens a region whose functions are compiled for AVX2 and FMA, with
+// products and sums fused (Clang fuses within an expression by default; GCC's ISO mode does
+// not); close it with kernel_avx2_end.hpp. Include every header the region needs before it,
+// so that only the code written inside gets the target.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#pragma GCC optimize("fp-contract=fast")
+#endif
