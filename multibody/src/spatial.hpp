@@ -30,23 +30,21 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& x) {
   return s;
 }
 
-/// B = (v×*) I - I (v×) for a spatial inertia I = [m E, -h~; h~, theta] at the origin.
+/// b = B = (v×*) I - I (v×) for a spatial inertia I = [m E, -h~; h~, theta] at the origin.
 /// With P = I (v×) and (v×*) = -(v×)^T, B = -(P + P^T). Writing v = (u, w) and using
 /// a~ b~ = b a^T - (a.b) E for the skew products, the blocks are
 ///   B11 = 0,  B12 = B21^T = (h × w - m u)~,
 ///   B22 = -(theta w~ + (theta w~)^T) - (u h^T + h u^T) + 2 (h.u) E.
-inline Matrix6d velocityProductMatrix(double m, const Eigen::Vector3d& h,
-                                      const Eigen::Matrix3d& theta, const Vector6d& v) {
+inline void velocityProductMatrix(Matrix6d& b, double m, const Eigen::Vector3d& h,
+                                  const Eigen::Matrix3d& theta, const Vector6d& v) {
   const Eigen::Vector3d u = v.head<3>(), w = v.tail<3>();
   const Eigen::Matrix3d tw = theta * skew(w);
   const Eigen::Matrix3d uh = u * h.transpose();
-  Matrix6d b;
   b.topLeftCorner<3, 3>().setZero();
   b.topRightCorner<3, 3>() = skew(h.cross(w) - m * u);
   b.bottomLeftCorner<3, 3>() = b.topRightCorner<3, 3>().transpose();
   b.bottomRightCorner<3, 3>() = -(tw + tw.transpose() + uh + uh.transpose());
   b.bottomRightCorner<3, 3>().diagonal().array() += 2.0 * h.dot(u);
-  return b;
 }
 
 }  // namespace pemo::multibody::detail
