@@ -5,6 +5,7 @@
 #include <exception>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/evaluator.hpp"
@@ -70,6 +71,19 @@ void settle(const Evaluator& evaluator, const SolverOptions& options, SolveResul
   }
 }
 
+// Empty when `dual` is empty or fits the problem; otherwise one line saying what is wrong.
+std::string findDualDefect(const DualStart& dual, int n, int m) {
+  if (dual.empty()) return {};
+  if (dual.constraintMultipliers.size() != m || dual.boundMultipliers.size() != n) {
+    return "dual start: " + std::to_string(dual.constraintMultipliers.size()) + " constraint and " +
+           std::to_string(dual.boundMultipliers.size()) + " bound multipliers, expected " +
+           std::to_string(m) + " and " + std::to_string(n);
+  }
+  if (!dual.constraintMultipliers.allFinite() || !dual.boundMultipliers.allFinite())
+    return "dual start: multipliers must be finite";
+  return {};
+}
+
 }  // namespace
 
 void Solver::checkOptions(const SolverOptions& options) const {
@@ -91,11 +105,14 @@ void Solver::checkOptions(const SolverOptions& options) const {
   }
 }
 
-SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options) {
+SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,
+                          const DualStart& dual) {
   checkOptions(options);
   SolveResult result;
   result.solver = name_;
-  const std::string defect = detail::findProblemDefect(problem);
+  std::string defect = detail::findProblemDefect(problem);
+  if (defect.empty())
+    defect = findDualDefect(dual, problem.numVariables(), problem.numConstraints());
   if (!defect.empty()) {
     result.status = SolveStatus::InvalidProblem;
     result.message = defect;
@@ -116,7 +133,7 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options) {
     }
   }
 
-  doSolve(evaluator, options, result);
+  doSolve(evaluator, options, dual, result);
   const StopReason stop = evaluator.stopReason();
   if (stop == StopReason::Exception && !isPemoError(evaluator.exception()))
     std::rethrow_exception(evaluator.exception());
@@ -129,6 +146,11 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options) {
   const bool failed = stop == StopReason::Exception || stop == StopReason::NonFinite;
   const bool kept =
       failed && evaluator.lastFinitePoint(result.x, result.objective, result.maxViolation);
+  if (kept) {
+    // The backend's multipliers belong to its own final point, not to this one.
+    result.constraintMultipliers.resize(0);
+    result.boundMultipliers.resize(0);
+  }
   if (!kept && stop == StopReason::Exception) {
     result.objective = std::numeric_limits<double>::quiet_NaN();
     result.maxViolation = std::numeric_limits<double>::infinity();

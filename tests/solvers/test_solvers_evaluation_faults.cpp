@@ -93,6 +93,7 @@ TEST_P(SolversEvaluationFaults, NanMidSolveKeepsTheLastFinitePoint) {
   EXPECT_EQ(result.x[0], lastFinite);
   EXPECT_LE(result.x[0], 1.0);
   EXPECT_DOUBLE_EQ(result.objective, std::pow(lastFinite - 3, 2));
+  EXPECT_EQ(result.boundMultipliers.size(), 0) << "multipliers of another point";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, SolversEvaluationFaults, ::testing::ValuesIn(solverNames()));

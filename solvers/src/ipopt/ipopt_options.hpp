@@ -10,6 +10,16 @@
 
 namespace pemo::solvers::detail {
 
+/// Ipopt options pemo sets for a solve with a dual start (Solver::solve's DualStart): with
+/// warm_start_init_point Ipopt takes the multipliers from get_starting_point instead of its own
+/// estimate, warm_start_bound_push and warm_start_mult_bound_push say how far x (and the slacks,
+/// which default to the same push) and the bound multipliers are moved into the interior, and
+/// a small mu_init keeps a monotone barrier from starting on the central path of mu = 0.1.
+inline constexpr const char* kWarmStartInitPoint = "warm_start_init_point";
+inline constexpr const char* kWarmStartBoundPush = "warm_start_bound_push";
+inline constexpr const char* kWarmStartMultBoundPush = "warm_start_mult_bound_push";
+inline constexpr const char* kMuInit = "mu_init";
+
 /// Serializes everything that touches Ipopt: with MUMPS (Debian's build) Ipopt keeps global
 /// state, so two solves in one process must not overlap.
 std::mutex& ipoptMutex();

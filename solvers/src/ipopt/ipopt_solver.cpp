@@ -87,6 +87,17 @@ SolveStatus mapStatus(Ipopt::ApplicationReturnStatus code, bool feasible) {
   }
 }
 
+// Warm-start values, measured on the refinement rounds of the paper's tasks (docs/benchmarks.md).
+// The new rows of a round are violated at its start, so the start is not near-optimal: moving x,
+// the slacks and the multipliers 1e-2 into the interior (Ipopt's cold bound_push) took fewer
+// iterations than 1e-3, 1e-6 or 1e-9. mu_init acts only with mu_strategy monotone (Ipopt's
+// default with an exact Hessian, i.e. solver.hessian: partitioned_sr1), where 0.1 drives the
+// iterate away from the start (time_optimal: 155 + 337 iterations in rounds 2 and 3, 22 + 23
+// with 1e-6); with limited-memory Ipopt picks mu adaptively and ignores it.
+constexpr double kWarmBoundPush = 1e-2;
+constexpr double kWarmMultBoundPush = 1e-2;
+constexpr double kWarmMuInit = 1e-6;
+
 class IpoptSolver final : public Solver {
  public:
   IpoptSolver() : Solver("ipopt") {}
@@ -99,7 +110,8 @@ class IpoptSolver final : public Solver {
     checkIpoptOption(key, value);
   }
 
-  void doSolve(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) override {
+  void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
+               SolveResult& result) override {
     std::lock_guard<std::mutex> lock(ipoptMutex());
     // A fresh application per solve: nothing of a previous solve (options, warm start,
     // journals) can leak into this one.
@@ -113,6 +125,12 @@ class IpoptSolver final : public Solver {
     if (options.printLevel == 0) list.SetStringValue("sb", "yes");
     list.SetStringValue("hessian_approximation",
                         evaluator.hasHessian() ? "exact" : "limited-memory");
+    if (!dual.empty()) {
+      list.SetStringValue(kWarmStartInitPoint, "yes");
+      list.SetNumericValue(kWarmStartBoundPush, kWarmBoundPush);
+      list.SetNumericValue(kWarmStartMultBoundPush, kWarmMultBoundPush);
+      list.SetNumericValue(kMuInit, kWarmMuInit);
+    }
     // Pass-through last, so a user's ipopt.* overrides pemo's choices above.
     const std::size_t prefix = std::string(options::kIpoptPrefix).size();
     for (const auto& [key, value] : options.backendOptions) {
@@ -126,7 +144,7 @@ class IpoptSolver final : public Solver {
       throw SolverError(std::string("ipopt: initialization failed (") + returnName(init) + ")");
     }
 
-    Ipopt::SmartPtr<PemoTnlp> tnlp = new PemoTnlp(evaluator);
+    Ipopt::SmartPtr<PemoTnlp> tnlp = new PemoTnlp(evaluator, dual);
     const Ipopt::ApplicationReturnStatus code =
         app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));
 
@@ -144,6 +162,8 @@ class IpoptSolver final : public Solver {
           "ipopt's restoration phase failed: it found no step that reduces the constraint "
           "violation";
     result.x = tnlp->x();
+    result.constraintMultipliers = tnlp->constraintMultipliers();
+    result.boundMultipliers = tnlp->boundMultipliers();
     result.iterations = tnlp->iterations();
   }
 };

@@ -34,9 +34,23 @@ bool PemoTnlp::get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number*
   return true;
 }
 
-bool PemoTnlp::get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
-                                  Number*) {
+bool PemoTnlp::get_starting_point(Index n, bool, Number* x, bool initZ, Number* zL, Number* zU,
+                                  Index m, bool initLambda, Number* lambda) {
   std::copy_n(evaluator_.initialGuess().data(), n, x);
+  // Ipopt asks for multipliers only with warm_start_init_point, which a user may also set
+  // without a dual start: then they start at 0 and Ipopt pushes them into the interior.
+  const bool given = !dual_.empty();
+  if (initZ) {
+    // z = zU - zL, both >= 0 in Ipopt.
+    for (Index i = 0; i < n; ++i) {
+      const double z = given ? dual_.boundMultipliers[i] : 0.0;
+      zL[i] = std::max(-z, 0.0);
+      zU[i] = std::max(z, 0.0);
+    }
+  }
+  if (initLambda) {
+    for (Index j = 0; j < m; ++j) lambda[j] = given ? dual_.constraintMultipliers[j] : 0.0;
+  }
   return true;
 }
 
@@ -84,11 +98,16 @@ bool PemoTnlp::eval_h(Index, const Number* x, bool, Number objFactor, Index, con
   return true;
 }
 
-void PemoTnlp::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                                 const Number*, Index m, const Number* g, const Number*, Number,
-                                 const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
+void PemoTnlp::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* zL,
+                                 const Number* zU, Index m, const Number* g, const Number* lambda,
+                                 Number, const Ipopt::IpoptData*,
+                                 Ipopt::IpoptCalculatedQuantities*) {
   x_ = Eigen::Map<const Eigen::VectorXd>(x, n);
   finalViolation_ = evaluator_.maxViolation(x_, Eigen::Map<const Eigen::VectorXd>(g, m));
+  // Ipopt's Lagrangian is f + gᵀλ - zLᵀ(x - xL) - zUᵀ(xU - x), which is pemo's convention for λ
+  // and z = zU - zL.
+  lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  z_ = Eigen::Map<const Eigen::VectorXd>(zU, n) - Eigen::Map<const Eigen::VectorXd>(zL, n);
 }
 
 bool PemoTnlp::intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number,

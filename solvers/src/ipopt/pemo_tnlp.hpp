@@ -14,10 +14,17 @@ struct StopIpopt {};
 /// Ipopt's view of a pemo problem: every callback goes through the Evaluator.
 class PemoTnlp final : public Ipopt::TNLP {
  public:
-  explicit PemoTnlp(Evaluator& evaluator) : evaluator_(evaluator), x_(evaluator.initialGuess()) {}
+  /// `dual` (empty, or checked sizes m and n) starts the multipliers when Ipopt asks for them
+  /// (warm_start_init_point); it must outlive the solve.
+  PemoTnlp(Evaluator& evaluator, const DualStart& dual)
+      : evaluator_(evaluator), dual_(dual), x_(evaluator.initialGuess()) {}
 
   /// The final point (x0 when Ipopt never reached finalize_solution).
   const Eigen::VectorXd& x() const { return x_; }
+  /// Final multipliers in SolveResult's convention (empty when Ipopt never reached
+  /// finalize_solution).
+  const Eigen::VectorXd& constraintMultipliers() const { return lambda_; }
+  const Eigen::VectorXd& boundMultipliers() const { return z_; }
   /// Absolute max violation Ipopt's final point had according to pemo's bounds.
   double finalViolation() const { return finalViolation_; }
   /// Iterations Ipopt reported through intermediate_callback (restoration included).
@@ -54,7 +61,8 @@ class PemoTnlp final : public Ipopt::TNLP {
 
  private:
   Evaluator& evaluator_;
-  Eigen::VectorXd x_;
+  const DualStart& dual_;
+  Eigen::VectorXd x_, lambda_, z_;
   double finalViolation_ = 0.0;
   int iterations_ = 0;
 };

@@ -159,7 +159,9 @@ class NloptSolver final : public Solver {
     }
   }
 
-  void doSolve(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) override {
+  // NLopt has no API for multipliers, neither to read them nor to start from them.
+  void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart&,
+               SolveResult& result) override {
     const int n = evaluator.numVariables();
     OptPtr opt(nlopt_create(algorithm_, static_cast<unsigned>(n)), &nlopt_destroy);
     if (!opt) throw SolverError(name() + ": nlopt_create failed");

@@ -45,9 +45,20 @@ struct SolveResult {
   /// Final point, size n (x0 when the backend never ran). When an evaluation failed (NaN,
   /// exception) it is the last point whose objective and constraints were finite.
   Eigen::VectorXd x;
-  double objective = 0.0;     ///< f(x), re-evaluated by pemo
-  double maxViolation = 0.0;  ///< absolute max violation of bounds and constraints at x
-  int iterations = 0;         ///< backend iterations (NLopt: objective evaluations)
+  /// Multipliers at x, when the backend reports them (Ipopt); empty for backends without a
+  /// multiplier API (NLopt) and whenever x is not the backend's final point (a failed evaluation,
+  /// a rejected problem). The convention is pemo's, the same for every backend: at a KKT point
+  ///
+  ///     ∇f(x) + J(x)ᵀ λ + z = 0,
+  ///
+  /// λ_j > 0 when row j is held at its upper bound cUpper_j, λ_j < 0 at its lower bound, 0 when
+  /// the row is inactive (this λ is the one NlpProblem::evalHessian() weights ∇²c_j with), and
+  /// z_i > 0 at x_i's upper bound, z_i < 0 at its lower bound. Units: f per unit of c_j, of x_i.
+  Eigen::VectorXd constraintMultipliers;  ///< λ, size m
+  Eigen::VectorXd boundMultipliers;       ///< z, size n
+  double objective = 0.0;                 ///< f(x), re-evaluated by pemo
+  double maxViolation = 0.0;              ///< absolute max violation of bounds and constraints at x
+  int iterations = 0;                     ///< backend iterations (NLopt: objective evaluations)
   EvaluationCounts evaluations;
   double wallTime = 0.0;  ///< [s]
 
@@ -55,6 +66,17 @@ struct SolveResult {
   bool success() const {
     return status == SolveStatus::Solved || status == SolveStatus::Acceptable;
   }
+};
+
+/// A starting point for the multipliers of a solve, in SolveResult's sign convention, typically
+/// those of a previous solve of a similar problem (the primal start is the problem's
+/// initialGuess()). Both vectors empty: no dual start. Backends that cannot start from given
+/// multipliers (NLopt) ignore it; Ipopt warm-starts its interior point from it.
+struct DualStart {
+  Eigen::VectorXd constraintMultipliers;  ///< λ, size m
+  Eigen::VectorXd boundMultipliers;       ///< z, size n
+
+  bool empty() const { return constraintMultipliers.size() == 0 && boundMultipliers.size() == 0; }
 };
 
 }  // namespace pemo::solvers

@@ -43,13 +43,15 @@ class Solver {
   /// no known prefix, or a key with this backend's prefix is unknown or has an invalid value.
   void checkOptions(const SolverOptions& options) const;
 
-  /// Solves `problem` from its initial guess. Throws pemo::InputError for invalid options; an
+  /// Solves `problem` from its initial guess, and from the multipliers `dual` if the backend
+  /// can use them (Ipopt; a non-empty `dual` must have sizes m and n and be finite, otherwise
+  /// the status is InvalidProblem). Throws pemo::InputError for invalid options; an
   /// invalid problem (sizes, structure, bounds, x0) gives status InvalidProblem without running
   /// the backend; a pemo::Error thrown by an evaluation hook gives status EvaluationError with
   /// its message, any other exception from a hook is rethrown after the backend has returned.
   /// After a failed evaluation (exception, NaN) the result holds the last point whose values
   /// were finite. Backends that are not thread-safe (Ipopt) serialize themselves.
-  SolveResult solve(NlpProblem& problem, const SolverOptions& options);
+  SolveResult solve(NlpProblem& problem, const SolverOptions& options, const DualStart& dual = {});
 
  protected:
   explicit Solver(std::string name) : name_(std::move(name)) {}
@@ -61,10 +63,14 @@ class Solver {
   virtual std::vector<OptionInfo> doBackendOptions() const = 0;
   /// Check one pass-through option, `key` without the prefix; throw pemo::InputError if invalid.
   virtual void doCheckBackendOption(const std::string& key, const std::string& value) const = 0;
-  /// Run the backend. Set result.status (the mapped backend status), backendCode,
-  /// backendMessage, x (size n) and iterations; the rest is filled in by solve(). Evaluations
-  /// go through `evaluator`; when it returns false the backend must stop as soon as it can.
-  virtual void doSolve(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) = 0;
+  /// Run the backend from evaluator.initialGuess() and, if it can use them and `dual` is not
+  /// empty (then it is checked: sizes m and n, finite), from those multipliers. Set
+  /// result.status (the mapped backend status), backendCode, backendMessage, x (size n),
+  /// iterations and, if the backend has them, the multipliers; the rest is filled in by solve().
+  /// Evaluations go through `evaluator`; when it returns false the backend must stop as soon
+  /// as it can.
+  virtual void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
+                       SolveResult& result) = 0;
 
   std::string name_;
 };
