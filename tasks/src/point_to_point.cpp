@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "pemo/core/error.hpp"
 #include "pemo/multibody/derivatives.hpp"
@@ -223,6 +226,44 @@ bool PointToPointProblem::constrains(double tau, LimitKind kind, int joint) cons
     return r.kind == wanted && r.joint == joint &&
            std::abs(samples_.taus[r.sample] - tau) < kSameTime;
   });
+}
+
+Eigen::VectorXd PointToPointProblem::multipliersFrom(const PointToPointProblem& previous,
+                                                     const Eigen::VectorXd& lambda) const {
+  if (lambda.size() != previous.numConstraints())
+    throw InputError("point-to-point problem: " + std::to_string(lambda.size()) +
+                     " multipliers for " + std::to_string(previous.numConstraints()) + " rows");
+  // A row is (kind, joint, where): the sample time, or the hodograph point of a hull row.
+  struct Key {
+    RowKind kind;
+    int joint;
+    double where;
+  };
+  const auto keyOf = [](const PointToPointProblem& p, const Row& r) {
+    return Key{r.kind, r.joint,
+               r.kind == RowKind::VelocityHull ? static_cast<double>(r.sample)
+                                               : p.samples_.taus[r.sample]};
+  };
+  const auto before = [](const Key& a, const Key& b) {
+    if (a.kind != b.kind) return a.kind < b.kind;
+    if (a.joint != b.joint) return a.joint < b.joint;
+    return a.where < b.where - kSameTime;
+  };
+  std::vector<std::pair<Key, int>> old;
+  old.reserve(previous.rows_.size());
+  for (int r = 0; r < previous.numConstraints(); ++r)
+    old.push_back({keyOf(previous, previous.rows_[r]), r});
+  std::sort(old.begin(), old.end(),
+            [&](const auto& a, const auto& b) { return before(a.first, b.first); });
+  Eigen::VectorXd carried = Eigen::VectorXd::Zero(numConstraints());
+  for (int r = 0; r < numConstraints(); ++r) {
+    const Key key = keyOf(*this, rows_[r]);
+    const auto it = std::lower_bound(old.begin(), old.end(), key, [&](const auto& a, const Key& k) {
+      return before(a.first, k);
+    });
+    if (it != old.end() && !before(key, it->first)) carried[r] = lambda[it->second];
+  }
+  return carried;
 }
 
 double PointToPointProblem::finalTime(const Eigen::VectorXd& x) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "pemo/core/error.hpp"
@@ -95,10 +96,22 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
                     0.0,
                     0.0};
   Eigen::VectorXd x = first.initialGuess();
+  // The previous round's problem, kept to carry its multipliers over to the next round's rows.
+  std::unique_ptr<PointToPointProblem> previous;
   for (int round = 0;; ++round) {
-    PointToPointProblem problem(task.model, spec, *task.cost, extra);
+    auto owned = std::make_unique<PointToPointProblem>(task.model, spec, *task.cost, extra);
+    PointToPointProblem& problem = *owned;
     problem.setInitialGuess(x);
-    result.solve = solver->solve(problem, options);
+    // A round restarts from the previous solution; with its multipliers too (a backend that
+    // reports them), an interior-point backend need not find its way back from the central
+    // path. The variables are the same every round, so the bound multipliers carry over as is.
+    solvers::DualStart dual;
+    if (previous && result.solve.constraintMultipliers.size() > 0) {
+      dual.constraintMultipliers =
+          problem.multipliersFrom(*previous, result.solve.constraintMultipliers);
+      dual.boundMultipliers = result.solve.boundMultipliers;
+    }
+    result.solve = solver->solve(problem, options, dual);
     result.rounds = round + 1;
     result.constraintSamples = static_cast<int>(problem.sampleTaus().size());
     result.iterations += result.solve.iterations;
@@ -123,6 +136,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     log.info(note.str());
     extra.insert(extra.end(), added.begin(), added.end());
     x = result.solve.x;
+    previous = std::move(owned);
   }
   return result;
 }

@@ -40,3 +40,8 @@ pemo_add_gtest(test_tasks_hessian SOURCES test_tasks_hessian.cpp task_fixtures.c
                LIBS pemo::tasks)
 target_compile_definitions(test_tasks_hessian PRIVATE ${tasks_defs})
 add_dependencies(test_tasks_hessian pemo_cost_plugins)
+
+pemo_add_gtest(test_tasks_warm_start SOURCES test_tasks_warm_start.cpp task_fixtures.cpp
+               LIBS pemo::tasks)
+target_compile_definitions(test_tasks_warm_start PRIVATE ${tasks_defs})
+add_dependencies(test_tasks_warm_start pemo_cost_plugins)

@@ -91,6 +91,16 @@ class PointToPointProblem final : public solvers::NlpProblem {
   bool samplesLimit(LimitKind kind, int joint) const;
   /// True when the problem has a row for this limit at this sample time.
   bool constrains(double tau, LimitKind kind, int joint) const;
+  /// Multipliers for this problem's rows from `lambda` (size previous.numConstraints()), the
+  /// multipliers of `previous`, a problem of the same model and spec with fewer refinement rows:
+  /// a row that `previous` has too (the same kind and joint at the same sample time, or the same
+  /// hull point) keeps its multiplier, a new row gets 0. Rows are matched by what they constrain,
+  /// not by position: refinement samples sort in between the uniform ones, so every row after
+  /// the first new sample moves. Both problems minimize the same scaled objective (the scale
+  /// depends on the uniform samples only), so the multipliers need no rescaling.
+  /// @throws pemo::InputError when lambda has the wrong size.
+  Eigen::VectorXd multipliersFrom(const PointToPointProblem& previous,
+                                  const Eigen::VectorXd& lambda) const;
   /// The NLP minimizes objectiveScale() * J, with the scale 1 / max(1, |J(x0)|) at the paper's
   /// initial guess: a cost of thousands (N^2 s) then weighs like the normalized constraints,
   /// while small costs, whose optimum may be far larger than their start, are left alone.

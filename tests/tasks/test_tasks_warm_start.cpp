@@ -1,0 +1,89 @@
+// Warm starts across refinement rounds: the multipliers of one round's rows reach the same rows
+// of the next round's problem, and Ipopt restarted from a solution and its multipliers is quick.
+
+#include <gtest/gtest.h>
+
+#include "pemo/core/error.hpp"
+#include "pemo/solvers/registry.hpp"
+#include "pemo/tasks/point_to_point.hpp"
+#include "task_fixtures.hpp"
+
+namespace {
+
+using pemo::tasks::LimitKind;
+using pemo::tasks::PointToPointProblem;
+
+TEST(TasksWarmStart, MultipliersFollowTheirRowsNotTheirPositions) {
+  // joint_load: torque rows at the samples, then the velocity hull rows.
+  auto task = pemo::test::exampleTask("humanoid_arm/joint_load.yaml");
+  const std::vector<pemo::tasks::RefinementRow> first{{0.123, LimitKind::Torque, 0},
+                                                      {0.7005, LimitKind::Torque, 1}};
+  std::vector<pemo::tasks::RefinementRow> second = first;
+  second.push_back({0.123, LimitKind::Torque, 2});   // same time, another joint
+  second.push_back({0.0505, LimitKind::Torque, 1});  // a new time before all others
+  second.push_back({0.5005, LimitKind::Torque, 0});  // and one between them
+  PointToPointProblem previous(task.model, task.spec, *task.cost, first);
+  PointToPointProblem next(task.model, task.spec, *task.cost, second);
+  ASSERT_EQ(next.numConstraints(), previous.numConstraints() + 3);
+  EXPECT_EQ(next.objectiveScale(), previous.objectiveScale()) << "so no rescaling is needed";
+
+  // Each row's value at one x identifies it: a carried multiplier must equal the next problem's
+  // value of the row it lands on. The offset keeps carried values away from the 0 of new rows.
+  const Eigen::VectorXd x = previous.initialGuess();
+  double f = 0.0;
+  Eigen::VectorXd cPrevious(previous.numConstraints());
+  Eigen::VectorXd cNext(next.numConstraints());
+  previous.evalValues(x, f, cPrevious);
+  next.evalValues(x, f, cNext);
+  const double offset = 10.0;
+  const Eigen::VectorXd carried = next.multipliersFrom(previous, cPrevious.array() + offset);
+  ASSERT_EQ(carried.size(), next.numConstraints());
+  int kept = 0;
+  int fresh = 0;
+  for (int r = 0; r < next.numConstraints(); ++r) {
+    if (carried[r] == 0.0) {
+      ++fresh;
+    } else {
+      ++kept;
+      EXPECT_NEAR(carried[r] - offset, cNext[r], 1e-12) << "row " << r;
+    }
+  }
+  EXPECT_EQ(kept, previous.numConstraints());
+  EXPECT_EQ(fresh, 3);
+  // By position the rows would not match: the new sample at 0.0505 shifts all later rows.
+  EXPECT_GT((cNext.head(previous.numConstraints()) - cPrevious).lpNorm<Eigen::Infinity>(), 1e-3);
+
+  EXPECT_THROW(next.multipliersFrom(previous, Eigen::VectorXd::Zero(3)), pemo::InputError);
+}
+
+TEST(TasksWarmStart, IpoptFromItsOwnSolutionAndMultipliersTakesFarFewerIterations) {
+  // With pemo's partitioned SR1 Hessian Ipopt runs its monotone barrier, so a restart from x
+  // alone climbs back to mu = 0.1 and wanders off (441 iterations, more than the cold 79). With
+  // L-BFGS the restarted Hessian memory, not the barrier, dominates such a restart.
+  auto task =
+      pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=partitioned_sr1"});
+  auto ipopt = pemo::solvers::makeSolver("ipopt");
+  PointToPointProblem cold(task.model, task.spec, *task.cost);
+  const auto first = ipopt->solve(cold, task.spec.solverOptions);
+  ASSERT_TRUE(first.success()) << first.backendMessage;
+  ASSERT_EQ(first.constraintMultipliers.size(), cold.numConstraints());
+  ASSERT_EQ(first.boundMultipliers.size(), cold.numVariables());
+
+  PointToPointProblem primalOnly(task.model, task.spec, *task.cost);
+  primalOnly.setInitialGuess(first.x);
+  const auto restarted = ipopt->solve(primalOnly, task.spec.solverOptions);
+
+  PointToPointProblem warm(task.model, task.spec, *task.cost);
+  warm.setInitialGuess(first.x);
+  const auto second =
+      ipopt->solve(warm, task.spec.solverOptions,
+                   pemo::solvers::DualStart{first.constraintMultipliers, first.boundMultipliers});
+  ASSERT_TRUE(second.success()) << second.backendMessage;
+  EXPECT_NEAR(second.objective, first.objective, 1e-5 * first.objective);
+  EXPECT_LE(3 * second.iterations, first.iterations)
+      << "cold " << first.iterations << ", from x alone " << restarted.iterations << ", warm "
+      << second.iterations;
+  EXPECT_LE(4 * second.iterations, restarted.iterations);
+}
+
+}  // namespace
