@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "heap_policy.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/core/exit_status.hpp"
 #include "pemo/core/version.hpp"
@@ -25,6 +26,7 @@ int usageError(pemo::Log& log, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pemo::app::keepSolverWorkspaceMapped();
   pemo::app::Context ctx;
   CLI::App app{
       "pemo - optimal point-to-point motions of robot arms (Projection Equation, "
