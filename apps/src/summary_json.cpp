@@ -4,6 +4,7 @@
 #include <string>
 
 #include "pemo/core/version.hpp"
+#include "pemo/multibody/kernel_path.hpp"
 
 namespace pemo::app {
 namespace {
@@ -102,6 +103,8 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
       {"spline",
        {{"knots", vectorJson(trajectory.basis().knots())}, {"coefficients", coefficients}}},
       {"pemo_version", PEMO_VERSION_STRING},
+      // Non-convex costs can end in another local optimum on another code path (FMA rounding).
+      {"kernel_path", multibody::toString(multibody::defaultKernelPath())},
   };
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -15,6 +16,7 @@
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/kernel_path.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "run_command.hpp"
 
@@ -123,6 +125,7 @@ TEST_P(CliSolve, WritesAVerifiedSolutionThatMatchesTheDynamics) {
     EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_EQ(s["problem"], GetParam().problem);
   EXPECT_EQ(s["solver"], GetParam().backend);
+  EXPECT_EQ(s["kernel_path"], pemo::multibody::toString(pemo::multibody::defaultKernelPath()));
   EXPECT_TRUE(s["success"].get<bool>());
   EXPECT_EQ(s["cost"]["name"], GetParam().problem);  // the shipped plugins are named so
   EXPECT_TRUE(fs::path(s["urdf"].get<std::string>()).is_absolute());
@@ -254,5 +257,38 @@ INSTANTIATE_TEST_SUITE_P(PaperProblems, CliSolve,
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return info.param.problem + "_" + info.param.backend;
                          });
+
+// The kernel path pemo ran on is in summary.json, and on joint_load (a smooth problem with one
+// optimum here) both paths reach the same solution; on the non-convex vertical_torque they
+// need not (docs/benchmarks.md).
+TEST(CliSolveKernelPaths, BothPathsReachTheSameJointLoadOptimum) {
+  if (!pemo::multibody::kernelPathAvailable(pemo::multibody::KernelPath::Avx2)) {
+    GTEST_SKIP() << "this build or CPU has only the portable kernel path";
+  }
+  const fs::path dir =
+      fs::temp_directory_path() / ("pemo_cli_kernel_paths_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const auto problem = fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm" / "joint_load.yaml";
+  const char* old = std::getenv("PEMO_KERNEL");
+  const std::string saved = old ? old : "";
+  json summary[2];
+  const char* paths[2] = {"portable", "avx2"};
+  for (int i = 0; i < 2; ++i) {
+    setenv("PEMO_KERNEL", paths[i], 1);
+    const auto out = dir / paths[i];
+    const auto r = runPemo({"-q", "solve", problem.string(), "--out", out.string()});
+    ASSERT_EQ(r.exitStatus, 0) << r.err;
+    summary[i] = json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary[i]["kernel_path"], paths[i]);
+  }
+  if (old) {
+    setenv("PEMO_KERNEL", saved.c_str(), 1);
+  } else {
+    unsetenv("PEMO_KERNEL");
+  }
+  const double a = summary[0]["objective"].get<double>(), b = summary[1]["objective"].get<double>();
+  EXPECT_NEAR(a, b, 1e-7 * std::abs(a));
+  if (!HasFailure()) fs::remove_all(dir);
+}
 
 }  // namespace
