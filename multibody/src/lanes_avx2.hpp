@@ -1,8 +1,10 @@
 #pragma once
 // 3-vectors of the dynamics recursion as 4-lane vectors (x, y, z, 0), one 256-bit register
-// each: a cross product is three shuffles and two products, a matrix-vector product three
-// broadcasts and three products. Its functions are compiled for AVX2, so only code compiled
-// for AVX2 may call them; the joint constants act through their padded columns (lanes).
+// each: a cross product is three shuffles, a product and a fused multiply-subtract, a
+// matrix-vector product three broadcasts and three fused multiply-adds. Its functions are
+// compiled for AVX2 and FMA, so only code compiled for them may call them; the joint
+// constants act through their padded columns (lanes). Lane 3 stays 0 because every padded
+// input has a 0 there.
 
 #include <Eigen/Core>
 
