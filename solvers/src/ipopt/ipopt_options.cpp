@@ -89,6 +89,12 @@ std::vector<OptionInfo> ipoptOptionList() {
         break;
     }
     info.defaultValue = value.str();
+    for (const IpoptDefault& d : kIpoptDefaults) {
+      if (name == d.name) {
+        info.defaultValue = d.value;
+        info.description += " (pemo's default; Ipopt's is " + value.str() + ")";
+      }
+    }
     list.push_back(info);
   }
   return list;

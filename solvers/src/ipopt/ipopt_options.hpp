@@ -20,11 +20,25 @@ inline constexpr const char* kWarmStartBoundPush = "warm_start_bound_push";
 inline constexpr const char* kWarmStartMultBoundPush = "warm_start_mult_bound_push";
 inline constexpr const char* kMuInit = "mu_init";
 
+/// An Ipopt option pemo sets on every solve, with the value it sets.
+struct IpoptDefault {
+  const char* name;
+  const char* value;
+};
+
+/// pemo's Ipopt defaults, set on every solve before the user's ipopt.* keys (which win).
+/// mumps_pivot_order 0 (AMD) instead of MUMPS's automatic choice (7): on the KKT systems of the
+/// paper's tasks (750-1 600 rows) AMD's factorization takes 36 % fewer instructions on
+/// vertical_torque and time_optimal and 14 % fewer on joint_load, and a back-solve 3-29 % fewer
+/// (callgrind, docs/benchmarks.md); it changes only the elimination order, not the pivoting.
+inline constexpr IpoptDefault kIpoptDefaults[] = {{"mumps_pivot_order", "0"}};
+
 /// Serializes everything that touches Ipopt: with MUMPS (Debian's build) Ipopt keeps global
 /// state, so two solves in one process must not overlap.
 std::mutex& ipoptMutex();
 
-/// Ipopt's registered options, read once from a throwaway IpoptApplication.
+/// Ipopt's registered options, read once from a throwaway IpoptApplication, with pemo's value as
+/// the default of those in kIpoptDefaults.
 std::vector<OptionInfo> ipoptOptionList();
 
 /// Throws pemo::InputError unless `name` is a registered Ipopt option and `value` is valid for it.

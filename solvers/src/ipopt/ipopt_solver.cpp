@@ -126,13 +126,14 @@ class IpoptSolver final : public Solver {
     if (options.printLevel == 0) list.SetStringValue("sb", "yes");
     list.SetStringValue("hessian_approximation",
                         evaluator.hasHessian() ? "exact" : "limited-memory");
+    for (const IpoptDefault& d : kIpoptDefaults) setIpoptOption(*app, d.name, d.value);
     if (!dual.empty()) {
       list.SetStringValue(kWarmStartInitPoint, "yes");
       list.SetNumericValue(kWarmStartBoundPush, kWarmBoundPush);
       list.SetNumericValue(kWarmStartMultBoundPush, kWarmMultBoundPush);
       list.SetNumericValue(kMuInit, kWarmMuInit);
     }
-    // Pass-through last, so a user's ipopt.* overrides pemo's choices above.
+    // Pass-through last, so a user's ipopt.* overrides pemo's choices above, kIpoptDefaults too.
     const std::size_t prefix = std::string(options::kIpoptPrefix).size();
     for (const auto& [key, value] : options.backendOptions) {
       if (key.compare(0, prefix, options::kIpoptPrefix) == 0) {
