@@ -13,3 +13,9 @@ cost:
   plugin: time_optimal
 solver:
   backend: slsqp
+  # For `--solver ipopt`: symmetric rank-one updates in Ipopt's limited-memory Hessian instead of
+  # BFGS. The cost t_f is linear, so the Lagrangian's curvature is all from the active torque
+  # limits and indefinite, which BFGS cannot hold: ~105 iterations over the refinement rounds
+  # instead of ~250, same optimum (docs/benchmarks.md). SLSQP ignores it.
+  options:
+    ipopt.limited_memory_update_type: sr1
