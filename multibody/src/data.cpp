@@ -98,6 +98,15 @@ Data::Data(const Model& model) {
       k.lanes.offset[col] = k.originOffset[col];
       k.lanes.mc[col] = k.mc[col];
     }
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row < 3; ++row) {
+        k.lanes.originR[col][row] = joint.origin.linear()(row, col);
+        k.lanes.inertiaCom[col][row] = b.inertia(row, col);
+      }
+      k.lanes.originT[col] = joint.origin.translation()[col];
+      k.lanes.axis[col] = joint.axis[col];
+      k.lanes.com[col] = b.com[col];
+    }
   }
 
   // Derivative pass: one node per joint; a rotor is folded into its joint's node.

@@ -12,14 +12,18 @@
 
 #include "check.hpp"
 #include "flatten.hpp"
-#include "joint_motion.hpp"
 #include "kernel_config.hpp"
-#include "spatial.hpp"
+#include "lanes_portable.hpp"
+#include "sincos.hpp"
+#if PEMO_HAVE_AVX2_PATH
+#include "lanes_avx2.hpp"
+#endif
 
 namespace pemo::multibody {
 
 namespace detail::portable {
 namespace {
+using Lanes = PortableLanes;
 #include "derivatives_kernel.inc"
 }  // namespace
 }  // namespace detail::portable
@@ -28,6 +32,7 @@ namespace {
 #include "kernel_avx2_begin.hpp"
 namespace detail::avx2 {
 namespace {
+using Lanes = Avx2Lanes;
 #include "derivatives_kernel.inc"
 }  // namespace
 }  // namespace detail::avx2
@@ -47,11 +52,11 @@ void computeInverseDynamicsDerivatives(const Model& model, Data& data,
   if (wrenchJoints != data.wrenchJoints) data.requestWrenchDerivatives(wrenchJoints);
 #if PEMO_HAVE_AVX2_PATH
   if (data.kernel == KernelPath::Avx2) {
-    detail::avx2::derivativesKernel(model, data, q, qd, qdd, wrenchJoints);
+    detail::avx2::derivativesKernel(model, data, q.data(), qd.data(), qdd.data(), wrenchJoints);
     return;
   }
 #endif
-  detail::portable::derivativesKernel(model, data, q, qd, qdd, wrenchJoints);
+  detail::portable::derivativesKernel(model, data, q.data(), qd.data(), qdd.data(), wrenchJoints);
 }
 
 }  // namespace pemo::multibody

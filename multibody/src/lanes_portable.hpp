@@ -26,6 +26,19 @@ struct PortableLanes {
   }
   static double z(const V& x) { return x.z(); }
   static V cross(const V& x, const V& y) { return x.cross(y); }
+  static V mul(const V& x, const V& y) { return x.cwiseProduct(y); }
+  static double sum(const V& x) { return x.sum(); }
+  static double lane(const V& x, int i) { return x[i]; }
+  static V unit(int i) { return V::Unit(i); }
+  /// Columns c times x.
+  static V times(const V (&c)[3], const V& x) { return c[0] * x.x() + c[1] * x.y() + c[2] * x.z(); }
+  static V times(const double (&c)[3][4], const V& x) {
+    return load(c[0]) * x.x() + load(c[1]) * x.y() + load(c[2]) * x.z();
+  }
+  /// Rows of the matrix whose columns are c.
+  static void transpose(const V (&c)[3], V (&r)[3]) {
+    for (int i = 0; i < 3; ++i) r[i] = V(c[0][i], c[1][i], c[2][i]);
+  }
   /// x × e_z
   static V crossZ(const V& x) { return V(x.y(), -x.x(), 0.0); }
 
@@ -47,7 +60,11 @@ struct PortableLanes {
   static V mc(const K& k) { return k.mc; }
   /// C e_z: the joint axis in the parent's axis frame.
   static V originAxis(const K& k) { return k.originRotation.apply(V::UnitZ()); }
-  static void storeWrench(Vector6d& w, const V& f, const V& m) { w << f, m; }
+  /// (f, m) to 6 consecutive doubles.
+  static void storeWrench(double* w, const V& f, const V& m) {
+    store(w, f);
+    store(w + 3, m);
+  }
 };
 
 }  // namespace pemo::multibody::detail

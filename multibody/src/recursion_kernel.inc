@@ -96,7 +96,7 @@ PEMO_FLATTEN void inverseDynamicsKernel(const Model& model, Data& data, const do
       // W_J is taken about J's origin (a prismatic joint has moved K_n away from it by e q)
       // and resolved in J's frame: A maps the axis frame to it.
       Vector6d& w = data.wrench[n];
-      Lanes::storeWrench(w, Lanes::toJoint(k, f),
+      Lanes::storeWrench(w.data(), Lanes::toJoint(k, f),
                          Lanes::toJoint(k, k.revolute ? m : m - q[n] * Lanes::crossZ(f)));
       data.Qc[n] << w, s.tau;
     }

@@ -80,9 +80,13 @@ struct Data {
     /// Revolute joint whose origin is the parent's (a spherical wrist): no lever arm terms.
     bool atParentOrigin = false;
     /// C, C^T, A and the inertia as columns, and the offset and m c, padded to 4 lanes
-    /// (x, y, z, 0) for the AVX2 path.
+    /// (x, y, z, 0) for the AVX2 path. The derivative pass, which works in the root frame,
+    /// reads the URDF origin (rotation columns, translation), the joint axis, the body's
+    /// inertia about its centre of mass and the centre of mass, all in the subsystem frame,
+    /// in the same form.
     struct alignas(32) Lanes {
       double C[3][4], Ct[3][4], A[3][4], inertia[3][4], offset[4], mc[4];
+      double originR[3][4], originT[4], axis[4], inertiaCom[3][4], com[4];
     } lanes{};
   };
   std::vector<JointConstants> recursion;
@@ -91,27 +95,33 @@ struct Data {
   Matrix7Xd MnFn;             ///< M_n F_n scratch
 
   /// Node of the world-frame derivative pass: one per joint, its body subtree plus, in the
-  /// projections, the joint's own rotor (which hangs on the parent body).
+  /// projections, the joint's own rotor (which hangs on the parent body). Every 3-vector is
+  /// padded to 4 lanes (the last one 0) like Subsystem's; a spatial 6-vector is a pair
+  /// (linear, angular) of them.
   struct Node {
     int parent = -1;  ///< parent node (= parent joint), -1 = root
+    // Child link pose after the motion (rotation columns, origin), and the joint frame
+    // before it: rows of its rotation and its origin.
+    alignas(32) double R[3][4]{}, t[4]{}, frameRows[3][4]{}, frameOrigin[4]{};
     // Motion subspace, velocity, acceleration (world, at origin), parent-motion terms.
-    Vector6d S = Vector6d::Zero(), v = Vector6d::Zero(), a = Vector6d::Zero();
-    Vector6d cv = Vector6d::Zero(), ca = Vector6d::Zero();
-    // Composite spatial inertia and velocity-product matrix B of the body subtree.
-    Matrix6d Ic = Matrix6d::Zero(), Bc = Matrix6d::Zero();
-    // Composite momentum and force of the body subtree.
-    Vector6d Hc = Vector6d::Zero(), F = Vector6d::Zero();
-    // Projections used by the pair terms (Y is also dF/dqdd of the node's coordinate).
-    Vector6d Y = Vector6d::Zero(), Z = Vector6d::Zero(), Dq = Vector6d::Zero();
-    Vector6d Dv = Vector6d::Zero();
+    alignas(32) double S[2][4]{}, v[2][4]{}, a[2][4]{}, cv[2][4]{}, ca[2][4]{};
+    // Composite spatial inertia of the body subtree as mass, first moment h and rotational
+    // inertia theta about the origin (columns), and its velocity-product matrix B as the
+    // vector beta of its off-diagonal blocks and its angular block B22 (columns).
+    double mass = 0;
+    alignas(32) double h[4]{}, theta[3][4]{}, beta[4]{}, b22[3][4]{};
+    // Composite momentum and force of the body subtree, and the projections used by the
+    // pair terms (Y is also dF/dqdd of the node's coordinate).
+    alignas(32) double Hc[2][4]{}, F[2][4]{}, Y[2][4]{}, Z[2][4]{}, Dq[2][4]{}, Dv[2][4]{};
   };
   std::vector<Node> nodes;
-  /// Rotor of a joint in the derivative pass (world frame); unused where J_r = 0.
+  /// Rotor of a joint in the derivative pass (world frame, padded like Node); unused where
+  /// J_r = 0.
   struct RotorState {
-    Eigen::Vector3d axis = Eigen::Vector3d::Zero();    ///< world axis a
-    Eigen::Vector3d u = Eigen::Vector3d::Zero();       ///< w_parent x a [1/s]
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< its force: a pure moment [N m]
-    double spin = 0;                                   ///< axial angular momentum [kg m^2/s]
+    alignas(32) double axis[4]{};    ///< world axis a
+    alignas(32) double u[4]{};       ///< w_parent x a [1/s]
+    alignas(32) double moment[4]{};  ///< its force: a pure moment [N m]
+    double spin = 0;                 ///< axial angular momentum [kg m^2/s]
   };
   std::vector<RotorState> rotors;
   std::vector<char> ancestorOrSelf;               ///< N x N: [m * N + n] = joint m is n or above n
