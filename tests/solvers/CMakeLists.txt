@@ -8,4 +8,5 @@ pemo_add_gtest(test_solvers
           test_solvers_evaluation_faults.cpp
           test_solvers_sr1.cpp
           test_solvers_multipliers.cpp
+          test_solvers_row_screen.cpp
   LIBS pemo::solvers Threads::Threads)

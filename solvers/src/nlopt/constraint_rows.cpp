@@ -5,7 +5,7 @@
 
 namespace pemo::solvers::detail {
 
-ConstraintRows::ConstraintRows(Evaluator& evaluator, bool equalities)
+ConstraintRows::ConstraintRows(Evaluator& evaluator, bool equalities, const std::vector<char>& keep)
     : evaluator_(evaluator),
       targets_(static_cast<std::size_t>(evaluator.numConstraints())),
       c_(evaluator.numConstraints()),
@@ -13,6 +13,7 @@ ConstraintRows::ConstraintRows(Evaluator& evaluator, bool equalities)
   const Eigen::VectorXd& lower = evaluator.constraintLower();
   const Eigen::VectorXd& upper = evaluator.constraintUpper();
   for (int j = 0; j < evaluator.numConstraints(); ++j) {
+    if (!keep[static_cast<std::size_t>(j)]) continue;
     auto add = [&](double sign, double bound, double halfWidth) {
       targets_[static_cast<std::size_t>(j)].push_back(static_cast<int>(rows_.size()));
       rows_.push_back({j, sign, bound, halfWidth});

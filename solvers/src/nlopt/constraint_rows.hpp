@@ -17,7 +17,8 @@ namespace pemo::solvers::detail {
 /// stays smooth where it matters. The sparse Jacobian is scattered into NLopt's dense layout.
 class ConstraintRows {
  public:
-  ConstraintRows(Evaluator& evaluator, bool equalities);
+  /// The rows of c with keep[row] set (RowScreen), one-sided or two-sided as above.
+  ConstraintRows(Evaluator& evaluator, bool equalities, const std::vector<char>& keep);
 
   unsigned size() const { return static_cast<unsigned>(rows_.size()); }
 

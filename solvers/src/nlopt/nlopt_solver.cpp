@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "constraint_rows.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/evaluator.hpp"
+#include "row_screen.hpp"
 
 namespace pemo::solvers::detail {
 
@@ -25,6 +28,21 @@ const std::vector<OptionInfo> kStoppingOptions = {
     {"nlopt.stopval", "number", "-inf", "stop when f reaches this value"},
     {"nlopt.maxeval", "integer", "max_iterations", "objective evaluations before stopping"},
 };
+
+// pemo's own option of its NLopt backends (RowScreen says what it does). SLSQP screens by
+// default: its subproblem is dense in the rows, and from a point that a joining row finds
+// infeasible it steps back along the linearized rows. MMA and CCSAQ, continued from such a point
+// (inside the hole of the shared test annulus_lower_side), stopped at a non-KKT point, so they
+// carry every row unless told otherwise.
+constexpr const char* kScreenMarginKey = "screen_margin";
+constexpr double kSlsqpScreenMargin = 0.5;
+OptionInfo screenOption(double margin) {
+  std::ostringstream text;
+  text << margin;
+  return {"nlopt.screen_margin", "number", text.str(),
+          "carry a two-sided row once it is this fraction of its half width from a bound; check "
+          "the others after the run (0 = carry every row)"};
+}
 
 // Parameters MMA and CCSAQ read through nlopt_set_param (NLopt 2.7).
 const std::vector<OptionInfo> kCcsaParams = {
@@ -92,12 +110,15 @@ using OptPtr = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
 
 class NloptSolver final : public Solver {
  public:
-  NloptSolver(std::string name, nlopt_algorithm algorithm, bool equalities,
+  NloptSolver(std::string name, nlopt_algorithm algorithm, bool equalities, double screenMargin,
               std::vector<OptionInfo> params)
       : Solver(std::move(name)),
         algorithm_(algorithm),
         equalities_(equalities),
-        params_(std::move(params)) {}
+        screenMargin_(screenMargin),
+        params_(std::move(params)) {
+    params_.insert(params_.begin(), screenOption(screenMargin));
+  }
 
  private:
   const char* doOptionPrefix() const override { return options::kNloptPrefix; }
@@ -126,7 +147,17 @@ class NloptSolver final : public Solver {
       throw InputError("unknown solver option 'nlopt." + key + "' for " + name() +
                        " (known: " + known + ")");
     }
-    parseNumber(key, value, info->type == "integer");
+    const double v = parseNumber(key, value, info->type == "integer");
+    if (key == kScreenMarginKey && !(v >= 0.0 && v <= 1.0)) {
+      throw InputError("solver option 'nlopt." + key + "': '" + value + "' is not in [0, 1]");
+    }
+  }
+
+  double screenMargin(const SolverOptions& options) const {
+    const auto it =
+        options.backendOptions.find(std::string(options::kNloptPrefix) + kScreenMarginKey);
+    if (it == options.backendOptions.end()) return screenMargin_;
+    return parseNumber(kScreenMarginKey, it->second, false);
   }
 
   void apply(nlopt_opt opt, const SolverOptions& options) const {
@@ -154,21 +185,23 @@ class NloptSolver final : public Solver {
         nlopt_set_stopval(opt, v);
       else if (key == "maxeval")
         nlopt_set_maxeval(opt, static_cast<int>(v));
+      else if (key == kScreenMarginKey)
+        continue;  // read by doSolve
       else
         nlopt_set_param(opt, key.c_str(), v);
     }
   }
 
-  // NLopt has no API for multipliers, neither to read them nor to start from them.
-  void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart&,
-               SolveResult& result) override {
+  // One NLopt run from x (overwritten with its final point) on the rows `keep` marks.
+  nlopt_result optimize(Evaluator& evaluator, const SolverOptions& options,
+                        const std::vector<char>& keep, Eigen::VectorXd& x, ObjectiveData& objective,
+                        std::string& message) const {
     const int n = evaluator.numVariables();
     OptPtr opt(nlopt_create(algorithm_, static_cast<unsigned>(n)), &nlopt_destroy);
     if (!opt) throw SolverError(name() + ": nlopt_create failed");
-
-    ObjectiveData objective{&evaluator, opt.get()};
-    ConstraintRows inequalities(evaluator, false);
-    ConstraintRows equalities(evaluator, true);
+    objective.opt = opt.get();
+    ConstraintRows inequalities(evaluator, false, keep);
+    ConstraintRows equalities(evaluator, true, keep);
     inequalities.setOptimizer(opt.get());
     equalities.setOptimizer(opt.get());
 
@@ -186,19 +219,32 @@ class NloptSolver final : public Solver {
                                      &equalities, eqTol.data());
     }
     apply(opt.get(), options);
-
-    // NLopt rejects a start outside the bounds; the nearest point inside is what a user means.
-    Eigen::VectorXd x = evaluator.initialGuess()
-                            .cwiseMax(evaluator.variableLower())
-                            .cwiseMin(evaluator.variableUpper());
+    // Runs after the first share one evaluation budget.
+    nlopt_set_maxeval(opt.get(), std::max(1, nlopt_get_maxeval(opt.get()) - objective.evaluations));
     double f = 0.0;
     const nlopt_result code = nlopt_optimize(opt.get(), x.data(), &f);
+    message = nlopt_result_to_string(code);
+    if (const char* detail = nlopt_get_errmsg(opt.get())) message += std::string(": ") + detail;
+    return code;
+  }
 
+  // NLopt has no API for multipliers, neither to read them nor to start from them.
+  void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart&,
+               SolveResult& result) override {
+    // NLopt rejects a start outside the bounds; the nearest point inside is what a user means.
+    const Eigen::VectorXd x0 = evaluator.initialGuess()
+                                   .cwiseMax(evaluator.variableLower())
+                                   .cwiseMin(evaluator.variableUpper());
+    Eigen::VectorXd x = x0;
+    ObjectiveData objective{&evaluator, nullptr};
+    RowScreen screen(evaluator, screenMargin(options));
+    std::vector<char> keep = screen.start(x0.data());
+    nlopt_result code;
+    do {
+      code = optimize(evaluator, options, keep, x, objective, result.backendMessage);
+    } while (code > 0 && code != NLOPT_MAXEVAL_REACHED && code != NLOPT_MAXTIME_REACHED &&
+             screen.extend(x.data(), keep));
     result.backendCode = static_cast<int>(code);
-    result.backendMessage = nlopt_result_to_string(code);
-    if (const char* detail = nlopt_get_errmsg(opt.get())) {
-      result.backendMessage += std::string(": ") + detail;
-    }
     result.status = mapStatus(code);
     result.x = x;
     result.iterations = objective.evaluations;
@@ -206,21 +252,23 @@ class NloptSolver final : public Solver {
 
   nlopt_algorithm algorithm_;
   bool equalities_;
+  double screenMargin_;
   std::vector<OptionInfo> params_;
 };
 
 }  // namespace
 
 std::unique_ptr<Solver> makeSlsqpSolver() {
-  return std::make_unique<NloptSolver>("slsqp", NLOPT_LD_SLSQP, true, std::vector<OptionInfo>{});
+  return std::make_unique<NloptSolver>("slsqp", NLOPT_LD_SLSQP, true, kSlsqpScreenMargin,
+                                       std::vector<OptionInfo>{});
 }
 
 std::unique_ptr<Solver> makeMmaSolver() {
-  return std::make_unique<NloptSolver>("mma", NLOPT_LD_MMA, false, kCcsaParams);
+  return std::make_unique<NloptSolver>("mma", NLOPT_LD_MMA, false, 0.0, kCcsaParams);
 }
 
 std::unique_ptr<Solver> makeCcsaqSolver() {
-  return std::make_unique<NloptSolver>("ccsaq", NLOPT_LD_CCSAQ, false, kCcsaParams);
+  return std::make_unique<NloptSolver>("ccsaq", NLOPT_LD_CCSAQ, false, 0.0, kCcsaParams);
 }
 
 }  // namespace pemo::solvers::detail

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pemo/solvers/evaluator.hpp"
+
+namespace pemo::solvers::detail {
+
+/// Which two-sided inequality rows an NLopt run carries. SLSQP's subproblem costs grow with the
+/// row count, and on a trajectory most rows (a torque or velocity at one sample) stay far inside
+/// their range. A two-sided row is carried when it has used more than (1 - margin) of its half
+/// width towards either bound; one-sided rows and equalities always are. After a run, the rows
+/// left out are checked at its final point: those that came within the margin join, and the run
+/// goes on from that point (restarting from x0 instead cost time_optimal 50 % more iterations,
+/// docs/solvers.md). A row still left out at the end lies strictly inside its range, so its
+/// multiplier is zero and the final point is a KKT point of the full problem too.
+class RowScreen {
+ public:
+  /// margin in (0, 1]; 0 switches screening off (every row is carried).
+  RowScreen(Evaluator& evaluator, double margin);
+
+  /// The rows to carry from the start x (all of them when c(x) cannot be evaluated).
+  std::vector<char> start(const double* x);
+
+  /// Adds the rows that x brings within the margin (all of them when c(x) cannot be evaluated);
+  /// false when there are none. After a few rounds every row is carried, so a loop over it ends.
+  bool extend(const double* x, std::vector<char>& keep);
+
+ private:
+  bool screened(int row) const;
+  bool near(int row) const;
+
+  Evaluator& evaluator_;
+  double margin_;
+  Eigen::VectorXd c_;
+  int rounds_ = 0;
+};
+
+}  // namespace pemo::solvers::detail

@@ -1,0 +1,90 @@
+// The NLopt backends leave two-sided rows far from their bounds out of a run and check them
+// afterwards (nlopt.screen_margin): a row left out at the start that the optimum needs must join.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "pemo/core/error.hpp"
+#include "pemo/solvers/registry.hpp"
+#include "solvers_test_problems.hpp"
+
+namespace pemo::solvers {
+namespace {
+
+// min (x0 - 3)^2 + (x1 - 3)^2 with x0 in [-10, 1] (active at the optimum (1, 3)) and
+// `far` rows x0 + k x1 in [-1000, 1000] that stay inactive, from (-4, 0): every row starts
+// within a fifth of its half width of its center, so with the default margin 0.5 none is
+// carried in the first run.
+test::ProblemSpec activeRowLeftOutAtStart(int far) {
+  test::ProblemSpec s;
+  s.n = 2;
+  s.m = 1 + far;
+  s.xLower = Eigen::VectorXd::Constant(2, -100);
+  s.xUpper = Eigen::VectorXd::Constant(2, 100);
+  s.cLower = Eigen::VectorXd::Constant(s.m, -1000);
+  s.cUpper = Eigen::VectorXd::Constant(s.m, 1000);
+  s.cLower[0] = -10;
+  s.cUpper[0] = 1;
+  s.x0 = Eigen::Vector2d(-4, 0);
+  s.jacobian.push_back({0, 0});
+  for (int k = 1; k <= far; ++k) {
+    s.jacobian.push_back({k, 0});
+    s.jacobian.push_back({k, 1});
+  }
+  s.values = [far](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    f = std::pow(x[0] - 3, 2) + std::pow(x[1] - 3, 2);
+    c[0] = x[0];
+    for (int k = 1; k <= far; ++k) c[k] = x[0] + k * x[1];
+  };
+  s.derivatives = [far](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                        Eigen::Ref<Eigen::VectorXd> jac) {
+    g << 2 * (x[0] - 3), 2 * (x[1] - 3);
+    jac[0] = 1;
+    for (int k = 1; k <= far; ++k) {
+      jac[2 * k - 1] = 1;
+      jac[2 * k] = k;
+    }
+  };
+  return s;
+}
+
+class SolversNloptScreen : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SolversNloptScreen, ARowLeftOutAtTheStartJoinsWhenTheOptimumNeedsIt) {
+  for (const char* margin : {"0.5", "0.05", "1", "0"}) {
+    SCOPED_TRACE(std::string("screen_margin ") + margin);
+    test::SpecProblem problem(activeRowLeftOutAtStart(20));
+    SolverOptions options;
+    options.backendOptions["nlopt.screen_margin"] = margin;
+    const SolveResult result = makeSolver(GetParam())->solve(problem, options);
+    ASSERT_TRUE(result.success()) << toString(result.status) << " " << result.backendMessage;
+    EXPECT_NEAR(result.x[0], 1.0, 1e-5);
+    EXPECT_NEAR(result.x[1], 3.0, 1e-4);
+    EXPECT_LE(result.maxViolation, options.constraintTolerance);
+  }
+}
+
+TEST_P(SolversNloptScreen, AllRunsShareOneIterationBudget) {
+  test::SpecProblem problem(activeRowLeftOutAtStart(20));
+  SolverOptions options;
+  options.maxIterations = 4;
+  const SolveResult result = makeSolver(GetParam())->solve(problem, options);
+  EXPECT_LE(result.iterations, 4);
+  EXPECT_EQ(result.status, SolveStatus::IterationLimit) << result.backendMessage;
+}
+
+TEST_P(SolversNloptScreen, AMarginOutsideZeroToOneIsAnInputError) {
+  for (const char* margin : {"-0.1", "1.5", "nan", "half"}) {
+    SolverOptions options;
+    options.backendOptions["nlopt.screen_margin"] = margin;
+    test::SpecProblem problem(activeRowLeftOutAtStart(1));
+    EXPECT_THROW(makeSolver(GetParam())->solve(problem, options), InputError) << margin;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Nlopt, SolversNloptScreen, ::testing::Values("slsqp", "mma", "ccsaq"),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace pemo::solvers
