@@ -40,8 +40,8 @@ OptionInfo screenOption(double margin) {
   std::ostringstream text;
   text << margin;
   return {"nlopt.screen_margin", "number", text.str(),
-          "carry a two-sided row once it is this fraction of its half width from a bound; check "
-          "the others after the run (0 = carry every row)"};
+          "carry a two-sided row once it is within this fraction of its half width of a bound; "
+          "check the others after the run (0 = carry every row)"};
 }
 
 // Parameters MMA and CCSAQ read through nlopt_set_param (NLopt 2.7).
