@@ -9,4 +9,5 @@ pemo_add_gtest(test_solvers
           test_solvers_sr1.cpp
           test_solvers_multipliers.cpp
           test_solvers_ipopt_defaults.cpp
+          test_solvers_row_screen.cpp
   LIBS pemo::solvers Threads::Threads)
