@@ -72,7 +72,6 @@ void PointToPointProblem::buildHessianStructure() {
     }
 
   const int E = elementSize_;
-  const auto L = static_cast<Eigen::Index>(widest);
   elements_.assign(static_cast<std::size_t>(S), solvers::Sr1Matrix(E));
   coords_.resize(E, S);
   prevCoords_.resize(E, S);
@@ -81,9 +80,8 @@ void PointToPointProblem::buildHessianStructure() {
   prevRowBasis_ = rowBasis_;
   gNew_.resize(E, S);
   gOld_.resize(E, S);
-  localA_.resize(E, L);
-  localBA_.resize(E, L);
-  localM_.resize(L, L);
+  taps_.assign(widest, Tap{});
+  localBA_.resize(E, static_cast<Eigen::Index>(widest));
   prevX_.resize(numVariables_);
   hessianGrad_.resize(numVariables_);
   hessianJac_.resize(static_cast<Eigen::Index>(structure_.size()));
@@ -178,26 +176,41 @@ void PointToPointProblem::assembleHessian(double tf, const Eigen::VectorXd& lamb
     const auto span = static_cast<std::size_t>(samples_.first[k]);
     const auto& locals = spanLocals_[span];
     const auto L = static_cast<Eigen::Index>(locals.size());
-    auto A = localA_.leftCols(L);
-    A.setZero();
+    // Column a of the chain-rule matrix A (u = A x_local) has one entry per derivative order of
+    // its joint (one for t_f): B A is 3 axpys a column and Aᵀ (B A) 3 products an entry. Two
+    // dense products of dynamic size spent most of their time packing: 5.7 % of a joint_load
+    // solve's instructions, this 2.9 % (callgrind).
+    const Eigen::Index E = B.rows();
     for (Eigen::Index a = 0; a < L; ++a) {
       const Entry& en = locals[static_cast<std::size_t>(a)];
+      Tap& tap = taps_[static_cast<std::size_t>(a)];
       if (en.r < 0) {
-        A(3 * J, a) = 1.0;
-        continue;
+        tap = {{3 * J, 0, 0}, {1.0, 0.0, 0.0}, 1};
+      } else {
+        for (int order = 0; order < 3; ++order) {
+          tap.row[order] = order * J + en.joint;
+          tap.value[order] = basisAt(samples_.N[order], k, en.r);
+        }
+        tap.count = 3;
       }
-      A(en.joint, a) = basisAt(samples_.N[0], k, en.r);
-      A(J + en.joint, a) = basisAt(samples_.N[1], k, en.r);
-      A(2 * J + en.joint, a) = basisAt(samples_.N[2], k, en.r);
+      double* ba = localBA_.col(a).data();
+      for (Eigen::Index i = 0; i < E; ++i) ba[i] = 0.0;
+      for (int t = 0; t < tap.count; ++t) {
+        const double* column = B.col(tap.row[t]).data();
+        for (Eigen::Index i = 0; i < E; ++i) ba[i] += tap.value[t] * column[i];
+      }
     }
-    auto BA = localBA_.leftCols(L);
-    BA.noalias() = B * A;
-    auto M = localM_.topLeftCorner(L, L);
-    M.noalias() = A.transpose() * BA;
     const auto& positions = spanPositions_[span];
-    for (Eigen::Index a = 0; a < L; ++a)
-      for (Eigen::Index b = 0; b <= a; ++b)
-        values[positions[static_cast<std::size_t>(a * L + b)]] += M(a, b);
+    for (Eigen::Index a = 0; a < L; ++a) {
+      const Tap& tap = taps_[static_cast<std::size_t>(a)];
+      const int* position = &positions[static_cast<std::size_t>(a * L)];
+      for (Eigen::Index b = 0; b <= a; ++b) {
+        const double* ba = localBA_.col(b).data();
+        double m = 0.0;
+        for (int t = 0; t < tap.count; ++t) m += tap.value[t] * ba[tap.row[t]];
+        values[position[b]] += m;
+      }
+    }
   }
   if (finalTimeIndex_ < 0) return;
   // Hull row h·d_j / (t_f q̇_max) with c = h·d_j: ∂²/∂d∂t_f = -h / (t_f² q̇_max) and

@@ -180,7 +180,14 @@ class PointToPointProblem final : public solvers::NlpProblem {
   std::vector<solvers::SparseEntry> hessianStructure_;
   Eigen::MatrixXd costBasis_, rowBasis_, coords_;  ///< at the latest derivative point
   Eigen::MatrixXd prevCostBasis_, prevRowBasis_, prevCoords_;
-  Eigen::MatrixXd gNew_, gOld_, localA_, localBA_, localM_;
+  Eigen::MatrixXd gNew_, gOld_, localBA_;
+  /// the nonzeros of one column of the chain-rule matrix from a span's local variables to u
+  struct Tap {
+    int row[3];
+    double value[3];
+    int count;
+  };
+  std::vector<Tap> taps_;  ///< per local variable of the span being assembled
   Eigen::VectorXd prevX_, hessianGrad_, hessianJac_;
   /// exactDerivatives() ran at derivativeX_ and nothing has overwritten its per-sample state
   Eigen::VectorXd derivativeX_;
