@@ -32,9 +32,6 @@ struct PortableLanes {
   static V unit(int i) { return V::Unit(i); }
   /// Columns c times x.
   static V times(const V (&c)[3], const V& x) { return c[0] * x.x() + c[1] * x.y() + c[2] * x.z(); }
-  static V times(const double (&c)[3][4], const V& x) {
-    return load(c[0]) * x.x() + load(c[1]) * x.y() + load(c[2]) * x.z();
-  }
   /// Rows of the matrix whose columns are c.
   static void transpose(const V (&c)[3], V (&r)[3]) {
     for (int i = 0; i < 3; ++i) r[i] = V(c[0][i], c[1][i], c[2][i]);
