@@ -49,7 +49,40 @@ test::ProblemSpec activeRowLeftOutAtStart(int far) {
   return s;
 }
 
+// max x on [-100, 100] with tanh(x) in [-0.9, 0.5], from x = 0, where the row is left out: the
+// first run goes to x = 100, where tanh is flat (its derivative rounds to 0), so a run continued
+// from there cannot get back. The optimum is x = atanh(0.5).
+test::ProblemSpec flatWhereTheFirstRunEnds() {
+  test::ProblemSpec s;
+  s.n = 1;
+  s.m = 1;
+  s.xLower = Eigen::VectorXd::Constant(1, -100);
+  s.xUpper = Eigen::VectorXd::Constant(1, 100);
+  s.cLower = Eigen::VectorXd::Constant(1, -0.9);
+  s.cUpper = Eigen::VectorXd::Constant(1, 0.5);
+  s.x0 = Eigen::VectorXd::Zero(1);
+  s.jacobian = {{0, 0}};
+  s.values = [](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    f = -x[0];
+    c[0] = std::tanh(x[0]);
+  };
+  s.derivatives = [](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                     Eigen::Ref<Eigen::VectorXd> jac) {
+    g[0] = -1;
+    jac[0] = 1 - std::pow(std::tanh(x[0]), 2);
+  };
+  return s;
+}
+
 class SolversNloptScreen : public ::testing::TestWithParam<std::string> {};
+
+TEST(SolversSlsqpScreen, ARunThatEndsInfeasibleAfterRowsJoinedStartsAgainWithEveryRow) {
+  test::SpecProblem problem(flatWhereTheFirstRunEnds());
+  SolverOptions options;
+  const SolveResult result = makeSolver("slsqp")->solve(problem, options);
+  ASSERT_TRUE(result.success()) << toString(result.status) << " " << result.message;
+  EXPECT_NEAR(result.x[0], std::atanh(0.5), 1e-5);
+}
 
 TEST_P(SolversNloptScreen, ARowLeftOutAtTheStartJoinsWhenTheOptimumNeedsIt) {
   for (const char* margin : {"0.5", "0.05", "1", "0"}) {

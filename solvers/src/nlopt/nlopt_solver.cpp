@@ -244,6 +244,13 @@ class NloptSolver final : public Solver {
       code = optimize(evaluator, options, keep, x, objective, result.backendMessage);
     } while (code > 0 && code != NLOPT_MAXEVAL_REACHED && code != NLOPT_MAXTIME_REACHED &&
              screen.extend(x.data(), keep));
+    if (evaluator.stopReason() == StopReason::None && code != NLOPT_MAXEVAL_REACHED &&
+        code != NLOPT_MAXTIME_REACHED &&
+        screen.shouldRetry(x.data(), options.constraintTolerance)) {
+      keep.assign(keep.size(), 1);
+      x = x0;
+      code = optimize(evaluator, options, keep, x, objective, result.backendMessage);
+    }
     result.backendCode = static_cast<int>(code);
     result.status = mapStatus(code);
     result.x = x;

@@ -30,7 +30,10 @@ std::vector<char> RowScreen::start(const double* x) {
   const int m = evaluator_.numConstraints();
   std::vector<char> keep(static_cast<std::size_t>(m), 1);
   if (m == 0 || !evaluator_.constraints(x, c_.data())) return keep;
-  for (int j = 0; j < m; ++j) keep[std::size_t(j)] = !screened(j) || near(j);
+  for (int j = 0; j < m; ++j) {
+    keep[std::size_t(j)] = !screened(j) || near(j);
+    leftOut_ = leftOut_ || !keep[std::size_t(j)];
+  }
   return keep;
 }
 
@@ -45,6 +48,18 @@ bool RowScreen::extend(const double* x, std::vector<char>& keep) {
   }
   if (added && ++rounds_ >= kMaxRounds) keep.assign(keep.size(), 1);
   return added;
+}
+
+bool RowScreen::shouldRetry(const double* x, double tolerance) {
+  if (!leftOut_) return false;
+  leftOut_ = false;  // the retry carries every row
+  if (!evaluator_.constraints(x, c_.data())) return true;
+  const Eigen::VectorXd& lower = evaluator_.constraintLower();
+  const Eigen::VectorXd& upper = evaluator_.constraintUpper();
+  for (int j = 0; j < evaluator_.numConstraints(); ++j) {
+    if (!(c_[j] >= lower[j] - tolerance && c_[j] <= upper[j] + tolerance)) return true;
+  }
+  return false;
 }
 
 }  // namespace pemo::solvers::detail

@@ -15,7 +15,9 @@ namespace pemo::solvers::detail {
 /// left out are checked at its final point: those that came within the margin join, and the run
 /// goes on from that point (restarting from x0 instead cost time_optimal 50 % more iterations,
 /// docs/solvers.md). A row still left out at the end lies strictly inside its range, so its
-/// multiplier is zero and the final point is a KKT point of the full problem too.
+/// multiplier is zero and the final point is a KKT point of the full problem too. A run that
+/// ends infeasible after rows joined (SLSQP can stop on ftol there) is not the answer: the solve
+/// then starts again from x0 with every row (shouldRetry).
 class RowScreen {
  public:
   /// margin in (0, 1]; 0 switches screening off (every row is carried).
@@ -28,6 +30,10 @@ class RowScreen {
   /// false when there are none. After a few rounds every row is carried, so a loop over it ends.
   bool extend(const double* x, std::vector<char>& keep);
 
+  /// True when rows were left out and x violates a row by more than `tolerance` (or c(x) cannot
+  /// be evaluated): the solve should start again from x0 with every row carried.
+  bool shouldRetry(const double* x, double tolerance);
+
  private:
   bool screened(int row) const;
   bool near(int row) const;
@@ -36,6 +42,7 @@ class RowScreen {
   double margin_;
   Eigen::VectorXd c_;
   int rounds_ = 0;
+  bool leftOut_ = false;
 };
 
 }  // namespace pemo::solvers::detail
