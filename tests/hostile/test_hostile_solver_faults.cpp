@@ -81,8 +81,8 @@ const Fault kFaults[] = {
     {"cost_throws_mid_solve.yaml", "ipopt", "evaluation_error", "asked to throw in running", 9, 1},
     {"cost_nan_mid_solve.yaml", "slsqp", "evaluation_error", "running returned nan", 9, 1},
     {"cost_nan_mid_solve.yaml", "ipopt", "evaluation_error", "running returned nan", 9, 1},
-    {"wall_time_limit.yaml", "slsqp", "time_limit", "wall-time limit of 0.050000 s reached", 1, 0},
-    {"wall_time_limit.yaml", "ipopt", "time_limit", "wall-time limit of 0.050000 s reached", 1, 0},
+    {"wall_time_limit.yaml", "slsqp", "time_limit", "wall-time limit of 0.005000 s reached", 1, 0},
+    {"wall_time_limit.yaml", "ipopt", "time_limit", "wall-time limit of 0.005000 s reached", 1, 0},
     {"unreachable_in_time.yaml", "ipopt", "infeasible", "point of local infeasibility", 1, 1},
 };
 
