@@ -71,4 +71,26 @@ TEST(TasksSolvePartitionedSr1, IpoptSolvesEveryExampleAndAgreesWithSlsqpOnJointL
   EXPECT_NEAR(jointLoad, reference.cost, 1e-5 * std::abs(reference.cost));
 }
 
+// SLSQP's row screening (docs/solvers.md) may change the path, but not the answer, on the two
+// problems with one optimum: the same cost with screening as when every row is carried.
+TEST(TasksSolveRowScreening, SlsqpFindsTheSameOptimaWithAndWithoutScreening) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  for (const char* problem : {"time_optimal", "joint_load"}) {
+    SCOPED_TRACE(problem);
+    double cost[2] = {0.0, 0.0};
+    for (int screened = 0; screened < 2; ++screened) {
+      auto task = pemo::test::exampleTask(
+          std::string("humanoid_arm/") + problem + ".yaml",
+          {"solver.backend=slsqp",
+           std::string("solver.options.nlopt.screen_margin=") + (screened ? "0.5" : "0")});
+      const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+      ASSERT_TRUE(result.solve.success()) << pemo::solvers::toString(result.solve.status);
+      EXPECT_LE(result.verification.worst(), 1e-6);
+      cost[screened] = result.cost;
+    }
+    EXPECT_NEAR(cost[1], cost[0], 1e-7 * std::abs(cost[0]));
+  }
+}
+
 }  // namespace
