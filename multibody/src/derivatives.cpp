@@ -21,23 +21,8 @@
 
 namespace pemo::multibody {
 
-namespace detail::portable {
-namespace {
-using Lanes = PortableLanes;
-#include "derivatives_kernel.inc"
-}  // namespace
-}  // namespace detail::portable
-
-#if PEMO_HAVE_AVX2_PATH
-#include "kernel_avx2_begin.hpp"
-namespace detail::avx2 {
-namespace {
-using Lanes = Avx2Lanes;
-#include "derivatives_kernel.inc"
-}  // namespace
-}  // namespace detail::avx2
-#include "kernel_avx2_end.hpp"
-#endif
+#define PEMO_KERNEL_SOURCE "derivatives_kernel.inc"
+#include "kernel_per_path.inc"
 
 void computeInverseDynamicsDerivatives(const Model& model, Data& data,
                                        const Eigen::Ref<const Eigen::VectorXd>& q,

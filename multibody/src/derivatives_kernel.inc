@@ -1,7 +1,7 @@
 // The analytic derivative pass (derivatives.cpp says how it works), written once against a
-// lane layout `Lanes` (lanes_portable.hpp, lanes_avx2.hpp). derivatives.cpp includes it once
-// per layout, each time in its own namespace that defines `Lanes`; no include guard for that
-// reason.
+// lane layout `Lanes` (lanes_portable.hpp, lanes_avx2.hpp). derivatives.cpp compiles it once
+// per layout through kernel_per_path.inc, each time in its own namespace that defines `Lanes`;
+// no include guard for that reason.
 //
 // A spatial 6-vector (linear, angular) is a pair of lane 3-vectors. A spatial inertia
 // [m E, -h~; h~, theta] is kept as (m, h, theta) and a velocity-product matrix

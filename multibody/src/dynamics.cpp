@@ -38,23 +38,8 @@ void placeSubsystem(const Joint& joint, double q, Data::Subsystem& s) {
 }  // namespace
 
 // One recursion, compiled for each lane layout (recursion_kernel.inc says what it computes).
-namespace detail::portable {
-namespace {
-using Lanes = PortableLanes;
-#include "recursion_kernel.inc"
-}  // namespace
-}  // namespace detail::portable
-
-#if PEMO_HAVE_AVX2_PATH
-#include "kernel_avx2_begin.hpp"
-namespace detail::avx2 {
-namespace {
-using Lanes = Avx2Lanes;
-#include "recursion_kernel.inc"
-}  // namespace
-}  // namespace detail::avx2
-#include "kernel_avx2_end.hpp"
-#endif
+#define PEMO_KERNEL_SOURCE "recursion_kernel.inc"
+#include "kernel_per_path.inc"
 
 namespace {
 

@@ -1,6 +1,7 @@
 // The inverse-dynamics recursion, written once against a lane layout `Lanes` (see
-// lanes_portable.hpp, lanes_avx2.hpp). dynamics.cpp includes this file once per layout, each
-// time in its own namespace that defines `Lanes`; no include guard for that reason.
+// lanes_portable.hpp, lanes_avx2.hpp). dynamics.cpp compiles it once per layout through
+// kernel_per_path.inc, each time in its own namespace that defines `Lanes`; no include guard for
+// that reason.
 //
 // Forward pass: y_n = T_np y_p + e7 qd_n and its time derivative, in structured form as
 // absolute angular velocity and accelerations of the subsystem frame, and the per-subsystem
