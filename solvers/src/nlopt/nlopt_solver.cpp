@@ -239,13 +239,14 @@ class NloptSolver final : public Solver {
     ObjectiveData objective{&evaluator, nullptr};
     RowScreen screen(evaluator, screenMargin(options));
     std::vector<char> keep = screen.start(x0.data());
+    const auto outOfBudget = [](nlopt_result c) {
+      return c == NLOPT_MAXEVAL_REACHED || c == NLOPT_MAXTIME_REACHED;
+    };
     nlopt_result code;
     do {
       code = optimize(evaluator, options, keep, x, objective, result.backendMessage);
-    } while (code > 0 && code != NLOPT_MAXEVAL_REACHED && code != NLOPT_MAXTIME_REACHED &&
-             screen.extend(x.data(), keep));
-    if (evaluator.stopReason() == StopReason::None && code != NLOPT_MAXEVAL_REACHED &&
-        code != NLOPT_MAXTIME_REACHED &&
+    } while (code > 0 && !outOfBudget(code) && screen.extend(x.data(), keep));
+    if (evaluator.stopReason() == StopReason::None && !outOfBudget(code) &&
         screen.shouldRetry(x.data(), options.constraintTolerance)) {
       keep.assign(keep.size(), 1);
       x = x0;
