@@ -1,0 +1,118 @@
+#include "ldl_slot.hpp"
+
+#include <algorithm>
+#include <mutex>
+#include <vector>
+
+#include <HSLLoader.h>
+
+#include "ldl/kkt_ldl.hpp"
+
+// MA27's calling convention, as Ipopt's Ma27TSolverInterface uses it: the analysis hands on
+// only IKEEP (3 N ints) and NSTEPS, so the elimination order lives in IKEEP; the factorization
+// gets the values in A[0, NZ) and keeps everything the solve needs in A[NZ, LA) and IW (IW[0]
+// holds NZ, since the solve is not told it). INFO(5) and INFO(6) size A and IW (Ipopt allocates
+// five times as much); INFO(1) = -4 / -3 with INFO(2) the size asks for more.
+
+namespace pemo::solvers::detail {
+
+namespace {
+
+using ldl::FactorInfo;
+using ldl::FactorStatus;
+using ldl::Triplets;
+
+// Room for this many pivots beyond the root clique in the first dense block; the factorization
+// asks for more when a system needs it.
+constexpr int kDelayedPivots = 64;
+
+void ma27id(ipfint* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  icntl[0] = 6;  // Fortran units for messages, which pemo's version never writes
+  icntl[1] = 6;
+  cntl[0] = 0.1;  // MA27's default pivot tolerance; Ipopt sets its own (ma27_pivtol)
+  cntl[1] = 1.0;
+  cntl[2] = 0.0;
+}
+
+void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint* /*iw*/,
+            ipfint* /*liw*/, ipfint* ikeep, ipfint* /*iw1*/, ipfint* nsteps, ipfint* /*iflag*/,
+            ipfint* /*icntl*/, double* /*cntl*/, ipfint* info, double* ops) {
+  std::fill(info, info + 20, 0);
+  *ops = 0;
+  if (*n < 1) {
+    info[0] = -1;
+    return;
+  }
+  if (*nz < 0) {
+    info[0] = -2;
+    return;
+  }
+  const Triplets t{*n, *nz, irn, icn, 1};
+  const std::vector<int> order = ldl::minimumDegreeOrder(t);
+  std::copy(order.begin(), order.end(), ikeep);
+  const ldl::Sizes sizes = ldl::factorSizes(t, ikeep, std::min(*n, kDelayedPivots));
+  int ignored = 0;
+  for (int k = 0; k < *nz; ++k) {
+    if (irn[k] < 1 || irn[k] > *n || icn[k] < 1 || icn[k] > *n) ++ignored;
+  }
+  if (ignored > 0) {
+    info[0] = 1;
+    info[1] = ignored;
+  }
+  info[4] = static_cast<ipfint>(*nz + sizes.doubles);
+  info[5] = static_cast<ipfint>(1 + sizes.ints);
+  info[2] = info[4];
+  info[3] = info[5];
+  *nsteps = *n;
+}
+
+void ma27bd(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, double* a, ipfint* la,
+            ipfint* iw, ipfint* liw, ipfint* ikeep, ipfint* /*nsteps*/, ipfint* maxfrt,
+            ipfint* /*iw1*/, ipfint* /*icntl*/, double* cntl, ipfint* info) {
+  std::fill(info, info + 20, 0);
+  *maxfrt = *n;  // the solve's W: one double per row
+  if (*liw < 1) {
+    info[0] = -3;
+    info[1] = 1;
+    return;
+  }
+  iw[0] = *nz;
+  const Triplets t{*n, *nz, irn, icn, 1};
+  const double tolerance = std::clamp(cntl[0], 0.0, 0.5);  // MA27 clamps to 0.5 as well
+  const FactorInfo f =
+      ldl::factor(t, a, ikeep, tolerance, a + *nz, long(*la) - *nz, iw + 1, long(*liw) - 1);
+  switch (f.status) {
+    case FactorStatus::Ok:
+      break;
+    case FactorStatus::Singular:
+      info[0] = 3;
+      info[1] = f.rank;
+      break;
+    case FactorStatus::NeedMoreDoubles:
+      info[0] = -4;
+      info[1] = static_cast<ipfint>(*nz + f.required);
+      return;
+    case FactorStatus::NeedMoreInts:
+      info[0] = -3;
+      info[1] = static_cast<ipfint>(1 + f.required);
+      return;
+  }
+  info[13] = f.twoByTwo;
+  info[14] = f.negative;
+}
+
+void ma27cd(ipfint* /*n*/, double* a, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*/, double* w,
+            ipfint* /*maxfrt*/, double* rhs, ipfint* /*iw1*/, ipfint* /*nsteps*/, ipfint* /*icntl*/,
+            double* /*cntl*/) {
+  ldl::solve(a + iw[0], iw + 1, rhs, w);
+}
+
+}  // namespace
+
+void installPemoLinearSolver() {
+  static std::once_flag once;
+  std::call_once(once, [] { LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id); });
+}
+
+}  // namespace pemo::solvers::detail

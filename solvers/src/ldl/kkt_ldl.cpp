@@ -1,0 +1,394 @@
+#include "ldl/kkt_ldl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "ldl/bunch_kaufman.hpp"
+#include "ldl/symbolic.hpp"
+
+namespace pemo::solvers::ldl {
+
+namespace {
+
+// What factor() writes and solve() reads. ints: a header, then the order, L's pattern, the
+// pivot steps and the dense block's rows; doubles: D⁻¹ of the sparse pivots, L's unscaled
+// entries (C of C B⁻¹) and the dense block.
+constexpr int kMagic = 0x4c444c50;  // "PLDL"
+enum Header { kTag, kN, kNnz, kSteps, kDense, kCapacity, kHeader };
+
+struct Layout {
+  int n, nnz, capacity;
+  // ints
+  long order() const { return kHeader; }
+  long columnStart() const { return order() + n; }
+  long rowIndex() const { return columnStart() + n + 1; }
+  long stepNode() const { return rowIndex() + nnz; }
+  long stepPartner() const { return stepNode() + n; }
+  long denseRow() const { return stepPartner() + n; }
+  long denseKind() const { return denseRow() + capacity; }
+  long ints() const { return denseKind() + capacity; }
+  // doubles
+  long inverse() const { return 0; }
+  long offInverse() const { return n; }
+  long entries() const { return 2L * n; }
+  long dense() const { return entries() + nnz; }
+  long doubles() const { return dense() + long(capacity) * capacity; }
+};
+
+Layout layoutFor(int n, int nnz, int capacity) {
+  return Layout{n, nnz, capacity};
+}
+
+// The largest dense block the arrays hold.
+int capacityFor(int n, int nnz, long doubleCount, long intCount) {
+  const Layout none = layoutFor(n, nnz, 0);
+  const long byInts = (intCount - none.ints()) / 2;
+  const long room = doubleCount - none.doubles();
+  if (byInts < 0 || room < 0) return -1;
+  long byDoubles = static_cast<long>(std::sqrt(static_cast<double>(room)));
+  while (byDoubles * byDoubles > room) --byDoubles;
+  while ((byDoubles + 1) * (byDoubles + 1) <= room) ++byDoubles;
+  return static_cast<int>(std::min<long>({byInts, byDoubles, n}));
+}
+
+// The numeric factorization over the arrays, with the state that solve() does not need.
+class Factorizer {
+ public:
+  Factorizer(const Symbolic& s, double tolerance, double* doubles, int* ints, int capacity)
+      : s_(s),
+        n_(static_cast<int>(s.parent.size())),
+        tol_(tolerance),
+        lay_(layoutFor(n_, s.nnz(), capacity)),
+        ints_(ints),
+        doubles_(doubles),
+        rows_(ints + lay_.rowIndex()),
+        starts_(ints + lay_.columnStart()),
+        entries_(doubles + lay_.entries()),
+        dense_(doubles + lay_.dense()),
+        diagonal_(static_cast<std::size_t>(n_), 0.0),
+        column_(static_cast<std::size_t>(n_), 0.0),
+        denseIndex_(static_cast<std::size_t>(n_), -1),
+        done_(static_cast<std::size_t>(n_), 0),
+        pending_(static_cast<std::size_t>(n_), 0) {}
+
+  FactorInfo run(const Triplets& t, const double* values) {
+    std::copy(s_.columnStart.begin(), s_.columnStart.end(), starts_);
+    std::copy(s_.rowIndex.begin(), s_.rowIndex.end(), rows_);
+    std::fill(entries_, entries_ + s_.nnz(), 0.0);
+    scatter(t, values);
+    for (int k = 0; k < n_; ++k) {
+      if (s_.parent[k] >= 0) ++pending_[s_.parent[k]];
+    }
+    for (int k = s_.cliqueStart(); k < n_; ++k) {
+      if (!done_[k] && !promote(k)) return overflow();
+    }
+    for (int p = 0; p < n_; ++p) {
+      if (done_[p]) continue;
+      if (pivotOne(p) || pivotTwo(p)) continue;
+      if (!promote(p)) return overflow();
+    }
+    return finish();
+  }
+
+ private:
+  int begin(int k) const { return starts_[k]; }
+  int end(int k) const { return starts_[k + 1]; }
+  double& denseAt(int i, int j) {
+    return dense_[long(std::max(i, j)) * lay_.capacity + std::min(i, j)];
+  }
+
+  void scatter(const Triplets& t, const double* values) {
+    for (int k = 0; k < t.nz; ++k) {
+      const int r = t.rows[k] - t.base, c = t.cols[k] - t.base;
+      if (r < 0 || r >= n_ || c < 0 || c >= n_) continue;
+      const int i = s_.permutedIndex[r], j = s_.permutedIndex[c];
+      if (i == j) {
+        diagonal_[i] += values[k];
+        continue;
+      }
+      const int lo = std::min(i, j), hi = std::max(i, j);
+      entries_[std::lower_bound(rows_ + begin(lo), rows_ + end(lo), hi) - rows_] += values[k];
+    }
+  }
+
+  double columnMax(int k, int from) const {
+    double m = 0;
+    for (int a = begin(k) + from; a < end(k); ++a) m = std::max(m, std::abs(entries_[a]));
+    return m;
+  }
+
+  void retire(int k) {
+    done_[k] = 1;
+    if (s_.parent[k] >= 0) --pending_[s_.parent[k]];
+  }
+
+  // A -= c cᵀ / d over the pattern of column p (c its entries): the Schur complement update of
+  // a 1 x 1 pivot, and of a 2 x 2 one with c and the weights given per row.
+  void update(int k, const double* weight) {
+    for (int a = begin(k); a < end(k); ++a) {
+      const int i = rows_[a];
+      const double w = weight[i];
+      if (w == 0) continue;
+      if (denseIndex_[i] >= 0) {
+        const int di = denseIndex_[i];
+        for (int b = a; b < end(k); ++b)
+          denseAt(di, denseIndex_[rows_[b]]) -= w * column_[rows_[b]];
+        continue;
+      }
+      diagonal_[i] -= w * column_[i];
+      int slot = begin(i);
+      for (int b = a + 1; b < end(k); ++b) {
+        const int j = rows_[b];
+        while (rows_[slot] < j) ++slot;
+        entries_[slot] -= w * column_[j];
+      }
+    }
+  }
+
+  bool pivotOne(int p) {
+    const double d = diagonal_[p];
+    if (d == 0 || std::abs(d) < tol_ * columnMax(p, 0)) return false;
+    for (int a = begin(p); a < end(p); ++a) {
+      column_[rows_[a]] = entries_[a];
+      weights_[rows_[a]] = entries_[a] / d;
+    }
+    update(p, weights_.data());
+    clearWork(p);
+    doubles_[lay_.inverse() + p] = 1.0 / d;
+    if (d < 0) ++negative_;
+    step(p, -1);
+    retire(p);
+    return true;
+  }
+
+  // The 2 x 2 pivot of p with its parent q, taken when q has no other child left (so its row is
+  // complete), with MA27's test: |B⁻¹| times the largest entries outside B <= 1 / tolerance.
+  bool pivotTwo(int p) {
+    const int q = s_.parent[p];
+    if (q < 0 || done_[q] || pending_[q] != 1) return false;
+    const double a = diagonal_[p], b = entries_[begin(p)], c = diagonal_[q];
+    const double det = a * c - b * b;
+    if (det == 0) return false;
+    const double mp = columnMax(p, 1), mq = columnMax(q, 0);
+    const double bound = std::abs(det) / std::max(tol_, 1e-300);
+    if (std::abs(c) * mp + std::abs(b) * mq > bound || std::abs(b) * mp + std::abs(a) * mq > bound)
+      return false;
+    // Rows of p beyond q lie in q's pattern; C B⁻¹ gives the weights of q's column update.
+    for (int e = begin(p) + 1; e < end(p); ++e) partners_[rows_[e]] = entries_[e];
+    for (int e = begin(q); e < end(q); ++e) {
+      const int i = rows_[e];
+      const double cp = partners_[i], cq = entries_[e];
+      const double lp = (c * cp - b * cq) / det, lq = (a * cq - b * cp) / det;
+      column_[i] = cq;
+      weights_[i] = lq;
+      seconds_[i] = lp;
+    }
+    // A -= [cp cq] B⁻¹ [cp cq]ᵀ: two rank-one updates over q's pattern, by cq and by cp.
+    update(q, weights_.data());
+    for (int e = begin(q); e < end(q); ++e) {
+      column_[rows_[e]] = partners_[rows_[e]];
+      weights_[rows_[e]] = seconds_[rows_[e]];
+    }
+    update(q, weights_.data());
+    clearWork(q);
+    for (int e = begin(p) + 1; e < end(p); ++e) partners_[rows_[e]] = 0;
+    doubles_[lay_.inverse() + p] = c / det;
+    doubles_[lay_.inverse() + q] = a / det;
+    doubles_[lay_.offInverse() + p] = -b / det;
+    negative_ += det < 0 ? 1 : (a < 0 ? 2 : 0);
+    ++twoByTwo_;
+    step(p, q);
+    done_[p] = 1;
+    retire(q);
+    return true;
+  }
+
+  // Moves p and its ancestors to the dense block; false when it is full.
+  bool promote(int p) {
+    int last = p;
+    for (int k = p; k >= 0 && denseIndex_[k] < 0; k = s_.parent[k]) {
+      if (denseCount_ == lay_.capacity) return false;
+      denseIndex_[k] = denseCount_;
+      ints_[lay_.denseRow() + denseCount_] = k;
+      std::fill(dense_ + long(denseCount_) * lay_.capacity,
+                dense_ + long(denseCount_) * lay_.capacity + denseCount_ + 1, 0.0);
+      ++denseCount_;
+      last = k;
+    }
+    for (int k = p;; k = s_.parent[k]) {
+      denseAt(denseIndex_[k], denseIndex_[k]) = diagonal_[k];
+      for (int a = begin(k); a < end(k); ++a) {
+        denseAt(denseIndex_[k], denseIndex_[rows_[a]]) = entries_[a];
+      }
+      retire(k);
+      if (k == last) break;
+    }
+    return true;
+  }
+
+  void step(int p, int q) {
+    ints_[lay_.stepNode() + steps_] = p;
+    ints_[lay_.stepPartner() + steps_] = q;
+    ++steps_;
+  }
+
+  FactorInfo finish() {
+    const int m = denseCount_, ld = lay_.capacity;
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < i; ++j) dense_[long(j) * ld + i] = dense_[long(i) * ld + j];
+    }
+    int* kind = ints_ + lay_.denseKind();
+    const DenseCount dc = bunchKaufman(dense_, m, ld, kind, ints_ + lay_.denseRow());
+    ints_[kTag] = kMagic;
+    ints_[kN] = n_;
+    ints_[kNnz] = s_.nnz();
+    ints_[kSteps] = steps_;
+    ints_[kDense] = m;
+    ints_[kCapacity] = ld;
+    for (int k = 0; k < n_; ++k) ints_[lay_.order() + s_.permutedIndex[k]] = k;
+    FactorInfo info;
+    info.negative = negative_ + dc.negative;
+    info.rank = n_ - dc.zero;
+    info.twoByTwo = twoByTwo_ + dc.twoByTwo;
+    info.dense = m;
+    info.status = dc.zero > 0 ? FactorStatus::Singular : FactorStatus::Ok;
+    return info;
+  }
+
+  // The dense block is full: ask for twice its capacity (Ipopt multiplies what MA27 asks for).
+  FactorInfo overflow() const {
+    FactorInfo info;
+    info.status = FactorStatus::NeedMoreDoubles;
+    info.dense = std::min(n_, std::max(2 * lay_.capacity, lay_.capacity + 16));
+    return info;
+  }
+
+  void clearWork(int k) {
+    for (int a = begin(k); a < end(k); ++a) {
+      column_[rows_[a]] = 0;
+      weights_[rows_[a]] = 0;
+      seconds_[rows_[a]] = 0;
+    }
+  }
+
+  const Symbolic& s_;
+  int n_;
+  double tol_;
+  Layout lay_;
+  int* ints_;
+  double* doubles_;
+  int* rows_;
+  int* starts_;
+  double* entries_;
+  double* dense_;
+  std::vector<double> diagonal_, column_;
+  std::vector<double> weights_ = std::vector<double>(column_.size(), 0.0);
+  std::vector<double> partners_ = std::vector<double>(column_.size(), 0.0);
+  std::vector<double> seconds_ = std::vector<double>(column_.size(), 0.0);
+  std::vector<int> denseIndex_;
+  std::vector<char> done_;
+  std::vector<int> pending_;
+  int denseCount_ = 0, steps_ = 0, negative_ = 0, twoByTwo_ = 0;
+};
+
+}  // namespace
+
+Sizes factorSizes(const Triplets& pattern, const int* order, int delayed) {
+  Symbolic s;
+  analyse(pattern, order, s);
+  const int capacity = std::min(pattern.n, pattern.n - s.cliqueStart() + std::max(delayed, 0));
+  const Layout lay = layoutFor(pattern.n, s.nnz(), capacity);
+  return Sizes{lay.doubles(), lay.ints()};
+}
+
+FactorInfo factor(const Triplets& pattern, const double* values, const int* order,
+                  double pivotTolerance, double* doubles, long doubleCount, int* ints,
+                  long intCount) {
+  Symbolic s;
+  analyse(pattern, order, s);
+  const int clique = pattern.n - s.cliqueStart();
+  const Layout least = layoutFor(pattern.n, s.nnz(), clique);
+  if (least.ints() > intCount) {
+    FactorInfo info;
+    info.status = FactorStatus::NeedMoreInts;
+    info.required = least.ints();
+    return info;
+  }
+  const int capacity = capacityFor(pattern.n, s.nnz(), doubleCount, intCount);
+  if (capacity < clique) {
+    FactorInfo info;
+    info.status = FactorStatus::NeedMoreDoubles;
+    info.required = least.doubles();
+    return info;
+  }
+  Factorizer f(s, pivotTolerance, doubles, ints, capacity);
+  FactorInfo info = f.run(pattern, values);
+  if (info.status == FactorStatus::NeedMoreDoubles) {
+    const Layout wanted = layoutFor(pattern.n, s.nnz(), info.dense);
+    const bool shortOfInts = wanted.ints() > intCount;
+    info.status = shortOfInts ? FactorStatus::NeedMoreInts : FactorStatus::NeedMoreDoubles;
+    info.required = shortOfInts ? wanted.ints() : wanted.doubles();
+  }
+  return info;
+}
+
+void solve(const double* doubles, const int* ints, double* rhs, double* work) {
+  const int n = ints[kN];
+  if (n == 0) return;
+  const Layout lay = layoutFor(n, ints[kNnz], ints[kCapacity]);
+  const int* order = ints + lay.order();
+  const int* starts = ints + lay.columnStart();
+  const int* rows = ints + lay.rowIndex();
+  const int* nodes = ints + lay.stepNode();
+  const int* partners = ints + lay.stepPartner();
+  const double* inverse = doubles + lay.inverse();
+  const double* offInverse = doubles + lay.offInverse();
+  const double* entries = doubles + lay.entries();
+  const int steps = ints[kSteps];
+  double* w = work;
+  for (int k = 0; k < n; ++k) w[k] = rhs[order[k]];
+
+  auto subtract = [&](int k, int from, double t) {
+    for (int a = starts[k] + from; a < starts[k + 1]; ++a) w[rows[a]] -= entries[a] * t;
+  };
+  auto dot = [&](int k, int from) {
+    double sum = 0;
+    for (int a = starts[k] + from; a < starts[k + 1]; ++a) sum += entries[a] * w[rows[a]];
+    return sum;
+  };
+  for (int s = 0; s < steps; ++s) {
+    const int p = nodes[s], q = partners[s];
+    if (q < 0) {
+      w[p] *= inverse[p];
+      subtract(p, 0, w[p]);
+      continue;
+    }
+    const double u = w[p], v = w[q];
+    w[p] = inverse[p] * u + offInverse[p] * v;
+    w[q] = offInverse[p] * u + inverse[q] * v;
+    subtract(p, 1, w[p]);
+    subtract(q, 0, w[q]);
+  }
+
+  const int m = ints[kDense];
+  const int* denseRow = ints + lay.denseRow();
+  double* z = rhs;  // free until the last loop writes the answer back
+  for (int k = 0; k < m; ++k) z[k] = w[denseRow[k]];
+  bunchKaufmanSolve(doubles + lay.dense(), m, lay.capacity, ints + lay.denseKind(), z);
+  for (int k = 0; k < m; ++k) w[denseRow[k]] = z[k];
+
+  for (int s = steps - 1; s >= 0; --s) {
+    const int p = nodes[s], q = partners[s];
+    if (q < 0) {
+      w[p] -= inverse[p] * dot(p, 0);
+      continue;
+    }
+    const double u = dot(p, 1), v = dot(q, 0);
+    w[p] -= inverse[p] * u + offInverse[p] * v;
+    w[q] -= offInverse[p] * u + inverse[q] * v;
+  }
+  for (int k = 0; k < n; ++k) rhs[order[k]] = w[k];
+}
+
+}  // namespace pemo::solvers::ldl

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <vector>
+
+namespace pemo::solvers::ldl {
+
+/// The pattern of a symmetric n x n matrix as triplets: entry k sits at (rows[k], cols[k]) in
+/// either triangle, indices counted from `base` (1 for Fortran callers such as Ipopt's MA27
+/// interface). Duplicates are summed; entries out of range are ignored (and counted).
+struct Triplets {
+  int n = 0;
+  int nz = 0;
+  const int* rows = nullptr;
+  const int* cols = nullptr;
+  int base = 0;
+};
+
+/// An elimination order by minimum degree on the explicit elimination graph: order[k] is the
+/// index (counted from 0) eliminated k-th. On an Ipopt KKT system it takes the slacks first,
+/// then the constraint multipliers, then the variables, whose block fills in.
+std::vector<int> minimumDegreeOrder(const Triplets& pattern);
+
+/// Storage for factor(): doubles and ints. `delayed` is the number of pivots beyond the root
+/// clique the dense block may take before factor() asks for more.
+struct Sizes {
+  long doubles = 0;
+  long ints = 0;
+};
+Sizes factorSizes(const Triplets& pattern, const int* order, int delayed);
+
+enum class FactorStatus {
+  Ok,
+  Singular,         ///< a pivot was exactly zero; `rank` says how many were not
+  NeedMoreDoubles,  ///< `required` doubles are needed
+  NeedMoreInts,     ///< `required` ints are needed
+};
+
+struct FactorInfo {
+  FactorStatus status = FactorStatus::Ok;
+  int negative = 0;  ///< negative eigenvalues of the matrix (its inertia, by Sylvester's law)
+  int rank = 0;
+  int twoByTwo = 0;  ///< 2 x 2 pivots taken
+  int dense = 0;     ///< order of the dense trailing block
+  long required = 0;
+};
+
+/// P A Pᵀ = L D Lᵀ with D of 1 x 1 and 2 x 2 blocks, written to `doubles` and `ints` (which
+/// solve() reads, and nothing else). Pivots follow `order` with a threshold test (|pivot| >=
+/// pivotTolerance x the largest entry of its column, or the 2 x 2 analogue with its parent in
+/// the elimination tree); a pivot that fails moves, with its ancestors, to a dense trailing block
+/// factored by Bunch-Kaufman. `values[k]` belongs to triplet k.
+FactorInfo factor(const Triplets& pattern, const double* values, const int* order,
+                  double pivotTolerance, double* doubles, long doubleCount, int* ints,
+                  long intCount);
+
+/// Overwrites rhs (length n) with A⁻¹ rhs from a factorization with status Ok; work holds n
+/// doubles.
+void solve(const double* doubles, const int* ints, double* rhs, double* work);
+
+}  // namespace pemo::solvers::ldl
