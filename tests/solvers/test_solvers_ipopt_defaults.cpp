@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "pemo/core/error.hpp"
 #include "pemo/solvers/registry.hpp"
 #include "solvers_test_problems.hpp"
 
@@ -62,32 +63,64 @@ std::map<std::string, std::string> pemoDefaults() {
 
 TEST(SolversIpoptDefaults, ListedWithPemosValue) {
   const auto defaults = pemoDefaults();
+  ASSERT_EQ(defaults.count("linear_solver"), 1u);
+  EXPECT_EQ(defaults.at("linear_solver"), "pemo") << "pemo's LDLᵀ (docs/solvers.md)";
   ASSERT_EQ(defaults.count("mumps_pivot_order"), 1u);
   EXPECT_EQ(defaults.at("mumps_pivot_order"), "0") << "AMD (docs/solvers.md)";
 }
 
-TEST(SolversIpoptDefaults, EveryDefaultReachesIpopt) {
+// pemo's LDLᵀ sits in Ipopt's MA27 slot, so Ipopt is told "ma27", and linear_system_scaling
+// "none": its MA27 default, mc19, would go looking for HSL.
+TEST(SolversIpoptDefaults, PemoLinearSolverReachesIpoptAsTheMa27Slot) {
   const auto received = optionsIpoptReceived({});
-  const auto defaults = pemoDefaults();
-  ASSERT_FALSE(defaults.empty());
-  for (const auto& [name, value] : defaults) {
-    ASSERT_EQ(received.count(name), 1u) << name << " was not set";
-    EXPECT_EQ(received.at(name).value, value) << name;
-    EXPECT_EQ(received.at(name).used, "yes") << name << " was set but Ipopt never read it";
-  }
+  ASSERT_EQ(received.count("linear_solver"), 1u);
+  EXPECT_EQ(received.at("linear_solver").value, "ma27");
+  EXPECT_EQ(received.at("linear_solver").used, "yes");
+  ASSERT_EQ(received.count("linear_system_scaling"), 1u);
+  EXPECT_EQ(received.at("linear_system_scaling").value, "none");
+  EXPECT_EQ(received.at("linear_system_scaling").used, "yes");
+}
+
+TEST(SolversIpoptDefaults, MumpsDefaultsReachIpoptWhenMumpsIsChosen) {
+  SolverOptions options;
+  options.backendOptions["ipopt.linear_solver"] = "mumps";
+  const auto received = optionsIpoptReceived(options);
+  ASSERT_EQ(received.count("linear_solver"), 1u);
+  EXPECT_EQ(received.at("linear_solver").value, "mumps");
+  ASSERT_EQ(received.count("mumps_pivot_order"), 1u);
+  EXPECT_EQ(received.at("mumps_pivot_order").value, "0");
+  EXPECT_EQ(received.at("mumps_pivot_order").used, "yes") << "set but Ipopt never read it";
 }
 
 TEST(SolversIpoptDefaults, UserValueWins) {
   SolverOptions options;
-  for (const auto& [name, value] : pemoDefaults()) {
-    // Ipopt's own default differs from pemo's (the listing says which it is); 7 is MUMPS's
-    // automatic pivot order.
-    ASSERT_EQ(name, "mumps_pivot_order") << "give this test a user value for " << name;
-    options.backendOptions["ipopt." + name] = "7";
-  }
+  // Ipopt's own defaults (the listing says which they are): MUMPS with its automatic pivot
+  // order 7.
+  options.backendOptions["ipopt.linear_solver"] = "mumps";
+  options.backendOptions["ipopt.mumps_pivot_order"] = "7";
   const auto received = optionsIpoptReceived(options);
   ASSERT_EQ(received.count("mumps_pivot_order"), 1u);
   EXPECT_EQ(received.at("mumps_pivot_order").value, "7");
+  EXPECT_EQ(received.at("linear_solver").value, "mumps");
+}
+
+// Ipopt's MA27 slot holds pemo's solver, and HSL's MC19 is not there: both would otherwise end
+// in a silent substitute or in Ipopt ending the process.
+TEST(SolversIpoptDefaults, HslChoicesThatClashAreRefusedInWords) {
+  auto ipopt = makeSolver("ipopt");
+  auto with = [](const char* value) {
+    SolverOptions options;
+    options.backendOptions["ipopt.linear_solver"] = value;
+    return options;
+  };
+  try {
+    ipopt->checkOptions(with("ma27"));
+    FAIL() << "ma27 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("MA27 slot"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(ipopt->checkOptions(with("pemo")));
+  EXPECT_NO_THROW(ipopt->checkOptions(with("mumps")));
 }
 
 }  // namespace

@@ -27,14 +27,26 @@ KnownProblem problemNamed(const std::string& name) {
   throw std::runtime_error("no test problem " + name);
 }
 
+// Every registered backend by its name, and Ipopt once more with MUMPS, the linear solver it
+// ships with, instead of pemo's LDLᵀ (pemo's default).
+constexpr const char* kIpoptMumps = "ipopt_mumps";
+
+std::vector<std::string> backendLabels() {
+  std::vector<std::string> labels = solverNames();
+  labels.push_back(kIpoptMumps);
+  return labels;
+}
+
 class SolversShared : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(SolversShared, ReachesKnownOptimum) {
-  const auto& [solverName, problemName] = GetParam();
+  const auto& [label, problemName] = GetParam();
   const KnownProblem known = problemNamed(problemName);
   SpecProblem problem(known.spec);
+  const std::string solverName = label == kIpoptMumps ? "ipopt" : label;
   auto solver = makeSolver(solverName);
   SolverOptions options;
+  if (label == kIpoptMumps) options.backendOptions["ipopt.linear_solver"] = "mumps";
   const SolveResult result = solver->solve(problem, options);
 
   if (known.hasEqualities && !solver->supportsEqualities()) {
@@ -63,7 +75,7 @@ std::string caseName(const ::testing::TestParamInfo<SolversShared::ParamType>& i
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, SolversShared,
-                         ::testing::Combine(::testing::ValuesIn(solverNames()),
+                         ::testing::Combine(::testing::ValuesIn(backendLabels()),
                                             ::testing::ValuesIn(problemNames())),
                          caseName);
 

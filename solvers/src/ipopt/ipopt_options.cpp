@@ -6,8 +6,10 @@
 #include <mutex>
 #include <sstream>
 
+#include <HSLLoader.h>
 #include <IpRegOptions.hpp>
 
+#include "ldl_slot.hpp"
 #include "pemo/core/error.hpp"
 
 namespace pemo::solvers::detail {
@@ -57,6 +59,28 @@ Ipopt::Index toInteger(const std::string& name, const std::string& value) {
   return static_cast<Ipopt::Index>(v);
 }
 
+// Ipopt ends the process (exit) when a routine of the HSL loader finds no HSL library, so the
+// options that would need one are refused here instead.
+bool hslHasMc19() {
+  if (LSL_isMC19available()) return true;
+  char message[256];
+  return LSL_loadHSL(nullptr, message, sizeof message) == 0 && LSL_isMC19available();
+}
+
+// pemo's linear solver and the HSL routines that clash with it; true when handled.
+bool checkPemoSpecific(const std::string& name, const std::string& value) {
+  if (name == "linear_solver" && value == kPemoLinearSolver) return true;
+  if (name == "linear_solver" && value == "ma27") {
+    bad(name, value,
+        "is taken: pemo puts its own LDLᵀ into Ipopt's MA27 slot; choose 'pemo' for it (or "
+        "'mumps')");
+  }
+  if (name == "linear_system_scaling" && value == "mc19" && !hslHasMc19()) {
+    bad(name, value, "needs HSL's MC19, and no HSL library (libhsl.so) provides it here");
+  }
+  return false;
+}
+
 }  // namespace
 
 std::mutex& ipoptMutex() {
@@ -89,6 +113,10 @@ std::vector<OptionInfo> ipoptOptionList() {
         break;
     }
     info.defaultValue = value.str();
+    if (name == "linear_solver") {
+      info.description += "; pemo adds '" + std::string(kPemoLinearSolver) +
+                          "', its own sparse LDLᵀ for KKT systems (docs/solvers.md)";
+    }
     for (const IpoptDefault& d : kIpoptDefaults) {
       if (name == d.name) {
         info.defaultValue = d.value;
@@ -101,6 +129,7 @@ std::vector<OptionInfo> ipoptOptionList() {
 }
 
 void checkIpoptOption(const std::string& name, const std::string& value) {
+  if (checkPemoSpecific(name, value)) return;
   const auto option = lookup(*registeredOptions(), name);
   switch (option->Type()) {
     case Ipopt::OT_Number:
@@ -121,6 +150,12 @@ void checkIpoptOption(const std::string& name, const std::string& value) {
 
 void setIpoptOption(Ipopt::IpoptApplication& app, const std::string& name,
                     const std::string& value) {
+  if (checkPemoSpecific(name, value)) {
+    installPemoLinearSolver();
+    app.Options()->SetStringValue("linear_solver", "ma27");
+    app.Options()->SetStringValue("linear_system_scaling", "none");
+    return;
+  }
   // The application's own registry: the shared one may need ipoptMutex(), which the caller holds.
   const auto option = lookup(*app.RegOptions(), name);
   bool ok = false;
