@@ -1,15 +1,21 @@
 #include "ldl_slot.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <vector>
 
 #include <HSLLoader.h>
 
 #include "ldl/kkt_ldl.hpp"
+#include "ldl/symbolic.hpp"
 
 // MA27's calling convention, as Ipopt's Ma27TSolverInterface uses it: the analysis hands on
-// only IKEEP (3 N ints) and NSTEPS, so the elimination order lives in IKEEP; the factorization
+// only IKEEP (3 N ints) and NSTEPS, so the elimination order lives in IKEEP, with an id for the
+// analysis after it (the symbolic work is kept in a small cache by that id); the factorization
 // gets the values in A[0, NZ) and keeps everything the solve needs in A[NZ, LA) and IW (IW[0]
 // holds NZ, since the solve is not told it). INFO(5) and INFO(6) size A and IW (Ipopt allocates
 // five times as much); INFO(1) = -4 / -3 with INFO(2) the size asks for more.
@@ -25,6 +31,61 @@ using ldl::Triplets;
 // Room for this many pivots beyond the root clique in the first dense block; the factorization
 // asks for more when a system needs it.
 constexpr int kDelayedPivots = 64;
+
+// The analyses of the last few patterns, by id. Ipopt factors one pattern every iteration and
+// keeps IKEEP as long as the pattern lives, but says nothing when it drops one, so the cache is
+// bounded and a pattern whose analysis was evicted is analysed again from IKEEP's order.
+class AnalysisCache {
+ public:
+  std::mutex& mutex() { return mutex_; }
+
+  // The analysis with `id` for the pattern t, made from `order` when it is not (or no longer)
+  // here; the caller holds mutex().
+  const ldl::Symbolic& get(std::uint64_t id, const Triplets& t, const int* order) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->id == id && it->n == t.n && it->nz == t.nz) {
+        std::rotate(entries_.begin(), it, it + 1);
+        return *entries_.front().symbolic;
+      }
+    }
+    auto symbolic = std::make_unique<ldl::Symbolic>();
+    ldl::analyse(t, order, *symbolic);
+    entries_.push_front(Entry{id, t.n, t.nz, std::move(symbolic)});
+    if (entries_.size() > kEntries) entries_.pop_back();
+    return *entries_.front().symbolic;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 8;
+  struct Entry {
+    std::uint64_t id;
+    int n, nz;
+    std::unique_ptr<ldl::Symbolic> symbolic;
+  };
+  std::mutex mutex_;
+  std::deque<Entry> entries_;
+};
+
+AnalysisCache& cache() {
+  static AnalysisCache instance;
+  return instance;
+}
+
+// IKEEP holds 3 N ints: the order in the first N, the analysis id in the next two.
+void writeId(ipfint* ikeep, int n, std::uint64_t id) {
+  ikeep[n] = static_cast<ipfint>(id & 0x7fffffffu);
+  ikeep[n + 1] = static_cast<ipfint>(id >> 31);
+}
+
+std::uint64_t readId(const ipfint* ikeep, int n) {
+  return std::uint64_t(std::uint32_t(ikeep[n])) |
+         (std::uint64_t(std::uint32_t(ikeep[n + 1])) << 31);
+}
+
+std::uint64_t newId() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
 
 void ma27id(ipfint* icntl, double* cntl) {
   std::fill(icntl, icntl + 30, 0);
@@ -51,14 +112,14 @@ void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint*
   const Triplets t{*n, *nz, irn, icn, 1};
   const std::vector<int> order = ldl::minimumDegreeOrder(t);
   std::copy(order.begin(), order.end(), ikeep);
-  const ldl::Sizes sizes = ldl::factorSizes(t, ikeep, std::min(*n, kDelayedPivots));
-  int ignored = 0;
-  for (int k = 0; k < *nz; ++k) {
-    if (irn[k] < 1 || irn[k] > *n || icn[k] < 1 || icn[k] > *n) ++ignored;
-  }
-  if (ignored > 0) {
+  const std::uint64_t id = newId();
+  writeId(ikeep, *n, id);
+  std::lock_guard<std::mutex> lock(cache().mutex());
+  const ldl::Symbolic& symbolic = cache().get(id, t, ikeep);
+  const ldl::Sizes sizes = ldl::factorSizes(symbolic, std::min(*n, kDelayedPivots));
+  if (symbolic.ignored > 0) {
     info[0] = 1;
-    info[1] = ignored;
+    info[1] = symbolic.ignored;
   }
   info[4] = static_cast<ipfint>(*nz + sizes.doubles);
   info[5] = static_cast<ipfint>(1 + sizes.ints);
@@ -80,8 +141,10 @@ void ma27bd(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, double*
   iw[0] = *nz;
   const Triplets t{*n, *nz, irn, icn, 1};
   const double tolerance = std::clamp(cntl[0], 0.0, 0.5);  // MA27 clamps to 0.5 as well
+  std::lock_guard<std::mutex> lock(cache().mutex());
+  const ldl::Symbolic& symbolic = cache().get(readId(ikeep, *n), t, ikeep);
   const FactorInfo f =
-      ldl::factor(t, a, ikeep, tolerance, a + *nz, long(*la) - *nz, iw + 1, long(*liw) - 1);
+      ldl::factor(symbolic, a, tolerance, a + *nz, long(*la) - *nz, iw + 1, long(*liw) - 1);
   switch (f.status) {
     case FactorStatus::Ok:
       break;

@@ -72,11 +72,11 @@ class Factorizer {
         done_(static_cast<std::size_t>(n_), 0),
         pending_(static_cast<std::size_t>(n_), 0) {}
 
-  FactorInfo run(const Triplets& t, const double* values) {
+  FactorInfo run(const double* values) {
     std::copy(s_.columnStart.begin(), s_.columnStart.end(), starts_);
     std::copy(s_.rowIndex.begin(), s_.rowIndex.end(), rows_);
     std::fill(entries_, entries_ + s_.nnz(), 0.0);
-    scatter(t, values);
+    scatter(values);
     for (int k = 0; k < n_; ++k) {
       if (s_.parent[k] >= 0) ++pending_[s_.parent[k]];
     }
@@ -98,17 +98,15 @@ class Factorizer {
     return dense_[long(std::max(i, j)) * lay_.capacity + std::min(i, j)];
   }
 
-  void scatter(const Triplets& t, const double* values) {
-    for (int k = 0; k < t.nz; ++k) {
-      const int r = t.rows[k] - t.base, c = t.cols[k] - t.base;
-      if (r < 0 || r >= n_ || c < 0 || c >= n_) continue;
-      const int i = s_.permutedIndex[r], j = s_.permutedIndex[c];
-      if (i == j) {
-        diagonal_[i] += values[k];
-        continue;
+  void scatter(const double* values) {
+    const int nz = static_cast<int>(s_.slot.size());
+    for (int k = 0; k < nz; ++k) {
+      const int slot = s_.slot[k];
+      if (slot >= 0) {
+        entries_[slot] += values[k];
+      } else if (slot != Symbolic::kIgnored) {
+        diagonal_[Symbolic::diagonalOf(slot)] += values[k];
       }
-      const int lo = std::min(i, j), hi = std::max(i, j);
-      entries_[std::lower_bound(rows_ + begin(lo), rows_ + end(lo), hi) - rows_] += values[k];
     }
   }
 
@@ -137,6 +135,12 @@ class Factorizer {
         continue;
       }
       diagonal_[i] -= w * column_[i];
+      if (!s_.relative.empty()) {
+        const long base = s_.relativeStart[a] - (a + 1);
+        for (int b = a + 1; b < end(k); ++b)
+          entries_[s_.relative[base + b]] -= w * column_[rows_[b]];
+        continue;
+      }
       int slot = begin(i);
       for (int b = a + 1; b < end(k); ++b) {
         const int j = rows_[b];
@@ -294,12 +298,45 @@ class Factorizer {
 
 }  // namespace
 
+Sizes factorSizes(const Symbolic& s, int delayed) {
+  const int n = static_cast<int>(s.parent.size());
+  const int capacity = std::min(n, n - s.cliqueStart() + std::max(delayed, 0));
+  const Layout lay = layoutFor(n, s.nnz(), capacity);
+  return Sizes{lay.doubles(), lay.ints()};
+}
+
 Sizes factorSizes(const Triplets& pattern, const int* order, int delayed) {
   Symbolic s;
   analyse(pattern, order, s);
-  const int capacity = std::min(pattern.n, pattern.n - s.cliqueStart() + std::max(delayed, 0));
-  const Layout lay = layoutFor(pattern.n, s.nnz(), capacity);
-  return Sizes{lay.doubles(), lay.ints()};
+  return factorSizes(s, delayed);
+}
+
+FactorInfo factor(const Symbolic& s, const double* values, double pivotTolerance, double* doubles,
+                  long doubleCount, int* ints, long intCount) {
+  const int n = static_cast<int>(s.parent.size());
+  const int clique = n - s.cliqueStart();
+  const Layout least = layoutFor(n, s.nnz(), clique);
+  FactorInfo info;
+  if (least.ints() > intCount) {
+    info.status = FactorStatus::NeedMoreInts;
+    info.required = least.ints();
+    return info;
+  }
+  const int capacity = capacityFor(n, s.nnz(), doubleCount, intCount);
+  if (capacity < clique) {
+    info.status = FactorStatus::NeedMoreDoubles;
+    info.required = least.doubles();
+    return info;
+  }
+  Factorizer f(s, pivotTolerance, doubles, ints, capacity);
+  info = f.run(values);
+  if (info.status == FactorStatus::NeedMoreDoubles) {
+    const Layout wanted = layoutFor(n, s.nnz(), info.dense);
+    const bool shortOfInts = wanted.ints() > intCount;
+    info.status = shortOfInts ? FactorStatus::NeedMoreInts : FactorStatus::NeedMoreDoubles;
+    info.required = shortOfInts ? wanted.ints() : wanted.doubles();
+  }
+  return info;
 }
 
 FactorInfo factor(const Triplets& pattern, const double* values, const int* order,
@@ -307,30 +344,7 @@ FactorInfo factor(const Triplets& pattern, const double* values, const int* orde
                   long intCount) {
   Symbolic s;
   analyse(pattern, order, s);
-  const int clique = pattern.n - s.cliqueStart();
-  const Layout least = layoutFor(pattern.n, s.nnz(), clique);
-  if (least.ints() > intCount) {
-    FactorInfo info;
-    info.status = FactorStatus::NeedMoreInts;
-    info.required = least.ints();
-    return info;
-  }
-  const int capacity = capacityFor(pattern.n, s.nnz(), doubleCount, intCount);
-  if (capacity < clique) {
-    FactorInfo info;
-    info.status = FactorStatus::NeedMoreDoubles;
-    info.required = least.doubles();
-    return info;
-  }
-  Factorizer f(s, pivotTolerance, doubles, ints, capacity);
-  FactorInfo info = f.run(pattern, values);
-  if (info.status == FactorStatus::NeedMoreDoubles) {
-    const Layout wanted = layoutFor(pattern.n, s.nnz(), info.dense);
-    const bool shortOfInts = wanted.ints() > intCount;
-    info.status = shortOfInts ? FactorStatus::NeedMoreInts : FactorStatus::NeedMoreDoubles;
-    info.required = shortOfInts ? wanted.ints() : wanted.doubles();
-  }
-  return info;
+  return factor(s, values, pivotTolerance, doubles, doubleCount, ints, intCount);
 }
 
 void solve(const double* doubles, const int* ints, double* rhs, double* work) {

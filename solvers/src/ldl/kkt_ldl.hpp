@@ -28,6 +28,10 @@ struct Sizes {
 };
 Sizes factorSizes(const Triplets& pattern, const int* order, int delayed);
 
+struct Symbolic;
+/// factorSizes for a pattern already analysed (ldl/symbolic.hpp).
+Sizes factorSizes(const Symbolic& symbolic, int delayed);
+
 enum class FactorStatus {
   Ok,
   Singular,         ///< a pivot was exactly zero; `rank` says how many were not
@@ -52,6 +56,11 @@ struct FactorInfo {
 FactorInfo factor(const Triplets& pattern, const double* values, const int* order,
                   double pivotTolerance, double* doubles, long doubleCount, int* ints,
                   long intCount);
+
+/// factor() for a pattern already analysed under its order (ldl/symbolic.hpp): a caller that
+/// factors the same pattern many times (Ipopt, every iteration) analyses it once.
+FactorInfo factor(const Symbolic& symbolic, const double* values, double pivotTolerance,
+                  double* doubles, long doubleCount, int* ints, long intCount);
 
 /// Overwrites rhs (length n) with A⁻¹ rhs from a factorization with status Ok; work holds n
 /// doubles.

@@ -52,6 +52,34 @@ void unite(const std::vector<int>& a, const std::vector<int>& b, int drop1, int 
   }
 }
 
+void relativeIndices(Symbolic& s) {
+  const int n = static_cast<int>(s.parent.size());
+  const int clique = s.cliqueStart();
+  s.relativeStart.assign(static_cast<std::size_t>(s.nnz()) + 1, 0);
+  for (int k = 0; k < n; ++k) {
+    for (int a = s.columnStart[k]; a < s.columnStart[k + 1]; ++a) {
+      const long after = s.rowIndex[a] < clique ? s.columnStart[k + 1] - a - 1 : 0;
+      s.relativeStart[a + 1] = s.relativeStart[a] + after;
+    }
+  }
+  s.relative.clear();
+  if (s.relativeStart.back() > Symbolic::kRelativeLimit) return;
+  s.relative.resize(static_cast<std::size_t>(s.relativeStart.back()));
+  for (int k = 0; k < n; ++k) {
+    for (int a = s.columnStart[k]; a < s.columnStart[k + 1]; ++a) {
+      const int i = s.rowIndex[a];
+      if (i >= clique) continue;
+      // Column k's rows after i lie in column i's pattern, in the same ascending order.
+      int slot = s.columnStart[i];
+      long out = s.relativeStart[a];
+      for (int b = a + 1; b < s.columnStart[k + 1]; ++b) {
+        while (s.rowIndex[slot] < s.rowIndex[b]) ++slot;
+        s.relative[out++] = slot;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<int> minimumDegreeOrder(const Triplets& pattern) {
@@ -148,6 +176,23 @@ void analyse(const Triplets& pattern, const int* order, Symbolic& s) {
       nextSibling[k] = firstChild[p];
       firstChild[p] = k;
     }
+  }
+
+  relativeIndices(s);
+
+  s.slot.assign(static_cast<std::size_t>(pattern.nz), Symbolic::kIgnored);
+  for (int k = 0; k < pattern.nz; ++k) {
+    if (!inRange(pattern, k)) continue;
+    const int i = s.permutedIndex[pattern.rows[k] - pattern.base];
+    const int j = s.permutedIndex[pattern.cols[k] - pattern.base];
+    if (i == j) {
+      s.slot[k] = Symbolic::diagonalSlot(i);
+      continue;
+    }
+    const int lo = std::min(i, j), hi = std::max(i, j);
+    const auto first = s.rowIndex.begin() + s.columnStart[lo];
+    const auto last = s.rowIndex.begin() + s.columnStart[lo + 1];
+    s.slot[k] = static_cast<int>(std::lower_bound(first, last, hi) - s.rowIndex.begin());
   }
 }
 
