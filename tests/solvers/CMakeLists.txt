@@ -11,3 +11,11 @@ pemo_add_gtest(test_solvers
           test_solvers_ipopt_defaults.cpp
           test_solvers_row_screen.cpp
   LIBS pemo::solvers Threads::Threads)
+
+# pemo's LDLᵀ in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt drives them.
+file(GLOB pemo_ldl_slot_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solvers/src/ldl/*.cpp)
+pemo_add_gtest(test_solvers_ma27_slot
+  SOURCES test_solvers_ma27_slot.cpp ${PROJECT_SOURCE_DIR}/solvers/src/ipopt/ldl_slot.cpp
+          ${pemo_ldl_slot_sources}
+  LIBS Eigen3::Eigen PkgConfig::IPOPT)
+target_include_directories(test_solvers_ma27_slot PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)

@@ -40,6 +40,9 @@ Layout layoutFor(int n, int nnz, int capacity) {
   return Layout{n, nnz, capacity};
 }
 
+// The least a request for more storage adds to the dense block's order.
+constexpr int kGrowth = 16;
+
 // The largest dense block the arrays hold.
 int capacityFor(int n, int nnz, long doubleCount, long intCount) {
   const Layout none = layoutFor(n, nnz, 0);
@@ -260,11 +263,11 @@ class Factorizer {
     return info;
   }
 
-  // The dense block is full: ask for twice its capacity (Ipopt multiplies what MA27 asks for).
+  // The dense block is full: ask for twice its capacity.
   FactorInfo overflow() const {
     FactorInfo info;
     info.status = FactorStatus::NeedMoreDoubles;
-    info.dense = std::min(n_, std::max(2 * lay_.capacity, lay_.capacity + 16));
+    info.dense = std::min(n_, std::max(2 * lay_.capacity, lay_.capacity + kGrowth));
     return info;
   }
 
@@ -315,27 +318,19 @@ FactorInfo factor(const Symbolic& s, const double* values, double pivotTolerance
                   long doubleCount, int* ints, long intCount) {
   const int n = static_cast<int>(s.parent.size());
   const int clique = n - s.cliqueStart();
-  const Layout least = layoutFor(n, s.nnz(), clique);
-  FactorInfo info;
-  if (least.ints() > intCount) {
-    info.status = FactorStatus::NeedMoreInts;
-    info.required = least.ints();
-    return info;
-  }
   const int capacity = capacityFor(n, s.nnz(), doubleCount, intCount);
-  if (capacity < clique) {
-    info.status = FactorStatus::NeedMoreDoubles;
-    info.required = least.doubles();
-    return info;
+  FactorInfo info;
+  if (capacity >= clique) {
+    Factorizer f(s, pivotTolerance, doubles, ints, capacity);
+    info = f.run(values);
+    if (info.status != FactorStatus::NeedMoreDoubles) return info;
+  } else {
+    info.dense = std::min(n, std::max(2 * std::max(capacity, 0), clique + kGrowth));
   }
-  Factorizer f(s, pivotTolerance, doubles, ints, capacity);
-  info = f.run(values);
-  if (info.status == FactorStatus::NeedMoreDoubles) {
-    const Layout wanted = layoutFor(n, s.nnz(), info.dense);
-    const bool shortOfInts = wanted.ints() > intCount;
-    info.status = shortOfInts ? FactorStatus::NeedMoreInts : FactorStatus::NeedMoreDoubles;
-    info.required = shortOfInts ? wanted.ints() : wanted.doubles();
-  }
+  const Layout wanted = layoutFor(n, s.nnz(), info.dense);
+  const bool shortOfInts = wanted.ints() > intCount;
+  info.status = shortOfInts ? FactorStatus::NeedMoreInts : FactorStatus::NeedMoreDoubles;
+  info.required = shortOfInts ? wanted.ints() : wanted.doubles();
   return info;
 }
 

@@ -44,7 +44,7 @@ struct FactorInfo {
   int negative = 0;  ///< negative eigenvalues of the matrix (its inertia, by Sylvester's law)
   int rank = 0;
   int twoByTwo = 0;  ///< 2 x 2 pivots taken
-  int dense = 0;     ///< order of the dense trailing block
+  int dense = 0;     ///< order of the dense trailing block (with NeedMore*: the order asked for)
   long required = 0;
 };
 
