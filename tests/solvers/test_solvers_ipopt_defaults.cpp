@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/registry.hpp"
@@ -121,6 +122,25 @@ TEST(SolversIpoptDefaults, HslChoicesThatClashAreRefusedInWords) {
   }
   EXPECT_NO_THROW(ipopt->checkOptions(with("pemo")));
   EXPECT_NO_THROW(ipopt->checkOptions(with("mumps")));
+}
+
+// pemo gives Ipopt a cheap clock for the timing it does on every step (ipopt_clock.cpp) unless
+// Ipopt's CPU time matters: with max_cpu_time set, a callback that sleeps uses wall time but
+// no CPU time, so the solve must not stop on CPU time. (With the cheap clock, a wall clock, it
+// stops at once; this test fails then.)
+TEST(SolversIpoptClocks, MaxCpuTimeCountsCpuSecondsNotSleep) {
+  test::ProblemSpec spec = test::hs071().spec;
+  const auto values = spec.values;
+  spec.values = [values](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    values(x, f, c);
+  };
+  test::SpecProblem problem(spec);
+  SolverOptions options;
+  options.backendOptions["ipopt.max_cpu_time"] = "0.02";
+  const SolveResult r = makeSolver("ipopt")->solve(problem, options);
+  EXPECT_TRUE(r.success()) << toString(r.status) << " " << r.backendMessage;
+  EXPECT_GT(r.wallTime, 0.02) << "the solve did not sleep long enough to show the difference";
 }
 
 }  // namespace

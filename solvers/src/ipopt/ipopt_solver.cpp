@@ -7,6 +7,7 @@
 #include <IpOptionsList.hpp>
 
 #include "builtin_solvers.hpp"
+#include "ipopt_clock.hpp"
 #include "ipopt_options.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo_tnlp.hpp"
@@ -95,6 +96,19 @@ SolveStatus mapStatus(Ipopt::ApplicationReturnStatus code, bool feasible) {
 // default with an exact Hessian, i.e. solver.hessian: partitioned_sr1), where 0.1 drives the
 // iterate away from the start (time_optimal: 155 + 337 iterations in rounds 2 and 3, 22 + 23
 // with 1e-6); with limited-memory Ipopt picks mu adaptively and ignores it.
+// Ipopt options whose output or effect shows Ipopt's CPU and system times: with any of them set
+// (or pemo's print_level > 0) Ipopt's clocks are the precise ones (ipopt_clock.hpp).
+constexpr const char* kClockOptions[] = {"print_level", "file_print_level", "output_file",
+                                         "print_timing_statistics", "max_cpu_time"};
+
+bool wantsPreciseClocks(const SolverOptions& options) {
+  if (options.printLevel > 0) return true;
+  for (const char* name : kClockOptions) {
+    if (options.backendOptions.count(std::string(options::kIpoptPrefix) + name) > 0) return true;
+  }
+  return false;
+}
+
 constexpr double kWarmBoundPush = 1e-2;
 constexpr double kWarmMultBoundPush = 1e-2;
 constexpr double kWarmMuInit = 1e-6;
@@ -114,6 +128,7 @@ class IpoptSolver final : public Solver {
   void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
                SolveResult& result) override {
     std::lock_guard<std::mutex> lock(ipoptMutex());
+    setIpoptPreciseClocks(wantsPreciseClocks(options));
     // A fresh application per solve: nothing of a previous solve (options, warm start,
     // journals) can leak into this one.
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
