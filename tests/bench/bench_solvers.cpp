@@ -58,13 +58,16 @@ class BandedProblem final : public pemo::solvers::NlpProblem {
   std::vector<SparseEntry> structure_;
 };
 
-void solveBanded(benchmark::State& state, const char* solverName) {
+// linearSolver: Ipopt's ipopt.linear_solver, or nullptr for pemo's default.
+void solveBanded(benchmark::State& state, const char* solverName, const char* linearSolver) {
   const int n = static_cast<int>(state.range(0));
   auto solver = pemo::solvers::makeSolver(solverName);
+  pemo::solvers::SolverOptions options;
+  if (linearSolver != nullptr) options.backendOptions["ipopt.linear_solver"] = linearSolver;
   pemo::solvers::SolveResult result;
   for (auto _ : state) {
     BandedProblem problem(n, 5);
-    result = solver->solve(problem, {});
+    result = solver->solve(problem, options);
     benchmark::DoNotOptimize(result.objective);
   }
   if (!result.success()) state.SkipWithError(pemo::solvers::toString(result.status));
@@ -75,7 +78,18 @@ void solveBanded(benchmark::State& state, const char* solverName) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(solveBanded, slsqp, "slsqp")->Arg(20)->Arg(60)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(solveBanded, ipopt, "ipopt")->Arg(20)->Arg(60)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(solveBanded, mma, "mma")->Arg(20)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solveBanded, slsqp, "slsqp", nullptr)
+    ->Arg(20)
+    ->Arg(60)
+    ->Unit(benchmark::kMillisecond);
+// Ipopt with pemo's LDLᵀ (its default) and with MUMPS, for the ratio in one run.
+BENCHMARK_CAPTURE(solveBanded, ipopt, "ipopt", nullptr)
+    ->Arg(20)
+    ->Arg(60)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solveBanded, ipopt_mumps, "ipopt", "mumps")
+    ->Arg(20)
+    ->Arg(60)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(solveBanded, mma, "mma", nullptr)->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
