@@ -12,10 +12,16 @@ pemo_add_gtest(test_solvers
           test_solvers_row_screen.cpp
   LIBS pemo::solvers Threads::Threads)
 
-# pemo's LDLᵀ in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt drives them.
-file(GLOB pemo_ldl_slot_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solvers/src/ldl/*.cpp)
+# The KKT LDLᵀ is internal to the solvers module; its tests compile it directly: on its own, and
+# in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt drives them.
+file(GLOB pemo_ldl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solvers/src/ldl/*.cpp)
+pemo_add_gtest(test_solvers_ldl
+  SOURCES test_solvers_ldl.cpp ${pemo_ldl_sources}
+  LIBS Eigen3::Eigen)
 pemo_add_gtest(test_solvers_ma27_slot
   SOURCES test_solvers_ma27_slot.cpp ${PROJECT_SOURCE_DIR}/solvers/src/ipopt/ldl_slot.cpp
-          ${pemo_ldl_slot_sources}
+          ${pemo_ldl_sources}
   LIBS Eigen3::Eigen PkgConfig::IPOPT)
-target_include_directories(test_solvers_ma27_slot PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
+foreach(target test_solvers_ldl test_solvers_ma27_slot)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
+endforeach()

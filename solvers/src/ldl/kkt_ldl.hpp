@@ -16,8 +16,8 @@ struct Triplets {
 };
 
 /// An elimination order by minimum degree on the explicit elimination graph: order[k] is the
-/// index (counted from 0) eliminated k-th. On an Ipopt KKT system it takes the slacks first,
-/// then the constraint multipliers, then the variables, whose block fills in.
+/// index (counted from 0) eliminated k-th, ties to the lower index. On an Ipopt KKT system it
+/// takes the slacks first (degree 1); multipliers and variables follow as their degrees say.
 std::vector<int> minimumDegreeOrder(const Triplets& pattern);
 
 /// Storage for factor(): doubles and ints. `delayed` is the number of pivots beyond the root
@@ -35,16 +35,18 @@ Sizes factorSizes(const Symbolic& symbolic, int delayed);
 enum class FactorStatus {
   Ok,
   Singular,         ///< a pivot was exactly zero; `rank` says how many were not
-  NeedMoreDoubles,  ///< `required` doubles are needed
-  NeedMoreInts,     ///< `required` ints are needed
+  NeedMoreDoubles,  ///< give at least `required` doubles and factor again
+  NeedMoreInts,     ///< give at least `required` ints and factor again
 };
 
 struct FactorInfo {
   FactorStatus status = FactorStatus::Ok;
   int negative = 0;  ///< negative eigenvalues of the matrix (its inertia, by Sylvester's law)
   int rank = 0;
-  int twoByTwo = 0;  ///< 2 x 2 pivots taken
+  int twoByTwo = 0;  ///< 2 x 2 pivots taken, in the sparse part and in the dense block
   int dense = 0;     ///< order of the dense trailing block (with NeedMore*: the order asked for)
+  /// With NeedMore*: room for a dense block twice as large (at least 16 more rows), which may
+  /// again not be enough; a caller grows the array and factors until the status is another.
   long required = 0;
 };
 
