@@ -114,8 +114,9 @@ std::vector<OptionInfo> ipoptOptionList() {
     }
     info.defaultValue = value.str();
     if (name == "linear_solver") {
-      info.description += "; pemo adds '" + std::string(kPemoLinearSolver) +
-                          "', its own sparse LDLᵀ for KKT systems (docs/solvers.md)";
+      info.description += " pemo adds '" + std::string(kPemoLinearSolver) +
+                          "', its own sparse LDLᵀ for KKT systems, in the slot of ma27 "
+                          "(docs/solvers.md).";
     }
     for (const IpoptDefault& d : kIpoptDefaults) {
       if (name == d.name) {
