@@ -16,7 +16,11 @@ pemo_add_gtest(test_solvers
 # in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt drives them.
 file(GLOB pemo_ldl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solvers/src/ldl/*.cpp)
 pemo_add_gtest(test_solvers_ldl
-  SOURCES test_solvers_ldl.cpp ${pemo_ldl_sources}
+  SOURCES test_solvers_ldl_order.cpp
+          test_solvers_ldl_factor.cpp
+          test_solvers_ldl_storage.cpp
+          ldl_test_support.cpp
+          ${pemo_ldl_sources}
   LIBS Eigen3::Eigen)
 pemo_add_gtest(test_solvers_ma27_slot
   SOURCES test_solvers_ma27_slot.cpp ${PROJECT_SOURCE_DIR}/solvers/src/ipopt/ldl_slot.cpp
