@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "ldl/bunch_kaufman.hpp"
 #include "ldl/symbolic.hpp"
@@ -14,8 +13,7 @@ namespace {
 // What factor() writes and solve() reads. ints: a header, then the order, L's pattern, the
 // pivot steps and the dense block's rows; doubles: D⁻¹ of the sparse pivots, L's unscaled
 // entries (C of C B⁻¹) and the dense block.
-constexpr int kMagic = 0x4c444c50;  // "PLDL"
-enum Header { kTag, kN, kNnz, kSteps, kDense, kCapacity, kHeader };
+enum Header { kN, kNnz, kSteps, kDense, kCapacity, kHeader };
 
 struct Layout {
   int n, nnz, capacity;
@@ -124,12 +122,13 @@ class Factorizer {
     if (s_.parent[k] >= 0) --pending_[s_.parent[k]];
   }
 
-  // A -= c cᵀ / d over the pattern of column p (c its entries): the Schur complement update of
-  // a 1 x 1 pivot, and of a 2 x 2 one with c and the weights given per row.
-  void update(int k, const double* weight) {
+  // a_ij -= weights_i column_j for i <= j in the pattern of column k: with column_ = c (the
+  // pivot's column) and weights_ = c / d the Schur complement update of a 1 x 1 pivot; a 2 x 2
+  // pivot takes two such updates.
+  void update(int k) {
     for (int a = begin(k); a < end(k); ++a) {
       const int i = rows_[a];
-      const double w = weight[i];
+      const double w = weights_[i];
       if (w == 0) continue;
       if (denseIndex_[i] >= 0) {
         const int di = denseIndex_[i];
@@ -160,7 +159,7 @@ class Factorizer {
       column_[rows_[a]] = entries_[a];
       weights_[rows_[a]] = entries_[a] / d;
     }
-    update(p, weights_.data());
+    update(p);
     clearWork(p);
     doubles_[lay_.inverse() + p] = 1.0 / d;
     if (d < 0) ++negative_;
@@ -192,12 +191,12 @@ class Factorizer {
       seconds_[i] = lp;
     }
     // A -= [cp cq] B⁻¹ [cp cq]ᵀ: two rank-one updates over q's pattern, by cq and by cp.
-    update(q, weights_.data());
+    update(q);
     for (int e = begin(q); e < end(q); ++e) {
       column_[rows_[e]] = partners_[rows_[e]];
       weights_[rows_[e]] = seconds_[rows_[e]];
     }
-    update(q, weights_.data());
+    update(q);
     clearWork(q);
     for (int e = begin(p) + 1; e < end(p); ++e) partners_[rows_[e]] = 0;
     doubles_[lay_.inverse() + p] = c / det;
@@ -247,7 +246,6 @@ class Factorizer {
     }
     int* kind = ints_ + lay_.denseKind();
     const DenseCount dc = bunchKaufman(dense_, m, ld, kind, ints_ + lay_.denseRow());
-    ints_[kTag] = kMagic;
     ints_[kN] = n_;
     ints_[kNnz] = s_.nnz();
     ints_[kSteps] = steps_;
