@@ -52,6 +52,26 @@ void unite(const std::vector<int>& a, const std::vector<int>& b, int drop1, int 
   }
 }
 
+// a := (a without `eliminated`) ∪ (clique without `self`), all sorted. A small clique against a
+// long list (a multiplier's dozen variables against a variable's hundreds of rows) goes in by
+// binary search and insertion, which moves memory instead of merging element by element.
+void absorb(std::vector<int>& a, const std::vector<int>& clique, int self, int eliminated,
+            std::vector<int>& scratch) {
+  if (8 * clique.size() > a.size()) {
+    unite(a, clique, self, eliminated, scratch);
+    a.swap(scratch);
+    return;
+  }
+  const auto gone = std::lower_bound(a.begin(), a.end(), eliminated);
+  if (gone != a.end() && *gone == eliminated) a.erase(gone);
+  auto from = a.begin();
+  for (const int w : clique) {
+    if (w == self) continue;
+    from = std::lower_bound(from, a.end(), w);
+    if (from == a.end() || *from != w) from = a.insert(from, w);
+  }
+}
+
 void relativeIndices(Symbolic& s) {
   const int n = static_cast<int>(s.parent.size());
   const int clique = s.cliqueStart();
@@ -106,8 +126,7 @@ std::vector<int> minimumDegreeOrder(const Triplets& pattern) {
     const std::vector<int> clique = std::move(adj[v]);
     adj[v].clear();
     for (const int u : clique) {
-      unite(adj[u], clique, u, v, merged);
-      adj[u].swap(merged);
+      absorb(adj[u], clique, u, v, merged);
       degree[u] = static_cast<int>(adj[u].size());
       queue.push({degree[u], u});
     }
