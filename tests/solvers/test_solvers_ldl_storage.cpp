@@ -118,6 +118,32 @@ TEST(LdlStorage, NeverWritesPastTooSmallArrays) {
   }
 }
 
+// An empty matrix factors in the storage factorSizes names and not one int more (a review found
+// the header written one past an array one int short), and its solve touches nothing.
+TEST(LdlStorage, AnEmptyMatrixStaysInsideItsArrays) {
+  const Triplets empty{0, 0, nullptr, nullptr, 0};
+  const std::vector<int> order = minimumDegreeOrder(empty);
+  ASSERT_TRUE(order.empty());
+  const Sizes sizes = factorSizes(empty, order.data(), 0);
+  for (long less : {1L, 0L}) {
+    SCOPED_TRACE("ints given: " + std::to_string(sizes.ints - less));
+    Guarded<double> doubles(sizes.doubles, 0.0);
+    Guarded<int> ints(sizes.ints - less, 0);
+    const FactorInfo info = factor(empty, nullptr, order.data(), kIpoptTolerance, doubles.data(),
+                                   doubles.count(), ints.data(), ints.count());
+    EXPECT_TRUE(ints.intact()) << "factor() wrote past the ints";
+    EXPECT_TRUE(doubles.intact()) << "factor() wrote past the doubles";
+    if (less == 1) {
+      EXPECT_EQ(info.status, FactorStatus::NeedMoreInts);
+      EXPECT_GE(info.required, sizes.ints);
+      continue;
+    }
+    ASSERT_EQ(info.status, FactorStatus::Ok);
+    EXPECT_EQ(info.rank, 0);
+    solve(doubles.data(), ints.data(), nullptr, nullptr);
+  }
+}
+
 // More `delayed` never asks for less storage, and delayed = n leaves room for every pivot in the
 // dense block, so any values on the pattern factor in one call: how Ipopt can size its arrays
 // once and never retry.

@@ -13,8 +13,8 @@ const double kAlpha = (1.0 + std::sqrt(17.0)) / 8.0;
 
 void swapSymmetric(double* F, int m, int ld, int r, int s, int* perm) {
   if (r == s) return;
-  for (int j = 0; j < m; ++j) std::swap(F[r * ld + j], F[s * ld + j]);
-  for (int i = 0; i < m; ++i) std::swap(F[i * ld + r], F[i * ld + s]);
+  for (int j = 0; j < m; ++j) std::swap(F[long(r) * ld + j], F[long(s) * ld + j]);
+  for (int i = 0; i < m; ++i) std::swap(F[long(i) * ld + r], F[long(i) * ld + s]);
   std::swap(perm[r], perm[s]);
 }
 
@@ -22,7 +22,7 @@ void swapSymmetric(double* F, int m, int ld, int r, int s, int* perm) {
 
 DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
   DenseCount count;
-  auto at = [F, ld](int i, int j) -> double& { return F[i * ld + j]; };
+  auto at = [F, ld](int i, int j) -> double& { return F[long(i) * ld + j]; };
   int k = 0;
   while (k < m) {
     const double akk = std::abs(at(k, k));
@@ -92,7 +92,7 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
 }
 
 void bunchKaufmanSolve(const double* F, int m, int ld, const int* kind, double* x) {
-  auto at = [F, ld](int i, int j) { return F[i * ld + j]; };
+  auto at = [F, ld](int i, int j) { return F[long(i) * ld + j]; };
   for (int k = 0; k < m; ++k) {
     if (kind[k] == 1) {
       for (int i = k + 1; i < m; ++i) x[i] -= at(i, k) * x[k];

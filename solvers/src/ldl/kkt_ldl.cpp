@@ -44,9 +44,9 @@ constexpr int kGrowth = 16;
 // The largest dense block the arrays hold.
 int capacityFor(int n, int nnz, long doubleCount, long intCount) {
   const Layout none = layoutFor(n, nnz, 0);
+  if (intCount < none.ints() || doubleCount < none.doubles()) return -1;
   const long byInts = (intCount - none.ints()) / 2;
   const long room = doubleCount - none.doubles();
-  if (byInts < 0 || room < 0) return -1;
   long byDoubles = static_cast<long>(std::sqrt(static_cast<double>(room)));
   while (byDoubles * byDoubles > room) --byDoubles;
   while ((byDoubles + 1) * (byDoubles + 1) <= room) ++byDoubles;

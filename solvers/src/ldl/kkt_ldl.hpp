@@ -54,7 +54,9 @@ struct FactorInfo {
 /// solve() reads, and nothing else). Pivots follow `order` with a threshold test (|pivot| >=
 /// pivotTolerance x the largest entry of its column, or the 2 x 2 analogue with its parent in
 /// the elimination tree); a pivot that fails moves, with its ancestors, to a dense trailing block
-/// factored by Bunch-Kaufman. `values[k]` belongs to triplet k.
+/// factored by Bunch-Kaufman. `values[k]` belongs to triplet k. pivotTolerance 0 accepts any
+/// nonzero pivot, rounding residue too, as in MA27; the inertia can then be wrong (Ipopt's
+/// ma27_pivtol is > 0).
 FactorInfo factor(const Triplets& pattern, const double* values, const int* order,
                   double pivotTolerance, double* doubles, long doubleCount, int* ints,
                   long intCount);
