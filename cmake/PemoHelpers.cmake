@@ -57,9 +57,9 @@ function(pemo_install_package)
   install(FILES ${files} DESTINATION ${config_dir})
 endfunction()
 
-# pemo_add_gtest(<name> SOURCES ... [LIBS ...])
+# pemo_add_gtest(<name> SOURCES ... [LIBS ...] [ENVIRONMENT VAR=value...])
 function(pemo_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -68,8 +68,14 @@ function(pemo_add_gtest name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   pemo_set_warnings(${name})
   include(GoogleTest)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARG_ENVIRONMENT)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                         PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
 endfunction()
 
 # pemo_add_benchmark(<name> SOURCES ... [LIBS ...]) — built by the `benchmarks` target only.

@@ -103,6 +103,7 @@ void Solver::checkOptions(const SolverOptions& options) const {
                        options::kIpoptPrefix + "<name>' or '" + options::kNloptPrefix + "<name>')");
     }
   }
+  doCheckBackendCombination(options);
 }
 
 SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,

@@ -29,3 +29,14 @@ pemo_add_gtest(test_solvers_ma27_slot
 foreach(target test_solvers_ldl test_solvers_ma27_slot)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
 endforeach()
+
+# A fake libhsl.so (fake_hsl.cpp) on the library path, to show that pemo's LDLᵀ keeps Ipopt's MA27
+# slot after Ipopt's loader has loaded HSL.
+add_library(pemo_fake_hsl SHARED fake_hsl.cpp)
+set_target_properties(pemo_fake_hsl PROPERTIES OUTPUT_NAME hsl
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/fake_hsl)
+pemo_add_gtest(test_solvers_hsl_slot
+  SOURCES test_solvers_hsl_slot.cpp solvers_test_problems.cpp
+  LIBS pemo::solvers ${CMAKE_DL_LIBS}
+  ENVIRONMENT LD_LIBRARY_PATH=${PROJECT_BINARY_DIR}/tests/fake_hsl)
+add_dependencies(test_solvers_hsl_slot pemo_fake_hsl)

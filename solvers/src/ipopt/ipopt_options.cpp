@@ -1,12 +1,13 @@
 #include "ipopt_options.hpp"
 
+#include <dlfcn.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
 #include <sstream>
 
-#include <HSLLoader.h>
 #include <IpRegOptions.hpp>
 
 #include "ldl_slot.hpp"
@@ -59,12 +60,17 @@ Ipopt::Index toInteger(const std::string& name, const std::string& value) {
   return static_cast<Ipopt::Index>(v);
 }
 
-// Ipopt ends the process (exit) when a routine of the HSL loader finds no HSL library, so the
-// options that would need one are refused here instead.
-bool hslHasMc19() {
-  if (LSL_isMC19available()) return true;
-  char message[256];
-  return LSL_loadHSL(nullptr, message, sizeof message) == 0 && LSL_isMC19available();
+// Ipopt ends the process (exit) when a routine of its HSL loader finds no HSL library, so
+// options that need one are refused unless libhsl.so has the routine. The library is looked at
+// with dlopen, not with Ipopt's LSL_loadHSL: that would replace the routines in Ipopt's MA27 slot,
+// which hold pemo's solver, also under a solve running in another thread.
+bool hslHas(const char* routine) {
+  void* library = dlopen("libhsl.so", RTLD_LAZY | RTLD_LOCAL);
+  if (library == nullptr) return false;
+  const bool found = dlsym(library, (std::string(routine) + "_").c_str()) != nullptr ||
+                     dlsym(library, routine) != nullptr;
+  dlclose(library);
+  return found;
 }
 
 // pemo's linear solver and the HSL routines that clash with it; true when handled.
@@ -75,13 +81,33 @@ bool checkPemoSpecific(const std::string& name, const std::string& value) {
         "is taken: pemo puts its own LDLᵀ into Ipopt's MA27 slot; choose 'pemo' for it (or "
         "'mumps')");
   }
-  if (name == "linear_system_scaling" && value == "mc19" && !hslHasMc19()) {
+  if (name == "linear_system_scaling" && value == "mc19" && !hslHas("mc19ad")) {
     bad(name, value, "needs HSL's MC19, and no HSL library (libhsl.so) provides it here");
   }
   return false;
 }
 
 }  // namespace
+
+bool usesPemoLinearSolver(const SolverOptions& options) {
+  const auto it = options.backendOptions.find(std::string(options::kIpoptPrefix) + kLinearSolver);
+  if (it != options.backendOptions.end()) return it->second == kPemoLinearSolver;
+  for (const IpoptDefault& d : kIpoptDefaults) {
+    if (std::string(d.name) == kLinearSolver) return std::string(d.value) == kPemoLinearSolver;
+  }
+  return false;
+}
+
+void checkPemoLinearSolverOptions(const SolverOptions& options) {
+  if (!usesPemoLinearSolver(options)) return;
+  const auto it =
+      options.backendOptions.find(std::string(options::kIpoptPrefix) + kLinearSystemScaling);
+  if (it != options.backendOptions.end() && it->second == "mc19") {
+    bad(kLinearSystemScaling, it->second,
+        "scales for HSL's solvers, not for pemo's (ipopt.linear_solver: pemo); with mc19 Ipopt "
+        "would load HSL over it");
+  }
+}
 
 std::mutex& ipoptMutex() {
   static std::mutex mutex;
@@ -152,9 +178,7 @@ void checkIpoptOption(const std::string& name, const std::string& value) {
 void setIpoptOption(Ipopt::IpoptApplication& app, const std::string& name,
                     const std::string& value) {
   if (checkPemoSpecific(name, value)) {
-    installPemoLinearSolver();
     app.Options()->SetStringValue("linear_solver", "ma27");
-    app.Options()->SetStringValue("linear_system_scaling", "none");
     return;
   }
   // The application's own registry: the shared one may need ipoptMutex(), which the caller holds.

@@ -37,6 +37,16 @@ struct IpoptDefault {
 inline constexpr IpoptDefault kIpoptDefaults[] = {{"linear_solver", "pemo"},
                                                   {"mumps_pivot_order", "0"}};
 
+inline constexpr const char* kLinearSolver = "linear_solver";
+inline constexpr const char* kLinearSystemScaling = "linear_system_scaling";
+
+/// Whether a solve with `options` runs pemo's LDLᵀ (ipopt.linear_solver: pemo, or unset).
+bool usesPemoLinearSolver(const SolverOptions& options);
+
+/// Throws pemo::InputError for options that cannot go with pemo's LDLᵀ when it is used:
+/// linear_system_scaling mc19.
+void checkPemoLinearSolverOptions(const SolverOptions& options);
+
 /// Serializes everything that touches Ipopt: with MUMPS (Debian's build) Ipopt keeps global
 /// state, so two solves in one process must not overlap.
 std::mutex& ipoptMutex();

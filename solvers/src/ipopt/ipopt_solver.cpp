@@ -9,6 +9,7 @@
 #include "builtin_solvers.hpp"
 #include "ipopt_clock.hpp"
 #include "ipopt_options.hpp"
+#include "ldl_slot.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo_tnlp.hpp"
 
@@ -124,6 +125,9 @@ class IpoptSolver final : public Solver {
   void doCheckBackendOption(const std::string& key, const std::string& value) const override {
     checkIpoptOption(key, value);
   }
+  void doCheckBackendCombination(const SolverOptions& options) const override {
+    checkPemoLinearSolverOptions(options);
+  }
 
   void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
                SolveResult& result) override {
@@ -155,12 +159,21 @@ class IpoptSolver final : public Solver {
         setIpoptOption(*app, key.substr(prefix), value);
       }
     }
+    const bool pemoSolver = usesPemoLinearSolver(options);
+    // MA27's default scaling, mc19, is HSL's; pemo's solver needs none (a user's choice stays).
+    if (pemoSolver && options.backendOptions.count(std::string(options::kIpoptPrefix) +
+                                                   kLinearSystemScaling) == 0) {
+      list.SetStringValue(kLinearSystemScaling, "none");
+    }
     // "" skips reading an ipopt.opt file from the working directory.
     const Ipopt::ApplicationReturnStatus init = app->Initialize("");
     if (init != Ipopt::Solve_Succeeded) {
       throw SolverError(std::string("ipopt: initialization failed (") + returnName(init) + ")");
     }
 
+    // Every solve, since Ipopt's loader replaces the MA27 slot whenever it loads libhsl.so (for
+    // HSL's MA57 and the like, or MC19 with MUMPS).
+    if (pemoSolver) installPemoLinearSolver();
     Ipopt::SmartPtr<PemoTnlp> tnlp = new PemoTnlp(evaluator, dual);
     const Ipopt::ApplicationReturnStatus code =
         app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(tnlp)));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -31,6 +32,13 @@ using ldl::Triplets;
 // Room for this many pivots beyond the root clique in the first dense block; the factorization
 // asks for more when a system needs it.
 constexpr int kDelayedPivots = 64;
+
+// Ipopt sizes A and IW in int, as up to ten times what MA27 asks for (in double, then cast), so
+// a larger request is refused: INFO(1) = -7, an error Ipopt reports as a failed step
+// computation. It means a dense block of some 14 000 rows; docs/solvers.md says to use MUMPS
+// before that.
+constexpr long kLargestRequest = INT_MAX / 10;
+constexpr ipfint kTooLarge = -7;
 
 // The analyses of the last few patterns, by id. Ipopt factors one pattern every iteration and
 // keeps IKEEP as long as the pattern lives, but says nothing when it drops one, so the cache is
@@ -121,6 +129,10 @@ void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint*
     info[0] = 1;
     info[1] = symbolic.ignored;
   }
+  if (*nz + sizes.doubles > kLargestRequest || 1 + sizes.ints > kLargestRequest) {
+    info[0] = kTooLarge;
+    return;
+  }
   info[4] = static_cast<ipfint>(*nz + sizes.doubles);
   info[5] = static_cast<ipfint>(1 + sizes.ints);
   info[2] = info[4];
@@ -153,12 +165,12 @@ void ma27bd(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, double*
       info[1] = f.rank;
       break;
     case FactorStatus::NeedMoreDoubles:
-      info[0] = -4;
-      info[1] = static_cast<ipfint>(*nz + f.required);
+      info[0] = *nz + f.required > kLargestRequest ? kTooLarge : -4;
+      info[1] = static_cast<ipfint>(std::min(*nz + f.required, kLargestRequest));
       return;
     case FactorStatus::NeedMoreInts:
-      info[0] = -3;
-      info[1] = static_cast<ipfint>(1 + f.required);
+      info[0] = 1 + f.required > kLargestRequest ? kTooLarge : -3;
+      info[1] = static_cast<ipfint>(std::min(1 + f.required, kLargestRequest));
       return;
   }
   info[13] = f.twoByTwo;
@@ -174,8 +186,7 @@ void ma27cd(ipfint* /*n*/, double* a, ipfint* /*la*/, ipfint* iw, ipfint* /*liw*
 }  // namespace
 
 void installPemoLinearSolver() {
-  static std::once_flag once;
-  std::call_once(once, [] { LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id); });
+  LSL_setMA27(ma27ad, ma27bd, ma27cd, ma27id);
 }
 
 }  // namespace pemo::solvers::detail

@@ -63,6 +63,9 @@ class Solver {
   virtual std::vector<OptionInfo> doBackendOptions() const = 0;
   /// Check one pass-through option, `key` without the prefix; throw pemo::InputError if invalid.
   virtual void doCheckBackendOption(const std::string& key, const std::string& value) const = 0;
+  /// Check what only several pass-through options together can make invalid, after every key
+  /// passed doCheckBackendOption; throw pemo::InputError if invalid.
+  virtual void doCheckBackendCombination(const SolverOptions& options) const { (void)options; }
   /// Run the backend from evaluator.initialGuess() and, if it can use them and `dual` is not
   /// empty (then it is checked: sizes m and n, finite), from those multipliers. Set
   /// result.status (the mapped backend status), backendCode, backendMessage, x (size n),
