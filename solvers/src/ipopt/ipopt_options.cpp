@@ -75,13 +75,13 @@ bool hslHas(const char* routine) {
 
 // pemo's linear solver and the HSL routines that clash with it; true when handled.
 bool checkPemoSpecific(const std::string& name, const std::string& value) {
-  if (name == "linear_solver" && value == kPemoLinearSolver) return true;
-  if (name == "linear_solver" && value == "ma27") {
+  if (name == kLinearSolver && value == kPemoLinearSolver) return true;
+  if (name == kLinearSolver && value == "ma27") {
     bad(name, value,
         "is taken: pemo puts its own LDLᵀ into Ipopt's MA27 slot; choose 'pemo' for it (or "
         "'mumps')");
   }
-  if (name == "linear_system_scaling" && value == "mc19" && !hslHas("mc19ad")) {
+  if (name == kLinearSystemScaling && value == "mc19" && !hslHas("mc19ad")) {
     bad(name, value, "needs HSL's MC19, and no HSL library (libhsl.so) provides it here");
   }
   return false;
@@ -139,7 +139,7 @@ std::vector<OptionInfo> ipoptOptionList() {
         break;
     }
     info.defaultValue = value.str();
-    if (name == "linear_solver") {
+    if (name == kLinearSolver) {
       info.description += " pemo adds '" + std::string(kPemoLinearSolver) +
                           "', its own sparse LDLᵀ for KKT systems, in the slot of ma27 "
                           "(docs/solvers.md).";
@@ -178,7 +178,7 @@ void checkIpoptOption(const std::string& name, const std::string& value) {
 void setIpoptOption(Ipopt::IpoptApplication& app, const std::string& name,
                     const std::string& value) {
   if (checkPemoSpecific(name, value)) {
-    app.Options()->SetStringValue("linear_solver", "ma27");
+    app.Options()->SetStringValue(kLinearSolver, "ma27");
     return;
   }
   // The application's own registry: the shared one may need ipoptMutex(), which the caller holds.
