@@ -69,6 +69,9 @@ class Factorizer {
         dense_(doubles + lay_.dense()),
         diagonal_(static_cast<std::size_t>(n_), 0.0),
         column_(static_cast<std::size_t>(n_), 0.0),
+        weights_(static_cast<std::size_t>(n_), 0.0),
+        partners_(static_cast<std::size_t>(n_), 0.0),
+        seconds_(static_cast<std::size_t>(n_), 0.0),
         denseIndex_(static_cast<std::size_t>(n_), -1),
         done_(static_cast<std::size_t>(n_), 0),
         pending_(static_cast<std::size_t>(n_), 0) {}
@@ -287,10 +290,7 @@ class Factorizer {
   int* starts_;
   double* entries_;
   double* dense_;
-  std::vector<double> diagonal_, column_;
-  std::vector<double> weights_ = std::vector<double>(column_.size(), 0.0);
-  std::vector<double> partners_ = std::vector<double>(column_.size(), 0.0);
-  std::vector<double> seconds_ = std::vector<double>(column_.size(), 0.0);
+  std::vector<double> diagonal_, column_, weights_, partners_, seconds_;
   std::vector<int> denseIndex_;
   std::vector<char> done_;
   std::vector<int> pending_;
