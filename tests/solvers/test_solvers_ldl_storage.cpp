@@ -300,6 +300,29 @@ TEST(LdlRefactor, AnAnalysedPatternFactorsAsTheTripletsDo) {
   }
 }
 
+// A pattern whose relative indices would exceed Symbolic::kRelativeLimit is analysed without
+// them, and its updates search column by column instead: the same factorization, bit for bit.
+TEST(LdlRefactor, UpdatesWithoutRelativeIndicesGiveTheSameFactors) {
+  Kkt k = randomKkt({25, 100, 5, 0.0, Hessian::Indefinite, Regime::NearConvergence, 232});
+  const Input in = toInput(assemble(k), Layout::Lower, 1, 233);
+  const std::vector<int> order = minimumDegreeOrder(in.pattern());
+  Symbolic indexed, searching;
+  analyse(in.pattern(), order.data(), indexed);
+  analyse(in.pattern(), order.data(), searching);
+  ASSERT_FALSE(indexed.relative.empty());
+  searching.relative.clear();
+  const Sizes room = factorSizes(indexed, in.n);
+  Factorization a = prepare(in, in.n, order), b = a;
+  const FactorInfo fa = factor(indexed, in.values.data(), kIpoptTolerance, a.doubles.data(),
+                               room.doubles, a.ints.data(), room.ints);
+  const FactorInfo fb = factor(searching, in.values.data(), kIpoptTolerance, b.doubles.data(),
+                               room.doubles, b.ints.data(), room.ints);
+  ASSERT_EQ(fa.status, FactorStatus::Ok) << describe(fa);
+  EXPECT_EQ(describe(fb), describe(fa));
+  EXPECT_EQ(std::memcmp(a.doubles.data(), b.doubles.data(), sizeof(double) * room.doubles), 0);
+  EXPECT_EQ(std::memcmp(a.ints.data(), b.ints.data(), sizeof(int) * room.ints), 0);
+}
+
 // =============================================================================================
 // solve()
 
