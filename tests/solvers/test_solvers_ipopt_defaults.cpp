@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -129,18 +132,32 @@ TEST(SolversIpoptDefaults, HslChoicesThatClashAreRefusedInWords) {
 // no CPU time, so the solve must not stop on CPU time. (With the cheap clock, a wall clock, it
 // stops at once; this test fails then.)
 TEST(SolversIpoptClocks, MaxCpuTimeCountsCpuSecondsNotSleep) {
+  // The limit is set from this machine's own CPU cost of the solve, so that a slow build
+  // (sanitizers, a loaded CI runner) cannot exceed it with real work; the sleep then adds
+  // three limits of wall time that a wall clock would count and a CPU clock must not.
+  test::SpecProblem plain(test::hs071().spec);
+  const std::clock_t start = std::clock();
+  const SolveResult first = makeSolver("ipopt")->solve(plain, SolverOptions{});
+  const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
+  ASSERT_TRUE(first.success()) << first.backendMessage;
+  ASSERT_GT(first.evaluations.valueCalls, 0);
+  const double limit = std::max(0.02, 4.0 * cpu + 0.01);
+  const auto pause = std::chrono::duration<double>(3.0 * limit / first.evaluations.valueCalls);
+
   test::ProblemSpec spec = test::hs071().spec;
   const auto values = spec.values;
-  spec.values = [values](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  spec.values = [values, pause](const Eigen::VectorXd& x, double& f,
+                                Eigen::Ref<Eigen::VectorXd> c) {
+    std::this_thread::sleep_for(pause);
     values(x, f, c);
   };
   test::SpecProblem problem(spec);
   SolverOptions options;
-  options.backendOptions["ipopt.max_cpu_time"] = "0.02";
+  options.backendOptions["ipopt.max_cpu_time"] = std::to_string(limit);
   const SolveResult r = makeSolver("ipopt")->solve(problem, options);
-  EXPECT_TRUE(r.success()) << toString(r.status) << " " << r.backendMessage;
-  EXPECT_GT(r.wallTime, 0.02) << "the solve did not sleep long enough to show the difference";
+  EXPECT_TRUE(r.success()) << toString(r.status) << " " << r.backendMessage << " (limit " << limit
+                           << " s)";
+  EXPECT_GT(r.wallTime, limit) << "the solve did not sleep long enough to show the difference";
 }
 
 }  // namespace
