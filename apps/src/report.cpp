@@ -41,6 +41,9 @@ std::string paperReport(const std::vector<PaperRun>& runs,
   for (const auto& v : verdicts)
     s << "- **" << (v.pass ? "PASS" : "FAIL") << "** [" << v.backend << "] " << v.claim << " — "
       << v.evidence << "\n";
+  s << "\nThe paper publishes no masses or inertias; the claims are judged on the arm assumed in "
+       "pemo's docs/humanoid-arm.md, which also says why the vertical-torque optimum depends "
+       "on the start.\n";
 
   s << "\n## Figures\n\n"
     << "Each figure is drawn by gnuplot from the run's `trajectory.csv`; its script (`.gp`) is "
