@@ -90,8 +90,8 @@ bool checkPemoSpecific(const std::string& name, const std::string& value) {
 }  // namespace
 
 bool usesPemoLinearSolver(const SolverOptions& options) {
-  const auto it = options.backendOptions.find(std::string(options::kIpoptPrefix) + kLinearSolver);
-  if (it != options.backendOptions.end()) return it->second == kPemoLinearSolver;
+  if (const std::string* chosen = options.backendOption(options::kIpoptPrefix, kLinearSolver))
+    return *chosen == kPemoLinearSolver;
   for (const IpoptDefault& d : kIpoptDefaults) {
     if (std::string(d.name) == kLinearSolver) return std::string(d.value) == kPemoLinearSolver;
   }
@@ -100,10 +100,9 @@ bool usesPemoLinearSolver(const SolverOptions& options) {
 
 void checkPemoLinearSolverOptions(const SolverOptions& options) {
   if (!usesPemoLinearSolver(options)) return;
-  const auto it =
-      options.backendOptions.find(std::string(options::kIpoptPrefix) + kLinearSystemScaling);
-  if (it != options.backendOptions.end() && it->second == "mc19") {
-    bad(kLinearSystemScaling, it->second,
+  const std::string* scaling = options.backendOption(options::kIpoptPrefix, kLinearSystemScaling);
+  if (scaling != nullptr && *scaling == "mc19") {
+    bad(kLinearSystemScaling, *scaling,
         "scales for HSL's solvers, not for pemo's (ipopt.linear_solver: pemo); with mc19 Ipopt "
         "would load HSL over it");
   }

@@ -97,7 +97,7 @@ constexpr const char* kClockOptions[] = {"print_level", "file_print_level", "out
 bool wantsPreciseClocks(const SolverOptions& options) {
   if (options.printLevel > 0) return true;
   for (const char* name : kClockOptions) {
-    if (options.backendOptions.count(std::string(options::kIpoptPrefix) + name) > 0) return true;
+    if (options.backendOption(options::kIpoptPrefix, name) != nullptr) return true;
   }
   return false;
 }
@@ -161,8 +161,8 @@ class IpoptSolver final : public Solver {
     }
     const bool pemoSolver = usesPemoLinearSolver(options);
     // MA27's default scaling, mc19, is HSL's; pemo's solver needs none (a user's choice stays).
-    if (pemoSolver && options.backendOptions.count(std::string(options::kIpoptPrefix) +
-                                                   kLinearSystemScaling) == 0) {
+    if (pemoSolver &&
+        options.backendOption(options::kIpoptPrefix, kLinearSystemScaling) == nullptr) {
       list.SetStringValue(kLinearSystemScaling, "none");
     }
     // "" skips reading an ipopt.opt file from the working directory.

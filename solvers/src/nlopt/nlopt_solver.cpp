@@ -154,10 +154,8 @@ class NloptSolver final : public Solver {
   }
 
   double screenMargin(const SolverOptions& options) const {
-    const auto it =
-        options.backendOptions.find(std::string(options::kNloptPrefix) + kScreenMarginKey);
-    if (it == options.backendOptions.end()) return screenMargin_;
-    return parseNumber(kScreenMarginKey, it->second, false);
+    const std::string* margin = options.backendOption(options::kNloptPrefix, kScreenMarginKey);
+    return margin == nullptr ? screenMargin_ : parseNumber(kScreenMarginKey, *margin, false);
   }
 
   void apply(nlopt_opt opt, const SolverOptions& options) const {

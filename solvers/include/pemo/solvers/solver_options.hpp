@@ -44,6 +44,12 @@ struct SolverOptions {
   /// chosen backend accepts before it runs; an unknown key or a bad value is a pemo::InputError.
   /// Keys with the other backend's prefix are ignored, so one map can serve every backend.
   std::map<std::string, std::string> backendOptions;
+  /// The value of backendOptions[prefix + name] (prefix options::kIpoptPrefix or kNloptPrefix),
+  /// or nullptr when that key is not set.
+  const std::string* backendOption(const char* prefix, const char* name) const {
+    const auto it = backendOptions.find(std::string(prefix) + name);
+    return it == backendOptions.end() ? nullptr : &it->second;
+  }
   /// Called once per iteration; returning false stops the solve with status UserStop.
   std::function<bool(const IterationInfo&)> onIteration;
 };
