@@ -34,16 +34,12 @@ struct Layout {
   long doubles() const { return dense() + long(capacity) * capacity; }
 };
 
-Layout layoutFor(int n, int nnz, int capacity) {
-  return Layout{n, nnz, capacity};
-}
-
 // The least a request for more storage adds to the dense block's order.
 constexpr int kGrowth = 16;
 
 // The largest dense block the arrays hold.
 int capacityFor(int n, int nnz, long doubleCount, long intCount) {
-  const Layout none = layoutFor(n, nnz, 0);
+  const Layout none{n, nnz, 0};
   if (intCount < none.ints() || doubleCount < none.doubles()) return -1;
   const long byInts = (intCount - none.ints()) / 2;
   const long room = doubleCount - none.doubles();
@@ -60,7 +56,7 @@ class Factorizer {
       : s_(s),
         n_(static_cast<int>(s.parent.size())),
         tol_(tolerance),
-        lay_(layoutFor(n_, s.nnz(), capacity)),
+        lay_{n_, s.nnz(), capacity},
         ints_(ints),
         doubles_(doubles),
         rows_(ints + lay_.rowIndex()),
@@ -302,7 +298,7 @@ class Factorizer {
 Sizes factorSizes(const Symbolic& s, int delayed) {
   const int n = static_cast<int>(s.parent.size());
   const int capacity = std::min(n, n - s.cliqueStart() + std::max(delayed, 0));
-  const Layout lay = layoutFor(n, s.nnz(), capacity);
+  const Layout lay{n, s.nnz(), capacity};
   return Sizes{lay.doubles(), lay.ints()};
 }
 
@@ -325,7 +321,7 @@ FactorInfo factor(const Symbolic& s, const double* values, double pivotTolerance
   } else {
     info.dense = std::min(n, std::max(2 * std::max(capacity, 0), clique + kGrowth));
   }
-  const Layout wanted = layoutFor(n, s.nnz(), info.dense);
+  const Layout wanted{n, s.nnz(), info.dense};
   const bool shortOfInts = wanted.ints() > intCount;
   info.status = shortOfInts ? FactorStatus::NeedMoreInts : FactorStatus::NeedMoreDoubles;
   info.required = shortOfInts ? wanted.ints() : wanted.doubles();
@@ -343,7 +339,7 @@ FactorInfo factor(const Triplets& pattern, const double* values, const int* orde
 void solve(const double* doubles, const int* ints, double* rhs, double* work) {
   const int n = ints[kN];
   if (n == 0) return;
-  const Layout lay = layoutFor(n, ints[kNnz], ints[kCapacity]);
+  const Layout lay{n, ints[kNnz], ints[kCapacity]};
   const int* order = ints + lay.order();
   const int* starts = ints + lay.columnStart();
   const int* rows = ints + lay.rowIndex();

@@ -15,6 +15,11 @@ bool inRange(const Triplets& t, int k) {
   return r >= 0 && r < t.n && c >= 0 && c < t.n;
 }
 
+// Triplet k's row and column (in range) as positions in the order.
+std::pair<int, int> permuted(const Triplets& t, const std::vector<int>& permutedIndex, int k) {
+  return {permutedIndex[t.rows[k] - t.base], permutedIndex[t.cols[k] - t.base]};
+}
+
 // Off-diagonal neighbours of every index, sorted, without duplicates.
 std::vector<std::vector<int>> adjacency(const Triplets& t) {
   std::vector<std::vector<int>> adj(static_cast<std::size_t>(t.n));
@@ -154,8 +159,7 @@ void analyse(const Triplets& pattern, const int* order, Symbolic& s) {
       ++s.ignored;
       continue;
     }
-    const int i = s.permutedIndex[pattern.rows[k] - pattern.base];
-    const int j = s.permutedIndex[pattern.cols[k] - pattern.base];
+    const auto [i, j] = permuted(pattern, s.permutedIndex, k);
     if (i != j) ++count[std::min(i, j) + 1];
   }
   for (int k = 0; k < n; ++k) count[k + 1] += count[k];
@@ -163,8 +167,7 @@ void analyse(const Triplets& pattern, const int* order, Symbolic& s) {
   std::vector<int> fill(count.begin(), count.end() - 1);
   for (int k = 0; k < pattern.nz; ++k) {
     if (!inRange(pattern, k)) continue;
-    const int i = s.permutedIndex[pattern.rows[k] - pattern.base];
-    const int j = s.permutedIndex[pattern.cols[k] - pattern.base];
+    const auto [i, j] = permuted(pattern, s.permutedIndex, k);
     if (i != j) upper[fill[std::min(i, j)]++] = std::max(i, j);
   }
 
@@ -202,8 +205,7 @@ void analyse(const Triplets& pattern, const int* order, Symbolic& s) {
   s.slot.assign(static_cast<std::size_t>(pattern.nz), Symbolic::kIgnored);
   for (int k = 0; k < pattern.nz; ++k) {
     if (!inRange(pattern, k)) continue;
-    const int i = s.permutedIndex[pattern.rows[k] - pattern.base];
-    const int j = s.permutedIndex[pattern.cols[k] - pattern.base];
+    const auto [i, j] = permuted(pattern, s.permutedIndex, k);
     if (i == j) {
       s.slot[k] = Symbolic::diagonalSlot(i);
       continue;
