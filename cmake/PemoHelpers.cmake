@@ -64,7 +64,7 @@ function(pemo_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     PEMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PEMO_SHARED_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/../shared/robots")
+    PEMO_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/tests/data/robots")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   pemo_set_warnings(${name})
   include(GoogleTest)
@@ -85,7 +85,7 @@ function(pemo_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE
     PEMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PEMO_SHARED_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/../shared/robots")
+    PEMO_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/tests/data/robots")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
   pemo_set_warnings(${name})
   add_dependencies(benchmarks ${name})

@@ -8,7 +8,7 @@ set -euo pipefail
 build="$(cd "$1" && pwd)"
 seconds="${2:-60}"
 src="$(cd "$(dirname "$0")/.." && pwd)"
-robots="$src/../shared/robots"
+robots="$src/tests/data/robots"
 work="$build/fuzz-work"
 
 # Seeds are copied afresh each run (never committed twice: the shared robots are BSD-licensed

@@ -17,7 +17,7 @@ using pemo::test::runPemo;
 const std::string kArm = std::string(PEMO_SOURCE_DIR) + "/tests/multibody/urdf/geared_arm.urdf";
 
 std::string robot(const std::string& name) {
-  return std::string(PEMO_SHARED_ROBOTS_DIR) + "/" + name + ".urdf";
+  return std::string(PEMO_ROBOTS_DIR) + "/" + name + ".urdf";
 }
 
 json runJson(const std::vector<std::string>& args) {
@@ -62,7 +62,6 @@ TEST(CliMultibody, InspectDescribesTheLoadedModel) {
 }
 
 TEST(CliMultibody, InspectLocksAHumanoidDownToAnArm) {
-  if (!std::filesystem::is_directory(PEMO_SHARED_ROBOTS_DIR)) GTEST_SKIP() << "no shared robots";
   const json out = runJson({"inspect", robot("romeo_small"), "--active",
                             "LShoulderPitch,LShoulderYaw,LElbowRoll,LElbowYaw,LWristRoll,LWristYaw,"
                             "LWristPitch",
@@ -134,7 +133,6 @@ TEST(CliMultibody, MissingFileExitsTwo) {
 }
 
 TEST(CliMultibody, MimicJointMustBeLocked) {
-  if (!std::filesystem::is_directory(PEMO_SHARED_ROBOTS_DIR)) GTEST_SKIP() << "no shared robots";
   expectInputError({"dynamics", robot("panda")}, "panda_finger_joint2");
   const json out = runJson({"dynamics", robot("panda"), "--lock", "panda_finger_joint2=0.01"});
   EXPECT_EQ(out["joints"].size(), 8u);

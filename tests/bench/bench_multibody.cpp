@@ -118,7 +118,7 @@ std::vector<Case> cases() {
   std::vector<Case> out;
   const std::string arm = std::string(PEMO_SOURCE_DIR) + "/examples/humanoid_arm/humanoid_arm.urdf";
   if (std::filesystem::exists(arm)) out.push_back({"paper_arm", loadUrdf(arm)});
-  const std::string dir = PEMO_SHARED_ROBOTS_DIR;
+  const std::string dir = PEMO_ROBOTS_DIR;
   if (!std::filesystem::is_directory(dir)) return out;
   out.push_back({"ur5_robot", loadUrdf(dir + "/ur5_robot.urdf")});
   out.push_back({"talos_left_arm", loadUrdf(dir + "/talos_left_arm.urdf")});

@@ -68,8 +68,7 @@ TEST(FuzzSeeds, ExampleUrdfsReachTheDynamics) {
 }
 
 TEST(FuzzSeeds, SharedRobotsReachTheDynamicsExceptPandasMimicFinger) {
-  const fs::path robots(PEMO_SHARED_ROBOTS_DIR);
-  if (!fs::is_directory(robots)) GTEST_SKIP() << "shared robots folder " << robots << " is missing";
+  const fs::path robots(PEMO_ROBOTS_DIR);
   for (const char* name : {"ur5_robot", "talos_left_arm", "romeo_small", "double_pendulum"}) {
     SCOPED_TRACE(name);
     EXPECT_EQ(feed(pemo::fuzz::fuzzUrdfOnce, robots / (std::string(name) + ".urdf")),

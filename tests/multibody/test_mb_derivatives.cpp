@@ -111,8 +111,7 @@ TEST(MultibodyDerivatives, PaperArmWithRotorsMatchesCentralDifferences) {
 }
 
 TEST(MultibodyDerivatives, SharedRobotsMatchCentralDifferences) {
-  const std::string dir = PEMO_SHARED_ROBOTS_DIR;
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no robots folder at " << dir;
+  const std::string dir = PEMO_ROBOTS_DIR;
   std::mt19937 rng(31);
   for (const char* name : {"ur5_robot", "double_pendulum", "panda"}) {
     SCOPED_TRACE(name);

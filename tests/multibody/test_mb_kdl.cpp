@@ -105,8 +105,7 @@ std::string readFile(const std::string& path) {
 }
 
 TEST(MultibodyKdl, SharedRobotsMatchKdl) {
-  const std::string dir = PEMO_SHARED_ROBOTS_DIR;
-  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no robots folder at " << dir;
+  const std::string dir = PEMO_ROBOTS_DIR;
   std::mt19937 rng(4242);
   for (const char* name :
        {"ur5_robot", "panda", "talos_left_arm", "romeo_small", "double_pendulum"}) {

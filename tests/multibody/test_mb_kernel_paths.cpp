@@ -58,23 +58,18 @@ std::vector<Model> models() {
   }
   out.push_back(
       loadUrdf(std::string(PEMO_SOURCE_DIR) + "/examples/humanoid_arm/humanoid_arm.urdf"));
-  const std::string dir = PEMO_SHARED_ROBOTS_DIR;
-  if (std::filesystem::is_directory(dir)) {
-    out.push_back(loadUrdf(dir + "/ur5_robot.urdf"));
-    out.push_back(loadUrdf(dir + "/talos_left_arm.urdf"));
-    LoadOptions panda;  // its fingers mimic each other: lock them
-    panda.locked = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};
-    out.push_back(loadUrdf(dir + "/panda.urdf", panda));
-  }
+  const std::string dir = PEMO_ROBOTS_DIR;
+  out.push_back(loadUrdf(dir + "/ur5_robot.urdf"));
+  out.push_back(loadUrdf(dir + "/talos_left_arm.urdf"));
+  LoadOptions panda;  // its fingers mimic each other: lock them
+  panda.locked = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};
+  out.push_back(loadUrdf(dir + "/panda.urdf", panda));
   return out;
 }
 
 TEST(MultibodyKernelPaths, Avx2AgreesWithPortable) {
   if (!kernelPathAvailable(KernelPath::Avx2)) {
     GTEST_SKIP() << "this build or CPU has no AVX2 path; the portable path is the only one";
-  }
-  if (!std::filesystem::is_directory(PEMO_SHARED_ROBOTS_DIR)) {
-    std::cout << "[ NOTE ] " << PEMO_SHARED_ROBOTS_DIR << " missing: robots left out\n";
   }
   std::mt19937 rng(99);
   for (const Model& model : models()) {

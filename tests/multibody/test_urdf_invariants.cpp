@@ -121,7 +121,6 @@ std::string readFile(const std::string& path) {
 }
 
 TEST(UrdfInvariants, SharedRobotsKeepTheirMassDistribution) {
-  if (!std::filesystem::is_directory(PEMO_SHARED_ROBOTS_DIR)) GTEST_SKIP() << "no shared robots";
   std::mt19937 rng(7);
   for (const std::string name :
        {"ur5_robot", "panda", "talos_left_arm", "romeo_small", "double_pendulum"}) {
@@ -133,7 +132,7 @@ TEST(UrdfInvariants, SharedRobotsKeepTheirMassDistribution) {
       options.locked["TrunkYaw"] = 0.3;        // the whole upper body becomes one held chain
       options.locked["LKneePitch"] = 0.5;
     }
-    const std::string path = std::string(PEMO_SHARED_ROBOTS_DIR) + "/" + name + ".urdf";
+    const std::string path = std::string(PEMO_ROBOTS_DIR) + "/" + name + ".urdf";
     expectSameMoments(readFile(path), pemo::multibody::loadUrdf(path, options), rng);
   }
 }

@@ -22,12 +22,8 @@ using pemo::multibody::loadUrdf;
 using pemo::multibody::Model;
 
 std::string robotPath(const std::string& name) {
-  return std::string(PEMO_SHARED_ROBOTS_DIR) + "/" + name + ".urdf";
+  return std::string(PEMO_ROBOTS_DIR) + "/" + name + ".urdf";
 }
-
-#define SKIP_WITHOUT_ROBOTS()                                 \
-  if (!std::filesystem::is_directory(PEMO_SHARED_ROBOTS_DIR)) \
-  GTEST_SKIP() << "shared robots folder " << PEMO_SHARED_ROBOTS_DIR << " is missing"
 
 // Mass of every link reachable from `link` without crossing a joint that moves in `model`.
 double rigidGroupMass(const urdf::ModelInterface& urdf, const Model& model,
@@ -53,7 +49,6 @@ void expectMassesMatchRigidGroups(const std::string& path, const Model& model) {
 }
 
 TEST(UrdfRobots, Ur5HasSixJointsInChainOrder) {
-  SKIP_WITHOUT_ROBOTS();
   const Model model = loadUrdf(robotPath("ur5_robot"));
   EXPECT_EQ(model.rootLink, "world");
   EXPECT_EQ(model.jointNames(),
@@ -67,7 +62,6 @@ TEST(UrdfRobots, Ur5HasSixJointsInChainOrder) {
 }
 
 TEST(UrdfRobots, PandaNeedsItsMimicFingerLocked) {
-  SKIP_WITHOUT_ROBOTS();
   try {
     loadUrdf(robotPath("panda"));
     FAIL() << "the mimic joint panda_finger_joint2 was accepted while active";
@@ -86,7 +80,6 @@ TEST(UrdfRobots, PandaNeedsItsMimicFingerLocked) {
 }
 
 TEST(UrdfRobots, TalosLeftArmIgnoresTransmissionsOfJointsCutAway) {
-  SKIP_WITHOUT_ROBOTS();
   const Model model = loadUrdf(robotPath("talos_left_arm"));
   EXPECT_EQ(model.rootLink, "arm_left_1_link");
   ASSERT_EQ(model.nq(), 7);
@@ -100,7 +93,6 @@ TEST(UrdfRobots, TalosLeftArmIgnoresTransmissionsOfJointsCutAway) {
 // romeo_small's right shoulder-yaw and elbow-yaw links have principal moments that no mass
 // distribution has (0.00066 + 0.00068 < 0.0066): rejected by default, loadable on request.
 TEST(UrdfRobots, RomeoWholeNeedsItsBrokenRightArmInertiasAccepted) {
-  SKIP_WITHOUT_ROBOTS();
   try {
     loadUrdf(robotPath("romeo_small"));
     FAIL() << "romeo's impossible right-arm inertias were accepted";
@@ -118,7 +110,6 @@ TEST(UrdfRobots, RomeoWholeNeedsItsBrokenRightArmInertiasAccepted) {
 }
 
 TEST(UrdfRobots, DoublePendulumLoadsUnlessLimitsAreRequired) {
-  SKIP_WITHOUT_ROBOTS();
   const Model model = loadUrdf(robotPath("double_pendulum"));
   ASSERT_EQ(model.nq(), 2);
   EXPECT_EQ(model.joints[1].parent, 0);
@@ -137,7 +128,6 @@ TEST(UrdfRobots, DoublePendulumLoadsUnlessLimitsAreRequired) {
 // A humanoid reduced to the arm one wants to optimize: the torso chain and everything else is
 // held, the arm's first joint hangs off the root through the locked trunk.
 TEST(UrdfRobots, RomeoLockedDownToItsLeftArm) {
-  SKIP_WITHOUT_ROBOTS();
   LoadOptions options;
   options.activeJoints = {"LShoulderPitch", "LShoulderYaw", "LElbowRoll", "LElbowYaw",
                           "LWristRoll",     "LWristYaw",    "LWristPitch"};
@@ -170,7 +160,6 @@ TEST(UrdfRobots, RomeoLockedDownToItsLeftArm) {
 }
 
 TEST(UrdfRobots, EveryLoadedBodyIsPhysical) {
-  SKIP_WITHOUT_ROBOTS();
   LoadOptions panda;
   panda.locked["panda_finger_joint2"] = 0.0;
   LoadOptions romeo;  // its right arm's inertias are impossible; the left arm is fine

@@ -45,8 +45,7 @@ TEST(PluginModelInfo, ComposesFramesAlongEachChain) {
 }
 
 TEST(PluginModelInfo, PandaFramesFromItsUrdf) {
-  const std::string urdf = std::string(PEMO_SHARED_ROBOTS_DIR) + "/panda.urdf";
-  if (!std::filesystem::exists(urdf)) GTEST_SKIP() << "no shared robots at " << urdf;
+  const std::string urdf = std::string(PEMO_ROBOTS_DIR) + "/panda.urdf";
   pemo::multibody::LoadOptions options;
   options.locked = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};  // mimic pair
   const auto info = pemo::tasks::costModelInfo(pemo::multibody::loadUrdf(urdf, options));

@@ -1,6 +1,6 @@
-# A 7-joint arm from ../shared/robots for the derivative tests (fingers locked, one mimics).
+# A 7-joint arm from tests/data/robots for the derivative tests (fingers locked, one mimics).
 model:
-  urdf: ../../../shared/robots/panda.urdf
+  urdf: ../data/robots/panda.urdf
   locked: {panda_finger_joint1: 0.02, panda_finger_joint2: 0.02}
 trajectory:
   samples: 25

@@ -62,8 +62,6 @@ class TasksDerivatives : public ::testing::TestWithParam<Case> {};
 TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoints) {
   const auto& c = GetParam();
   const bool shared = c.problem.rfind("panda", 0) == 0;
-  if (shared && !std::filesystem::exists(PEMO_SHARED_ROBOTS_DIR "/panda.urdf"))
-    GTEST_SKIP() << "no " PEMO_SHARED_ROBOTS_DIR "/panda.urdf: skipping the 7-joint arm";
   auto task =
       shared ? pemo::test::taskFromFile(
                    std::string(PEMO_SOURCE_DIR) + "/tests/tasks/panda_problem.yaml", c.overrides)

@@ -206,8 +206,6 @@ TEST(TasksProblemFile, CyclicOrHugeParametersAreRefused) {
 
 // Torque rows are dense in the joints: 7 joints x 99999 samples x degree 7 is over the cap.
 TEST(TasksProblemFile, SamplesTimesJointsOverTheJacobianCap) {
-  if (!std::filesystem::exists(PEMO_SHARED_ROBOTS_DIR "/panda.urdf"))
-    GTEST_SKIP() << "no " PEMO_SHARED_ROBOTS_DIR "/panda.urdf";
   const std::string panda = std::string(PEMO_SOURCE_DIR) + "/tests/tasks/panda_problem.yaml";
   try {
     pemo::tasks::parseProblemFile(panda, {"trajectory.samples=99999", "trajectory.degree=7"});
