@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "pemo/core/exit_status.hpp"
+#include "pemo/tasks/multi_start.hpp"
 #include "solve_session.hpp"
 
 namespace pemo::app {
@@ -17,17 +18,21 @@ struct SolveArgs {
   std::string out;
   std::vector<std::string> sets;
   int every = 1;
+  int starts = 0;  // 0: as the problem file says
 };
 
 void runSolve(const SolveArgs& args, Context& ctx) {
   auto overrides = args.sets;
   if (!args.solver.empty()) overrides.push_back("solver.backend=" + args.solver);
+  if (args.starts > 0) overrides.push_back("solver.starts=" + std::to_string(args.starts));
   // Loading and solving validate everything before the output folder exists, so invalid input
   // leaves nothing behind.
   auto task = loadProblem(args.problem, overrides, ctx);
   ctx.log.info("solving " + task.spec.name + " (" + task.spec.file + ") with " + task.spec.solver);
-  const auto options = progressOptions(task, ctx.log, args.every);
-  const auto result = tasks::solveTask(task, options, ctx.log);
+  // Iteration lines of starts solved at once would interleave: one line per start instead.
+  const bool oneStart = task.spec.starts.count == 1;
+  const auto options = progressOptions(task, ctx.log, oneStart ? args.every : 0);
+  const auto result = tasks::solveTaskFromStarts(task, options, ctx.log);
   const std::string dir = args.out.empty() ? "out/" + task.spec.name : args.out;
   const auto outputs = writeSolveOutputs(dir, task, result, ctx.log);
   ctx.log.info(solveSummaryText(task, result, outputs));
@@ -50,6 +55,11 @@ void register_solve(CLI::App& app, Context& ctx) {
                   "Override a key of the problem file, e.g. trajectory.samples=200")
       ->type_name("KEY=VALUE")
       ->take_all();
+  cmd->add_option("--starts", args->starts,
+                  "Solve from K starts (the guess and K-1 perturbed ones, in parallel) and keep "
+                  "the best certified optimum; overrides solver.starts")
+      ->type_name("K")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--every", args->every, "Print a progress line every K iterations (0: none)")
       ->type_name("K")
       ->check(CLI::NonNegativeNumber)

@@ -1,5 +1,6 @@
 #include "paper_claims.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace pemo::app {
@@ -32,7 +33,8 @@ bool usable(const PaperRun* run, const std::string& task, ClaimVerdict& verdict)
 }
 
 ClaimVerdict timeOptimal(const std::vector<PaperRun>& runs, const std::string& backend) {
-  ClaimVerdict v{backend, "time-optimal: at least one motor limit is active", false, ""};
+  ClaimVerdict v{backend, "time-optimal: at least one motor limit is active", false, "",
+                 kTimeOptimal};
   const auto* run = findRun(runs, kTimeOptimal, backend);
   if (!usable(run, kTimeOptimal, v)) return v;
   const auto& m = run->metrics;
@@ -48,7 +50,7 @@ ClaimVerdict jointLoad(const std::vector<PaperRun>& runs, const std::string& bac
   ClaimVerdict v{backend,
                  "joint-load: motor limits almost inactive and lower coupling loads than "
                  "time-optimal",
-                 false, ""};
+                 false, "", kJointLoad};
   const auto* run = findRun(runs, kJointLoad, backend);
   const auto* reference = findRun(runs, kTimeOptimal, backend);
   if (!usable(run, kJointLoad, v) || !usable(reference, kTimeOptimal, v)) return v;
@@ -68,7 +70,7 @@ ClaimVerdict verticalTorque(const std::vector<PaperRun>& runs, const std::string
   ClaimVerdict v{backend,
                  "vertical-torque: almost all torque limits active and the first joint starts "
                  "by moving negative",
-                 false, ""};
+                 false, "", kVerticalTorque};
   const auto* run = findRun(runs, kVerticalTorque, backend);
   if (!usable(run, kVerticalTorque, v)) return v;
   const auto& m = run->metrics;
@@ -86,6 +88,25 @@ ClaimVerdict verticalTorque(const std::vector<PaperRun>& runs, const std::string
 }
 
 }  // namespace
+
+std::vector<PaperRun> bestRuns(const std::vector<PaperRun>& runs) {
+  std::vector<PaperRun> best;
+  for (const auto& run : runs) {
+    auto it = std::find_if(best.begin(), best.end(),
+                           [&](const PaperRun& b) { return b.task == run.task; });
+    const bool better =
+        it == best.end() || (run.success && (!it->success || run.objective < it->objective));
+    if (!better) continue;
+    PaperRun chosen = run;
+    chosen.chosenFrom = run.backend;
+    chosen.backend = kBest;
+    if (it == best.end())
+      best.push_back(chosen);
+    else
+      *it = chosen;
+  }
+  return best;
+}
 
 std::vector<ClaimVerdict> judgeClaims(const std::vector<PaperRun>& runs,
                                       const std::vector<std::string>& backends) {

@@ -100,6 +100,12 @@ std::string solveSummaryText(const tasks::Task& task, const tasks::TaskResult& r
     << printf1("%.2e", v.velocity.value) << ", torque " << printf1("%.2e", v.torque.value)
     << "; tolerance " << printf1("%.0e", tolerance) << ")\n";
   if (!result.solve.message.empty()) s << "  " << result.solve.message << "\n";
+  if (!result.starts.empty()) {
+    int succeeded = 0;
+    for (const auto& start : result.starts) succeeded += start.success ? 1 : 0;
+    s << "  best of " << result.starts.size() << " starts: start " << result.bestStart << " ("
+      << succeeded << " succeeded; every start in summary.json)\n";
+  }
   s << "  wrote " << outputs.dir << "/{summary.json, trajectory.csv}, " << outputs.figures.size()
     << " figures in " << outputs.dir << "/figures";
   return s.str();

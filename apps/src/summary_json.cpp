@@ -5,6 +5,7 @@
 
 #include "pemo/core/version.hpp"
 #include "pemo/multibody/kernel_path.hpp"
+#include "pemo/tasks/multi_start.hpp"
 
 namespace pemo::app {
 namespace {
@@ -27,6 +28,30 @@ Json violationJson(const tasks::Violation& v, const std::vector<std::string>& jo
 Json jsonNumber(double value) {
   return std::isfinite(value) ? Json(value) : Json(nullptr);
 }
+
+namespace {
+
+// Every start of the solve: one, unless spec.starts.count > 1.
+Json startsJson(const tasks::Task& task, const tasks::TaskResult& result) {
+  const auto starts =
+      result.starts.empty()
+          ? std::vector<tasks::StartRecord>{tasks::startRecord(task.spec, 0, result)}
+          : result.starts;
+  Json list = Json::array();
+  for (const auto& s : starts)
+    list.push_back({{"index", s.index},
+                    {"seed", s.seed},
+                    {"perturbation", jsonNumber(s.perturbation)},
+                    {"status", s.status},
+                    {"success", s.success},
+                    {"objective", jsonNumber(s.objective)},
+                    {"final_time", jsonNumber(s.finalTime)},
+                    {"iterations", s.iterations},
+                    {"solve_time_s", jsonNumber(s.solveTime)}});
+  return list;
+}
+
+}  // namespace
 
 Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
   const auto& spec = task.spec;
@@ -76,6 +101,8 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
       {"solve_time_s", jsonNumber(result.solveTime)},
       {"evaluation_time_s", jsonNumber(result.evaluationTime)},
       {"rounds", result.rounds},
+      {"best_start", result.bestStart},
+      {"starts", startsJson(task, result)},
       {"joints", joints},
       {"limits",
        {{"position_min", vectorJson(spec.limits.lower)},

@@ -64,7 +64,10 @@
     </inertial>
   </link>
 
-  <!-- Geared drives: gear ratio i and axial rotor inertia J_r (reflected: i^2 J_r). -->
+  <!-- Geared drives: gear ratio i and axial rotor inertia J_r (reflected: i^2 J_r). J_r is the
+       assumed motors' (1.0e-4, 1.2e-4, 3.0e-5 kg m^2) times rotor scale 45.7, the one factor
+       calibrated by scripts/calibrate_arm.py so that the time-optimal motion takes the paper's
+       0.83 s (docs/humanoid-arm.md). -->
   <transmission name="shoulder_flexion_transmission">
     <type>transmission_interface/SimpleTransmission</type>
     <joint name="shoulder_flexion">
@@ -72,7 +75,7 @@
     </joint>
     <actuator name="shoulder_flexion_motor">
       <mechanicalReduction>100</mechanicalReduction>
-      <drake:rotor_inertia value="1.0e-4"/>
+      <drake:rotor_inertia value="0.00457"/>
     </actuator>
   </transmission>
   <transmission name="shoulder_abduction_transmission">
@@ -82,7 +85,7 @@
     </joint>
     <actuator name="shoulder_abduction_motor">
       <mechanicalReduction>100</mechanicalReduction>
-      <drake:rotor_inertia value="1.2e-4"/>
+      <drake:rotor_inertia value="0.005484"/>
     </actuator>
   </transmission>
   <transmission name="elbow_transmission">
@@ -92,7 +95,7 @@
     </joint>
     <actuator name="elbow_motor">
       <mechanicalReduction>100</mechanicalReduction>
-      <drake:rotor_inertia value="3.0e-5"/>
+      <drake:rotor_inertia value="0.001371"/>
     </actuator>
   </transmission>
 </robot>

@@ -23,6 +23,7 @@ namespace {
 constexpr int kMaxSamples = 100000;
 constexpr int kMaxControlPoints = 1000;
 constexpr double kMaxJacobianEntries = 2e7;  // ~ 320 MB of Jacobian values and structure
+constexpr int kMaxStarts = 1000;             // resource cap: each start is a whole solve
 constexpr double kMaxFinalTime = 1e4;        // [s]; beyond it t_f^2 scalings lose all precision
 
 double finalTimeValue(const YamlView& v) {
@@ -278,7 +279,7 @@ std::string toJson(const YAML::Node& node, const YamlView& where, int depth, int
 }
 
 void readSolver(const YamlView& s, TaskSpec& spec) {
-  s.expectMap({"backend", "options", "derivatives", "hessian"});
+  s.expectMap({"backend", "options", "derivatives", "hessian", "starts", "start_perturbation"});
   if (s.has("backend")) spec.solver = s["backend"].string();
   const auto names = solvers::solverNames();
   if (std::find(names.begin(), names.end(), spec.solver) == names.end()) {
@@ -299,6 +300,15 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
       s["hessian"].fail("expected 'limited_memory' or 'partitioned_sr1'");
     spec.hessian = h == "partitioned_sr1" ? HessianApproximation::PartitionedSr1
                                           : HessianApproximation::LimitedMemory;
+  }
+  if (s.has("starts")) {
+    spec.starts.count = s["starts"].integer();
+    if (spec.starts.count < 1 || spec.starts.count > kMaxStarts)
+      s["starts"].fail("must be between 1 and " + std::to_string(kMaxStarts));
+  }
+  if (s.has("start_perturbation")) {
+    spec.starts.perturbation = s["start_perturbation"].number();
+    if (!(spec.starts.perturbation >= 0)) s["start_perturbation"].fail("must be >= 0");
   }
   auto& o = spec.solverOptions;
   if (!s.has("options")) return;

@@ -71,6 +71,11 @@ std::vector<RefinementRow> refinementRows(const std::vector<GridViolation>& viol
 
 }  // namespace
 
+Task copyTask(const Task& task) {
+  return {task.model, task.spec,
+          task.cost->recreate(task.spec.cost.parametersJson, costModelInfo(task.model))};
+}
+
 bool TaskResult::success(double tolerance) const {
   return solve.success() && verification.worst() <= tolerance;
 }
@@ -84,17 +89,8 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
 
   std::vector<RefinementRow> extra;
   PointToPointProblem first(task.model, spec, *task.cost, extra);
-  TaskResult result{{},
-                    first.trajectory(first.initialGuess()),
-                    first.trajectory(first.initialGuess()),
-                    {},
-                    0.0,
-                    0,
-                    0,
-                    0,
-                    0,
-                    0.0,
-                    0.0};
+  const auto guess = first.trajectory(first.initialGuess());
+  TaskResult result{{}, guess, guess, {}, 0.0, 0, 0, 0, 0, 0.0, 0.0, {}, 0};
   Eigen::VectorXd x = first.initialGuess();
   // The previous round's problem, kept to carry its multipliers over to the next round's rows.
   std::unique_ptr<PointToPointProblem> previous;

@@ -280,17 +280,62 @@ TEST(PaperClaims, MissingOrFailedRunsFailTheirClaims) {
   EXPECT_NE(v[3].evidence.find("not run"), std::string::npos) << v[3].evidence;
 }
 
-TEST(PaperReport, HasTheTableEveryVerdictAndTheFigureLinks) {
-  const auto runs = passingRuns("ipopt");
-  auto verdicts = judgeClaims(runs, {"ipopt"});
-  verdicts[1].pass = false;
-  const auto report = paperReport(runs, verdicts);
+TEST(PaperClaims, BestRunsTakeTheLowestCertifiedObjectiveOverBackends) {
+  auto runs = passingRuns("slsqp");
+  auto ipopt = passingRuns("ipopt");
+  runs[0].objective = 0.9;   // time-optimal: slsqp worse
+  ipopt[0].objective = 0.8;
+  runs[1].objective = 5.0;   // joint load: ipopt lower but not a solution
+  ipopt[1].objective = 4.0;
+  ipopt[1].success = false;
+  runs[2].success = false;   // vertical torque: nobody solved it
+  ipopt[2].success = false;
+  runs.insert(runs.end(), ipopt.begin(), ipopt.end());
+  const auto best = bestRuns(runs);
+  ASSERT_EQ(best.size(), 3u);
+  EXPECT_EQ(best[0].chosenFrom, "ipopt");
+  EXPECT_EQ(best[0].backend, kBest);
+  EXPECT_EQ(best[1].chosenFrom, "slsqp");
+  EXPECT_DOUBLE_EQ(best[1].objective, 5.0);
+  EXPECT_FALSE(best[2].success);
+  const auto v = judgeClaims(best, {kBest});
+  EXPECT_EQ(passes(v), (std::vector<bool>{true, true, false}));
+}
+
+PaperFindings findingsOf(std::vector<PaperRun> runs) {
+  for (auto& run : runs) {
+    run.starts = {{0, 0, 0.0, "solved", true, 1.0, 0.8, 10, 0.1},
+                  {1, 1, 0.05, "iteration_limit", false, 2.0, 0.9, 3000, 1.0}};
+    run.bestStart = 0;
+  }
+  PaperFindings f;
+  f.runs = runs;
+  f.best = bestRuns(runs);
+  f.verdicts = judgeClaims(f.best, {kBest});
+  f.backendVerdicts = judgeClaims(f.runs, {"ipopt"});
+  f.starts = 2;
+  f.perturbation = 0.05;
+  return f;
+}
+
+TEST(PaperReport, HasTheTableEveryStartEveryVerdictAndTheFigureLinks) {
+  auto runs = passingRuns("ipopt");
+  runs[1].metrics.peakMoment = 61.0;  // the joint-load claim fails
+  const auto report = paperReport(findingsOf(runs));
   for (const char* column :
        {"| task |", "backend", "status", "t_f [s]", "objective", "iterations", "solve time",
-        "worst violation", "peak \\|f\\|", "peak \\|m\\|", "limits active"})
+        "worst violation", "peak \\|f\\|", "peak \\|m\\|", "limits active", "start |"})
     EXPECT_NE(report.find(column), std::string::npos) << column;
-  EXPECT_NE(report.find("**PASS** [ipopt] time-optimal"), std::string::npos) << report;
-  EXPECT_NE(report.find("**FAIL** [ipopt] joint-load"), std::string::npos) << report;
+  EXPECT_NE(report.find("**PASS** time-optimal"), std::string::npos) << report;
+  EXPECT_NE(report.find("**FAIL** joint-load"), std::string::npos) << report;
+  EXPECT_NE(report.find("  - ipopt: holds — "), std::string::npos) << report;
+  EXPECT_NE(report.find("  - ipopt: does not hold — "), std::string::npos) << report;
+  EXPECT_NE(report.find("| time_optimal | ipopt | 1 (best) | iteration_limit |"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("against the paper's 0.83 s"), std::string::npos) << report;
+  EXPECT_NE(report.find("| task | backend | 0 | 1 |\n|---|---|---|---|\n"), std::string::npos)
+      << report;
   EXPECT_NE(report.find("(joint_load_ipopt/figures/torque_normalized.svg)"), std::string::npos);
   EXPECT_NE(report.find("torque: j0"), std::string::npos);
 }

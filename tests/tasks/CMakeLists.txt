@@ -19,6 +19,8 @@ pemo_add_task_test(test_tasks_costs)
 pemo_add_task_test(test_tasks_refinement)
 pemo_add_task_test(test_tasks_hessian)
 pemo_add_task_test(test_tasks_warm_start)
+pemo_add_task_test(test_tasks_multi_start)
+pemo_add_task_test(test_tasks_paper_arm)
 
 # The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
 # away from ASan while ASan's free() still gets the pointers: not under asan or fuzz.

@@ -132,6 +132,7 @@ class IpoptSolver final : public Solver {
   void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
                SolveResult& result) override {
     std::lock_guard<std::mutex> lock(ipoptMutex());
+    evaluator.restartClock();
     setIpoptPreciseClocks(wantsPreciseClocks(options));
     // A fresh application per solve: nothing of a previous solve (options, warm start,
     // journals) can leak into this one.

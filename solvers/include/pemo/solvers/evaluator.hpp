@@ -59,8 +59,12 @@ class Evaluator {
   bool iterationDone(int iteration);
   /// Sets StopReason::TimeLimit and returns true when maxWallTime has passed.
   bool timeLimitReached();
-  /// Seconds since construction.
+  /// Seconds since construction, or since restartClock().
   double elapsed() const;
+  /// Starts elapsed() (and the wall-time limit) anew: a backend that first waits for a lock
+  /// (Ipopt, one solve at a time) calls it once it holds the lock, so that the wait is neither
+  /// reported as solve time nor counted against maxWallTime.
+  void restartClock() { start_ = std::chrono::steady_clock::now(); }
 
   StopReason stopReason() const { return stop_; }
   /// One line on why the solve stopped, naming the function ("objective", "gradient",

@@ -76,6 +76,12 @@ class CostInstance {
   CostInstance& operator=(const CostInstance&) = delete;
 
   const CostLibrary& library() const { return *library_; }
+  /// Another instance of the same plugin, e.g. for another thread (one instance serves one
+  /// thread at a time), created like create() with @p paramsJson for @p model.
+  std::unique_ptr<CostInstance> recreate(const std::string& paramsJson,
+                                         const CostModelInfo& model) const {
+    return create(library_, paramsJson, model);
+  }
   int nq() const { return nq_; }
   /// Joints whose wrenches the cost reads, in CostSample::wrench column order.
   const std::vector<std::string>& wrenchJoints() const { return wrenchJoints_; }

@@ -35,6 +35,23 @@ struct Task {
 Task loadTask(const std::string& path, const std::vector<std::string>& overrides = {},
               PluginSearchPaths plugins = {});
 
+/// A copy of `task` with a cost instance of its own (same plugin and parameters), so that the
+/// copy can be solved on another thread. @throws pemo::PluginError if the plugin refuses.
+Task copyTask(const Task& task);
+
+/// One start of a multi-start solve (solveTaskFromStarts), as summary.json lists it.
+struct StartRecord {
+  int index = 0;              ///< 0: the task's own initial guess; k >= 1: perturbed
+  unsigned seed = 0;          ///< seed of the perturbation (0 for start 0)
+  double perturbation = 0.0;  ///< [rad | m] its standard deviation
+  std::string status;         ///< solvers::toString of the last round's status
+  bool success = false;       ///< TaskResult::success at the spec's tolerance
+  double objective = 0.0;     ///< J
+  double finalTime = 0.0;     ///< [s]
+  int iterations = 0;
+  double solveTime = 0.0;  ///< [s]
+};
+
 /// Outcome of solveTask(): the last round's solve, the trajectory and its verification.
 struct TaskResult {
   solvers::SolveResult solve;          ///< last round (status, x, counts of that round)
@@ -48,6 +65,10 @@ struct TaskResult {
   int evaluations = 0;          ///< problem evaluations (value + derivative calls), summed
   double solveTime = 0.0;       ///< wall time of all rounds [s]
   double evaluationTime = 0.0;  ///< of which inside pemo's evaluations [s]
+  /// Filled by solveTaskFromStarts() when spec.starts.count > 1: every start in index order;
+  /// this result is the one of starts[bestStart].
+  std::vector<StartRecord> starts;
+  int bestStart = 0;
   /// The solver succeeded and the dense grid shows no violation above the tolerance.
   bool success(double tolerance) const;
 };

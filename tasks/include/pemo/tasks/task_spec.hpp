@@ -84,6 +84,15 @@ enum class HessianApproximation {
   PartitionedSr1,  ///< one SR1 matrix per sample, from pemo (see PointToPointProblem)
 };
 
+/// Solving from several starts (problem file `solver.starts`, `solver.start_perturbation`):
+/// start 0 is the task's own initial guess, start k >= 1 that guess with Gaussian noise of
+/// `perturbation` on its free control points, seed trajectory.seed + k - 1. The best certified
+/// optimum over all starts is kept.
+struct StartsSpec {
+  int count = 1;               ///< number of starts, >= 1
+  double perturbation = 0.05;  ///< [rad | m] standard deviation of the noise of starts k >= 1
+};
+
 /// Everything needed to build and solve the task except the model itself.
 struct TaskSpec {
   std::string file;             ///< the problem file (for messages and relative paths)
@@ -102,6 +111,7 @@ struct TaskSpec {
   /// can show what exact derivatives buy.
   bool finiteDifferences = false;
   HessianApproximation hessian = HessianApproximation::LimitedMemory;
+  StartsSpec starts;
   VerifySpec verify;
 };
 
