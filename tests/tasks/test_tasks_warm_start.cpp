@@ -60,8 +60,16 @@ TEST(TasksWarmStart, IpoptFromItsOwnSolutionAndMultipliersTakesFarFewerIteration
   // With pemo's partitioned SR1 Hessian Ipopt runs its monotone barrier, so a restart from x
   // alone climbs back to mu = 0.1 and wanders off (441 iterations, more than the cold 79). With
   // L-BFGS the restarted Hessian memory, not the barrier, dominates such a restart.
-  auto task =
-      pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=partitioned_sr1"});
+  // The arm with its drives as first assumed (rotor scale 1, docs/humanoid-arm.md), which these
+  // counts were measured on: on the calibrated arm the secant Hessian, which a restart learns
+  // anew, dominates the warm restart too (cold 141, x alone 230, warm 73).
+  auto task = pemo::test::exampleTask(
+      "humanoid_arm/time_optimal.yaml",
+      {"solver.hessian=partitioned_sr1", "model.actuators.shoulder_flexion.rotor_inertia=1.0e-4",
+       "model.actuators.shoulder_flexion.gear_ratio=100",
+       "model.actuators.shoulder_abduction.rotor_inertia=1.2e-4",
+       "model.actuators.shoulder_abduction.gear_ratio=100",
+       "model.actuators.elbow.rotor_inertia=3.0e-5", "model.actuators.elbow.gear_ratio=100"});
   auto ipopt = pemo::solvers::makeSolver("ipopt");
   PointToPointProblem cold(task.model, task.spec, *task.cost);
   const auto first = ipopt->solve(cold, task.spec.solverOptions);
