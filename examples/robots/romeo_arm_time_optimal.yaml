@@ -1,0 +1,13 @@
+# Romeo's left arm (7 joints; the rest of the humanoid held): fastest motion, t_f free.
+name: romeo_arm_time_optimal
+model:
+  urdf: ../../tests/data/robots/romeo_small.urdf
+  active: [LShoulderPitch, LShoulderYaw, LElbowRoll, LElbowYaw, LWristRoll, LWristYaw, LWristPitch]  # the left arm; the rest of the humanoid held
+trajectory:
+  control_points: 20
+  samples: 100
+  final_time: {free: true, initial: 2.0, min: 0.05, max: 10.0}
+start: [1.2, 0.2, -0.5, -1.0, -1.0, 0, 0]
+goal: [0.2, 0.8, 0.5, -0.3, -1.8, 0.3, 0.5]
+cost:
+  plugin: time_optimal
