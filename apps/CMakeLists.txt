@@ -8,3 +8,7 @@ pemo_set_warnings(pemo)
 install(TARGETS pemo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # `pemo paper` finds the problems at <prefix>/share/pemo/examples when installed.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pemo/examples)
+# examples/robots/*.yaml name their URDFs as ../../tests/data/robots/..., so the robots (with
+# their licence) sit at the same place relative to the installed examples.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tests/data/robots/
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/pemo/tests/data/robots)
