@@ -1,10 +1,8 @@
 #pragma once
 
-// Small pieces PointToPointProblem's source files share.
+// The evaluation timer of PointToPointProblem.
 
 #include <chrono>
-
-#include "pemo/spline/sampled_basis.hpp"
 
 namespace pemo::tasks::detail {
 
@@ -22,10 +20,5 @@ class ScopedTimer {
   double& total_;
   std::chrono::steady_clock::time_point start_;
 };
-
-/// Value of row `k`, entry `r` of a row-major sampled basis matrix (each row has p + 1 entries).
-inline double basisAt(const spline::SampledBasis::Matrix& N, int k, int r) {
-  return N.valuePtr()[N.outerIndexPtr()[k] + r];
-}
 
 }  // namespace pemo::tasks::detail

@@ -5,31 +5,29 @@
 /// points (and t_f) as variables, boundary conditions through the spline map, joint position,
 /// velocity and torque limits at sample times, a plugin cost integrated over the samples.
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
 #include "pemo/solvers/nlp_problem.hpp"
-#include "pemo/solvers/sr1_matrix.hpp"
-#include "pemo/spline/boundary_map.hpp"
-#include "pemo/spline/bspline_basis.hpp"
 #include "pemo/spline/joint_trajectory.hpp"
-#include "pemo/spline/sampled_basis.hpp"
 #include "pemo/tasks/cost_plugin.hpp"
+#include "pemo/tasks/refinement_row.hpp"
 #include "pemo/tasks/task_spec.hpp"
 #include "pemo/tasks/verification.hpp"
 
 namespace pemo::tasks {
 
-/// A constraint row added by refinement: one limit of one joint at a normalized time in (0, 1).
-/// Rows of a kind the spec does not sample (e.g. velocity when its hull bounds it) are ignored.
-struct RefinementRow {
-  double tau = 0.0;
-  LimitKind kind = LimitKind::Torque;
-  int joint = 0;
-};
+namespace detail {
+class SplineVariables;
+struct SampleState;
+class SampleDynamics;
+class CostTerm;
+struct PlacedSet;
+class HessianStrategy;
+}  // namespace detail
 
 /// Variables x = (free control points, joint-major; t_f when free). Constraint rows, per
 /// uniform sample τ_k of spec.trajectory.samples: q_i (positions, interior samples, finite limits
@@ -44,11 +42,14 @@ class PointToPointProblem final : public solvers::NlpProblem {
   /// solve; use initialVariables() for the paper's guess.
   PointToPointProblem(const multibody::Model& model, const TaskSpec& spec, CostInstance& cost,
                       const std::vector<RefinementRow>& refinement = {});
+  ~PointToPointProblem() override;
+  PointToPointProblem(const PointToPointProblem&) = delete;
+  PointToPointProblem& operator=(const PointToPointProblem&) = delete;
 
-  int numVariables() const override { return numVariables_; }
-  int numConstraints() const override { return static_cast<int>(rows_.size()); }
-  Eigen::VectorXd variableLower() const override { return xLower_; }
-  Eigen::VectorXd variableUpper() const override { return xUpper_; }
+  int numVariables() const override;
+  int numConstraints() const override { return static_cast<int>(cLower_.size()); }
+  Eigen::VectorXd variableLower() const override;
+  Eigen::VectorXd variableUpper() const override;
   Eigen::VectorXd constraintLower() const override { return cLower_; }
   Eigen::VectorXd constraintUpper() const override { return cUpper_; }
   Eigen::VectorXd initialGuess() const override { return x0_; }
@@ -66,7 +67,7 @@ class PointToPointProblem final : public solvers::NlpProblem {
   /// and H = Σ_k A_kᵀ B_k A_k. The velocity hull rows, linear but for 1 / t_f, add their exact
   /// second derivatives. The first call has no curvature yet and returns those exact terms only.
   bool hasHessian() const override;
-  std::vector<solvers::SparseEntry> hessianStructure() const override { return hessianStructure_; }
+  std::vector<solvers::SparseEntry> hessianStructure() const override;
   void evalHessian(const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd& lambda,
                    Eigen::Ref<Eigen::VectorXd> values) override;
   /// Element updates applied and skipped so far, summed over elements and calls.
@@ -86,7 +87,7 @@ class PointToPointProblem final : public solvers::NlpProblem {
   /// Variables of a trajectory on the same basis (the boundary entries are ignored).
   Eigen::VectorXd variables(const spline::JointTrajectory& trajectory) const;
   /// Sample times (normalized) of the constraints, sorted.
-  const Eigen::VectorXd& sampleTaus() const { return samples_.taus; }
+  const Eigen::VectorXd& sampleTaus() const;
   /// True when the spec samples this limit of this joint (its rows exist at sample times).
   bool samplesLimit(LimitKind kind, int joint) const;
   /// True when the problem has a row for this limit at this sample time.
@@ -106,96 +107,38 @@ class PointToPointProblem final : public solvers::NlpProblem {
   /// while small costs, whose optimum may be far larger than their start, are left alone.
   /// J = NLP objective / objectiveScale(). The scale is 1 when the cost cannot be evaluated at
   /// the guess (a pemo::Error), which the solve then reports.
-  double objectiveScale() const { return objectiveScale_; }
+  double objectiveScale() const;
   /// Wall time spent in evalValues / evalDerivatives so far [s].
   double evaluationTime() const { return evaluationTime_; }
 
  private:
-  enum class RowKind { Position, Velocity, Torque, VelocityHull };
-  struct Row {
-    RowKind kind;
-    int sample;  ///< sample index, or hodograph point for VelocityHull
-    int joint;
-  };
-  /// What a Jacobian entry differentiates by: control point (joint, r) where r is the offset in
-  /// the sample's basis row (the hodograph column for VelocityHull), or t_f when r < 0.
-  struct Entry {
-    int joint;
-    int r;
-  };
-
-  double finalTime(const Eigen::VectorXd& x) const;
   /// evalValues without timing, for callers that are timed themselves.
   void computeValues(const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c);
-  void expand(const Eigen::VectorXd& x);
-  /// q, q̇, q̈ at sample k into q_, qd_, qdd_.
-  void stateAt(int k, double tf);
-  void fillCostSample(int k, double tf);
-  void buildRows(const std::vector<RefinementRow>& refinement);
-  bool uniformSample(int k) const;
-  void buildStructure();
-  void buildHessianStructure();
-  /// Spline coordinates and the Lagrangian-gradient pieces per sample at the last
-  /// exactDerivatives() point, into coords_ and rowBasis_ (costBasis_ is filled there).
-  void elementGradients(double tf);
-  void updateElements(const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd& lambda);
-  void assembleHessian(double tf, const Eigen::VectorXd& lambda,
-                       Eigen::Ref<Eigen::VectorXd> values);
+  /// Puts the constraint sets' rows into one order and their Jacobian blocks into one structure.
+  void placeRows();
   void finiteDifferenceDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
                                    Eigen::Ref<Eigen::VectorXd> jacValues);
   void exactDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
                         Eigen::Ref<Eigen::VectorXd> jacValues);
 
-  const multibody::Model& model_;
   const TaskSpec& spec_;
-  CostInstance& cost_;
-  spline::BSplineBasis basis_;
-  spline::BoundaryMap boundary_;
-  spline::SampledBasis samples_;
-  Eigen::VectorXd weights_;  ///< quadrature weight per sample (0 for refinement samples)
-  Eigen::SparseMatrix<double, Eigen::RowMajor> hodograph_;  ///< q̇ control points = map * d
-  int numVariables_ = 0;
-  int finalTimeIndex_ = -1;
-  Eigen::VectorXd xLower_, xUpper_, cLower_, cUpper_, x0_;
-  std::vector<Row> rows_;
+  // The pieces (tasks/src/nlp/): the variables, the per-sample state one dynamics pass fills,
+  // the cost, one set per constraint kind, and the Hessian strategy (none when the backend
+  // makes its own).
+  std::unique_ptr<detail::SplineVariables> variables_;
+  std::unique_ptr<detail::SampleState> state_;
+  std::unique_ptr<detail::SampleDynamics> dynamics_;
+  std::unique_ptr<detail::CostTerm> cost_;
+  std::vector<detail::PlacedSet> sets_;
+  std::unique_ptr<detail::HessianStrategy> hessian_;
+  Eigen::VectorXd cLower_, cUpper_, x0_;
   std::vector<solvers::SparseEntry> structure_;
-  std::vector<Entry> entries_;  ///< parallel to structure_
-  // workspace, sized once
-  multibody::Data data_;
-  Eigen::MatrixXd D_;
-  Eigen::VectorXd q_, qd_, qdd_;
-  Eigen::VectorXd gq_, gqd_, gqdd_;
-  Eigen::MatrixXd stateQ_, stateQd_, stateQdd_, stateTau_;  ///< J x samples
-  std::vector<Eigen::MatrixXd> dtau_;  ///< per sample J x 3J: [dτ/dq, dτ/dq̇, dτ/dq̈]
-  CostSample costSample_;
-  CostGradient costGradient_;
-  Eigen::VectorXd fdValues_, fdPlus_, fdMinus_;
-  // partitioned Hessian; a knot span is the set of samples with the same first control point
-  int elementSize_ = 0;
-  std::vector<solvers::Sr1Matrix> elements_;
-  /// per span: local variables as (joint, r), r < 0 for t_f
-  std::vector<std::vector<Entry>> spanLocals_;
-  std::vector<std::vector<int>> spanPositions_;  ///< L x L, position in hessianStructure_
-  std::vector<int> finalTimePositions_;          ///< (t_f, column) per column of x
-  std::vector<solvers::SparseEntry> hessianStructure_;
-  Eigen::MatrixXd costBasis_, rowBasis_, coords_;  ///< at the latest derivative point
-  Eigen::MatrixXd prevCostBasis_, prevRowBasis_, prevCoords_;
-  Eigen::MatrixXd gNew_, gOld_, localBA_;
-  /// the nonzeros of one column of the chain-rule matrix from a span's local variables to u
-  struct Tap {
-    int row[3];
-    double value[3];
-    int count;
-  };
-  std::vector<Tap> taps_;  ///< per local variable of the span being assembled
-  Eigen::VectorXd prevX_, hessianGrad_, hessianJac_;
+  Eigen::VectorXd fdPlus_, fdMinus_, hessianGrad_, hessianJac_;
   /// exactDerivatives() ran at derivativeX_ and nothing has overwritten its per-sample state
   Eigen::VectorXd derivativeX_;
   bool derivativesCurrent_ = false;
-  bool hessianStarted_ = false;
   HessianUpdates hessianUpdates_;
   double evaluationTime_ = 0.0;
-  double objectiveScale_ = 1.0;
 };
 
 }  // namespace pemo::tasks

@@ -1,0 +1,55 @@
+#pragma once
+
+// The objective of the point-to-point NLP: the plugin's running cost by quadrature over the
+// uniform samples plus its terminal cost, times the objective scale.
+
+#include <Eigen/Core>
+
+#include "nlp/sample_state.hpp"
+#include "nlp/spline_variables.hpp"
+#include "pemo/multibody/data.hpp"
+#include "pemo/tasks/cost_plugin.hpp"
+
+namespace pemo::tasks::detail {
+
+/// J = Φ(t_f, final sample) + t_f Σ_k w_k L(sample k), trapezoid weights w on the uniform grid
+/// only (refinement samples have weight 0: they constrain without changing J). A pass calls
+/// begin(), then add() per sample while the dynamics Data holds that sample.
+class CostTerm {
+ public:
+  CostTerm(const SplineVariables& variables, const TaskSpec& spec, CostInstance& cost);
+
+  /// Starts a pass; a `gradient` pass also differentiates (the Data then holds derivatives).
+  void begin(bool gradient);
+  /// Sample k's terms (and their gradient in a gradient pass).
+  void add(int k, const SampleState& state, const multibody::Data& data);
+  /// Ends a pass: the scaled objective.
+  double end();
+  /// The scaled objective's gradient (size of x) at the last gradient pass.
+  const Eigen::VectorXd& gradient() const { return grad_; }
+
+  /// The NLP minimizes scale() * J (see PointToPointProblem::objectiveScale()).
+  double scale() const { return scale_; }
+  void setScale(double scale) { scale_ = scale; }
+  /// Per sample (column), the scaled cost's gradient in its spline coordinates
+  /// u_k = (q, t_f q̇, t_f² q̈ [, t_f]), at the last gradient pass.
+  const Eigen::MatrixXd& elementGradients() const { return elementGradients_; }
+
+ private:
+  void fillSample(int k, const SampleState& state, const multibody::Data& data);
+  void addGradient(int k, const SampleState& state, const multibody::Data& data);
+
+  const SplineVariables& variables_;
+  CostInstance& cost_;
+  Eigen::VectorXd weights_;  ///< quadrature weight per sample
+  double scale_ = 1.0;
+  double value_ = 0.0;
+  bool differentiate_ = false;
+  Eigen::VectorXd grad_;
+  CostSample sample_;
+  CostGradient gradient_;
+  Eigen::VectorXd gq_, gqd_, gqdd_;
+  Eigen::MatrixXd elementGradients_;
+};
+
+}  // namespace pemo::tasks::detail

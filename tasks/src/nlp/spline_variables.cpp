@@ -1,0 +1,110 @@
+#include "nlp/spline_variables.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "pemo/core/error.hpp"
+#include "pemo/spline/initial_guess.hpp"
+
+namespace pemo::tasks::detail {
+namespace {
+
+Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra) {
+  std::vector<double> taus;
+  for (int k = 0; k < samples; ++k) taus.push_back(static_cast<double>(k) / (samples - 1));
+  for (const auto& row : extra) {
+    if (!(row.tau > 0.0 && row.tau < 1.0))
+      throw InputError("refinement sample time outside (0, 1)");
+    taus.push_back(row.tau);
+  }
+  std::sort(taus.begin(), taus.end());
+  taus.erase(std::unique(taus.begin(), taus.end(),
+                         [](double a, double b) { return std::abs(a - b) < kSameTime; }),
+             taus.end());
+  return Eigen::Map<const Eigen::VectorXd>(taus.data(), static_cast<Eigen::Index>(taus.size()));
+}
+
+}  // namespace
+
+SplineVariables::SplineVariables(const TaskSpec& spec, const std::vector<RefinementRow>& refinement)
+    : spec_(spec),
+      basis_(spec.trajectory.degree, spec.trajectory.controlPoints),
+      boundary_(spec.trajectory.controlPoints, spec.start, spec.goal,
+                spec.trajectory.zeroEndAcceleration),
+      samples_(spline::sampleBasis(basis_, sampleGrid(spec.trajectory.samples, refinement), 2)) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool freeTime = spec.trajectory.finalTime.free;
+  size_ = boundary_.numFree() + (freeTime ? 1 : 0);
+  finalTimeIndex_ = freeTime ? boundary_.numFree() : -1;
+  lower_ = Eigen::VectorXd::Constant(size_, -kInf);
+  upper_ = Eigen::VectorXd::Constant(size_, kInf);
+  // The position hull: the control points of q within the limits bound q for every t.
+  if (spec.constraints.positionHull)
+    for (int v = 0; v < boundary_.numFree(); ++v) {
+      const int joint = boundary_.index(v).joint;
+      lower_[v] = spec.limits.lower[joint];
+      upper_[v] = spec.limits.upper[joint];
+    }
+  if (freeTime) {
+    lower_[finalTimeIndex_] = spec.trajectory.finalTime.lower;
+    upper_[finalTimeIndex_] = spec.trajectory.finalTime.upper;
+  }
+}
+
+double SplineVariables::finalTime(const Eigen::VectorXd& x) const {
+  return finalTimeIndex_ >= 0 ? x[finalTimeIndex_] : spec_.trajectory.finalTime.value;
+}
+
+bool SplineVariables::uniformSample(int k) const {
+  const double scaled = samples_.taus[k] * (spec_.trajectory.samples - 1);
+  return std::abs(scaled - std::round(scaled)) < 1e-9;
+}
+
+void SplineVariables::expand(const Eigen::VectorXd& x, Eigen::MatrixXd& D) const {
+  if (x.size() != size_)
+    throw InputError("point-to-point problem: x has " + std::to_string(x.size()) +
+                     " entries, expected " + std::to_string(size_));
+  boundary_.expand(x.head(boundary_.numFree()), D);
+}
+
+Eigen::VectorXd SplineVariables::initial() const {
+  const int J = numJoints();
+  const int s = static_cast<int>(spec_.supports.size());
+  Eigen::MatrixXd points(J, s);
+  Eigen::VectorXd times(s);
+  for (int i = 0; i < s; ++i) {
+    points.col(i) = spec_.supports[i].q;
+    times[i] = spec_.supports[i].time;
+  }
+  const auto guess =
+      spline::interpolateInitialGuess(basis_, spec_.start, spec_.goal, points, times);
+  Eigen::VectorXd x(size_);
+  x.head(boundary_.numFree()) = boundary_.restrict(guess.controlPoints);
+  if (spec_.trajectory.initialPerturbation > 0.0) {
+    std::mt19937 rng(spec_.trajectory.seed);
+    std::normal_distribution<double> noise(0.0, spec_.trajectory.initialPerturbation);
+    for (int v = 0; v < boundary_.numFree(); ++v) {
+      const int joint = boundary_.index(v).joint;
+      x[v] = std::clamp(x[v] + noise(rng), spec_.limits.lower[joint], spec_.limits.upper[joint]);
+    }
+  }
+  if (finalTimeIndex_ >= 0) x[finalTimeIndex_] = spec_.trajectory.finalTime.value;
+  return x;
+}
+
+spline::JointTrajectory SplineVariables::trajectory(const Eigen::VectorXd& x) const {
+  if (x.size() != size_) throw InputError("point-to-point problem: x has the wrong size");
+  return spline::JointTrajectory(basis_, boundary_.expand(x.head(boundary_.numFree())),
+                                 finalTime(x));
+}
+
+Eigen::VectorXd SplineVariables::of(const spline::JointTrajectory& trajectory) const {
+  Eigen::VectorXd x(size_);
+  x.head(boundary_.numFree()) = boundary_.restrict(trajectory.controlPoints());
+  if (finalTimeIndex_ >= 0) x[finalTimeIndex_] = trajectory.finalTime();
+  return x;
+}
+
+}  // namespace pemo::tasks::detail
