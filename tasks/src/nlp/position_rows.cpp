@@ -10,12 +10,9 @@ namespace {
 class PositionRows final : public SampledLimitRows {
  public:
   explicit PositionRows(const ConstraintContext& c)
-      : SampledLimitRows(c, {LimitKind::Position, true, &SampleState::q,
-                             Eigen::VectorXd::Ones(c.variables.numJoints()), c.spec.limits.lower,
-                             c.spec.limits.upper}) {
-    for (int row = 0; row < numRows(); ++row)
-      addSplineEntries(row, rows_[static_cast<std::size_t>(row)].joint);
-  }
+      : SampledLimitRows(c, {LimitKind::Position, &SampleState::q,
+                             Eigen::VectorXd::Ones(c.variables.numJoints()), At::InteriorSamples,
+                             On::OwnJoint, c.spec.limits.lower, c.spec.limits.upper}) {}
 
   void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
     (void)state;

@@ -29,7 +29,7 @@ SampledLimitRows::SampledLimitRows(const ConstraintContext& context, Limit limit
     limit_.upper = Eigen::VectorXd::Ones(J);
   }
   const LimitKind kind = limit_.kind;
-  const bool interiorOnly = limit_.interiorOnly;
+  const bool interiorOnly = limit_.at == At::InteriorSamples;
   const int S = variables.numSamples();
   const auto& taus = variables.samples().taus;
   std::vector<bool> wanted(static_cast<std::size_t>(J));
@@ -43,6 +43,17 @@ SampledLimitRows::SampledLimitRows(const ConstraintContext& context, Limit limit
         rows_.push_back({k, i});
         addRow(k, limit_.lower[i], limit_.upper[i]);
       }
+  }
+  const int tfIndex = variables.finalTimeIndex();
+  for (int row = 0; row < numRows(); ++row) {
+    const int own = rows_[static_cast<std::size_t>(row)].joint;
+    const bool everyJoint = limit_.on == On::EveryJointAndFinalTime;
+    for (int j = everyJoint ? 0 : own; j < (everyJoint ? J : own + 1); ++j)
+      addSplineEntries(row, j);
+    if (limit_.on != On::OwnJoint && tfIndex >= 0) {
+      addEntry(row, tfIndex);
+      columns_.push_back({-1, -1});
+    }
   }
 }
 
@@ -62,12 +73,6 @@ void SampledLimitRows::addSplineEntries(int row, int joint) {
     addEntry(row, col);
     columns_.push_back({joint, r});
   }
-}
-
-void SampledLimitRows::addFinalTimeEntry(int row) {
-  if (variables_.finalTimeIndex() < 0) return;
-  addEntry(row, variables_.finalTimeIndex());
-  columns_.push_back({-1, -1});
 }
 
 ConstraintSet::Key SampledLimitRows::key(int row) const {

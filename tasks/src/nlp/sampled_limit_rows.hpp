@@ -21,6 +21,23 @@ bool specSamplesLimit(const TaskSpec& spec, LimitKind kind, int joint);
 /// asked for there. Per sample, joints in model order.
 class SampledLimitRows : public ConstraintSet {
  public:
+  /// Where a kind has rows: at every sample, or at the interior ones only (q and q̇ are fixed at
+  /// both ends by the boundary map, so rows there would be constant).
+  enum class At { AllSamples, InteriorSamples };
+  /// What a row has Jacobian entries on: its joint's control points of the sample's span, or
+  /// every joint's, and t_f (when it is free).
+  enum class On { OwnJoint, OwnJointAndFinalTime, EveryJointAndFinalTime };
+  /// What the rows of a kind bound: c = quantity / normalization per joint, within
+  /// [lower, upper] per joint ([-1, 1] when empty).
+  struct Limit {
+    LimitKind kind;
+    const Eigen::MatrixXd SampleState::*quantity;
+    Eigen::VectorXd normalization;
+    At at;
+    On on;
+    Eigen::VectorXd lower, upper;
+  };
+
   void values(const SampleState& state, Eigen::Ref<Eigen::VectorXd> c) const final;
   Key key(int row) const override;
   bool samplesLimit(LimitKind kind, int joint) const override;
@@ -38,22 +55,7 @@ class SampledLimitRows : public ConstraintSet {
     int r;
   };
 
-  /// What the rows of a kind bound. `interiorOnly`: no rows at the first and last sample (q and
-  /// q̇ are fixed there by the boundary map, so those rows would be constant). `normalization`,
-  /// `lower` and `upper` per joint; no bounds means [-1, 1].
-  struct Limit {
-    LimitKind kind;
-    bool interiorOnly;
-    const Eigen::MatrixXd SampleState::*quantity;
-    Eigen::VectorXd normalization;
-    Eigen::VectorXd lower, upper;
-  };
   SampledLimitRows(const ConstraintContext& context, Limit limit);
-
-  /// Entries of `row` on the free control points of `joint` in its sample's span.
-  void addSplineEntries(int row, int joint);
-  /// The entry of `row` on t_f, when t_f is free.
-  void addFinalTimeEntry(int row);
 
   const SplineVariables& variables_;
   const TaskSpec& spec_;
@@ -61,6 +63,9 @@ class SampledLimitRows : public ConstraintSet {
   std::vector<Column> columns_;  ///< parallel to structure()
 
  private:
+  /// Entries of `row` on the free control points of `joint` in its sample's span.
+  void addSplineEntries(int row, int joint);
+
   Limit limit_;
 };
 

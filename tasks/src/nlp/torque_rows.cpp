@@ -10,13 +10,13 @@ namespace {
 class TorqueRows final : public SampledLimitRows {
  public:
   explicit TorqueRows(const ConstraintContext& c)
-      : SampledLimitRows(
-            c, {LimitKind::Torque, false, &SampleState::tau, c.spec.limits.effort, {}, {}}) {
-    for (int row = 0; row < numRows(); ++row) {
-      for (int j = 0; j < c.variables.numJoints(); ++j) addSplineEntries(row, j);
-      addFinalTimeEntry(row);
-    }
-  }
+      : SampledLimitRows(c, {LimitKind::Torque,
+                             &SampleState::tau,
+                             c.spec.limits.effort,
+                             At::AllSamples,
+                             On::EveryJointAndFinalTime,
+                             {},
+                             {}}) {}
 
   void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
     const int J = variables_.numJoints();

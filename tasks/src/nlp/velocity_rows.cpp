@@ -9,13 +9,13 @@ namespace {
 class VelocityRows final : public SampledLimitRows {
  public:
   explicit VelocityRows(const ConstraintContext& c)
-      : SampledLimitRows(
-            c, {LimitKind::Velocity, true, &SampleState::qd, c.spec.limits.velocity, {}, {}}) {
-    for (int row = 0; row < numRows(); ++row) {
-      addSplineEntries(row, rows_[static_cast<std::size_t>(row)].joint);
-      addFinalTimeEntry(row);
-    }
-  }
+      : SampledLimitRows(c, {LimitKind::Velocity,
+                             &SampleState::qd,
+                             c.spec.limits.velocity,
+                             At::InteriorSamples,
+                             On::OwnJointAndFinalTime,
+                             {},
+                             {}}) {}
 
   void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
     const double tf = state.tf;
