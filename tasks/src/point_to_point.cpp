@@ -35,7 +35,7 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   state_ = std::make_unique<detail::SampleState>(dynamics_->makeState());
   cost_ = std::make_unique<detail::CostTerm>(*variables_, spec, cost);
   for (auto& set : detail::makeConstraintSets({*variables_, spec, refinement}))
-    sets_.push_back({std::move(set), {}, {}, {}, {}});
+    sets_.push_back({std::move(set), {}, {}});
   placeRows();
   // The elements learn from exact gradients; a finite-difference run (kept to show what exact
   // derivatives buy) must not get them through the back door.
@@ -80,8 +80,6 @@ void PointToPointProblem::placeRows() {
   for (auto& placed : sets_) {
     placed.rows.assign(static_cast<std::size_t>(placed.set->numRows()), -1);
     placed.entries.assign(placed.set->structure().size(), -1);
-    placed.c.resize(placed.set->numRows());
-    placed.jac.resize(static_cast<Eigen::Index>(placed.set->structure().size()));
   }
   // Each set lists a row's entries together, in local row order: find where each row's start.
   std::vector<std::vector<int>> firstEntry(sets_.size());
@@ -195,11 +193,7 @@ void PointToPointProblem::computeValues(const Eigen::VectorXd& x, double& f,
   for (int k = 0; k < variables_->numSamples(); ++k)
     cost_->add(k, *state_, dynamics_->evaluate(k, false, *state_));
   f = cost_->end();
-  for (auto& placed : sets_) {
-    placed.set->values(*state_, placed.c);
-    for (std::size_t r = 0; r < placed.rows.size(); ++r)
-      c[placed.rows[r]] = placed.c[static_cast<Eigen::Index>(r)];
-  }
+  for (const auto& placed : sets_) placed.set->values(*state_, {c, placed.rows});
 }
 
 void PointToPointProblem::evalDerivatives(const Eigen::VectorXd& x,
@@ -221,11 +215,7 @@ void PointToPointProblem::exactDerivatives(const Eigen::VectorXd& x,
     cost_->add(k, *state_, dynamics_->evaluate(k, true, *state_));
   cost_->end();
   grad = cost_->gradient();
-  for (auto& placed : sets_) {
-    placed.set->jacobian(*state_, placed.jac);
-    for (std::size_t e = 0; e < placed.entries.size(); ++e)
-      jacValues[placed.entries[e]] = placed.jac[static_cast<Eigen::Index>(e)];
-  }
+  for (const auto& placed : sets_) placed.set->jacobian(*state_, {jacValues, placed.entries});
   derivativeX_ = x;
   derivativesCurrent_ = true;
 }

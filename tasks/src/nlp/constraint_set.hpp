@@ -14,6 +14,19 @@
 
 namespace pemo::tasks::detail {
 
+/// Where a set writes its values in the problem's array: local index i goes to
+/// data[position[i]]; no copy in between.
+class Scatter {
+ public:
+  Scatter(Eigen::Ref<Eigen::VectorXd> data, const std::vector<int>& position)
+      : data_(data.data()), position_(position.data()) {}
+  double& operator[](std::size_t i) const { return data_[position_[i]]; }
+
+ private:
+  double* data_;
+  const int* position_;
+};
+
 class ConstraintSet {
  public:
   /// One structural nonzero of the set's Jacobian block: local row, column of x.
@@ -39,10 +52,10 @@ class ConstraintSet {
   /// Entries in local row order, each row's entries together.
   const std::vector<Entry>& structure() const { return structure_; }
 
-  /// c of the local rows (size numRows()).
-  virtual void values(const SampleState& state, Eigen::Ref<Eigen::VectorXd> c) const = 0;
-  /// The Jacobian values in structure() order; the state is a derivative pass's.
-  virtual void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const = 0;
+  /// c of the local rows, c[row].
+  virtual void values(const SampleState& state, const Scatter& c) const = 0;
+  /// The Jacobian values, values[e] for structure()[e]; the state is a derivative pass's.
+  virtual void jacobian(const SampleState& state, const Scatter& values) const = 0;
   virtual Key key(int row) const = 0;
   /// True when the set has rows for this limit of this joint at the sample times.
   virtual bool samplesLimit(LimitKind kind, int joint) const {
@@ -75,14 +88,12 @@ class ConstraintSet {
   }
   /// Lower-triangle entries (row >= col, of x) that addSecondDerivatives() writes.
   const std::vector<Entry>& hessianEntries() const { return hessianEntries_; }
-  /// Adds Σ λ_r ∂²c_r/∂x² of the rows without an element: to values[positions[e]] for
-  /// hessianEntries()[e]. `lambda` has one entry per local row.
+  /// Adds Σ λ_r ∂²c_r/∂x² of the rows without an element, values[e] for hessianEntries()[e].
+  /// `lambda` has one entry per local row.
   virtual void addSecondDerivatives(const SampleState& state, const Eigen::VectorXd& lambda,
-                                    const std::vector<int>& positions,
-                                    Eigen::Ref<Eigen::VectorXd> values) const {
+                                    const Scatter& values) const {
     (void)state;
     (void)lambda;
-    (void)positions;
     (void)values;
   }
 
@@ -107,7 +118,6 @@ struct PlacedSet {
   std::unique_ptr<ConstraintSet> set;
   std::vector<int> rows;     ///< problem row of each local row
   std::vector<int> entries;  ///< position in the problem's Jacobian structure of each entry
-  Eigen::VectorXd c, jac;    ///< the set's values, sized once
 };
 
 }  // namespace pemo::tasks::detail

@@ -75,7 +75,7 @@ void PartitionedSr1::evaluate(const Eigen::VectorXd& x, double objFactor,
     auto& local = setLambda_[s];
     for (int row = 0; row < placed.set->numRows(); ++row)
       local[row] = lambda[placed.rows[static_cast<std::size_t>(row)]];
-    placed.set->addSecondDerivatives(state_, local, elements_.setPositions(s), values);
+    placed.set->addSecondDerivatives(state_, local, {values, elements_.setPositions(s)});
   }
 }
 

@@ -14,11 +14,11 @@ class PositionRows final : public SampledLimitRows {
                              Eigen::VectorXd::Ones(c.variables.numJoints()), At::InteriorSamples,
                              On::OwnJoint, c.spec.limits.lower, c.spec.limits.upper}) {}
 
-  void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
+  void jacobian(const SampleState& state, const Scatter& values) const override {
     (void)state;
     for (std::size_t e = 0; e < columns_.size(); ++e) {
       const int k = rows_[static_cast<std::size_t>(structure()[e].row)].sample;
-      values[static_cast<Eigen::Index>(e)] = variables_.basisAt(0, k, columns_[e].r);
+      values[e] = variables_.basisAt(0, k, columns_[e].r);
     }
   }
 };

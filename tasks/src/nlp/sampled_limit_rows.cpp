@@ -57,11 +57,11 @@ SampledLimitRows::SampledLimitRows(const ConstraintContext& context, Limit limit
   }
 }
 
-void SampledLimitRows::values(const SampleState& state, Eigen::Ref<Eigen::VectorXd> c) const {
+void SampledLimitRows::values(const SampleState& state, const Scatter& c) const {
   const Eigen::MatrixXd& quantity = state.*limit_.quantity;
   for (int row = 0; row < numRows(); ++row) {
     const Row& w = rows_[static_cast<std::size_t>(row)];
-    c[row] = quantity(w.joint, w.sample) / limit_.normalization[w.joint];
+    c[static_cast<std::size_t>(row)] = quantity(w.joint, w.sample) / limit_.normalization[w.joint];
   }
 }
 

@@ -38,7 +38,7 @@ class SampledLimitRows : public ConstraintSet {
     Eigen::VectorXd lower, upper;
   };
 
-  void values(const SampleState& state, Eigen::Ref<Eigen::VectorXd> c) const final;
+  void values(const SampleState& state, const Scatter& c) const final;
   Key key(int row) const override;
   bool samplesLimit(LimitKind kind, int joint) const override;
   bool constrains(double tau, LimitKind kind, int joint) const override;

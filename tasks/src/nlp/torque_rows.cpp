@@ -18,7 +18,7 @@ class TorqueRows final : public SampledLimitRows {
                              {},
                              {}}) {}
 
-  void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
+  void jacobian(const SampleState& state, const Scatter& values) const override {
     const int J = variables_.numJoints();
     const double tf = state.tf;
     for (std::size_t e = 0; e < columns_.size(); ++e) {
@@ -37,7 +37,7 @@ class TorqueRows final : public SampledLimitRows {
             d(w.joint, J + j) * variables_.basisAt(1, k, en.r) / tf +
             d(w.joint, 2 * J + j) * variables_.basisAt(2, k, en.r) / (tf * tf);
       }
-      values[static_cast<Eigen::Index>(e)] = v / spec_.limits.effort[w.joint];
+      values[e] = v / spec_.limits.effort[w.joint];
     }
   }
 

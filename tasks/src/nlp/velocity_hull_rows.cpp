@@ -45,22 +45,22 @@ class VelocityHullRows final : public ConstraintSet {
       for (int v = 0; v < variables_.size(); ++v) addHessianEntry(tfIndex, v);
   }
 
-  void values(const SampleState& state, Eigen::Ref<Eigen::VectorXd> c) const override {
+  void values(const SampleState& state, const Scatter& c) const override {
     for (int row = 0; row < numRows(); ++row) {
       const Row& w = rows_[static_cast<std::size_t>(row)];
-      c[row] = hodograph_.row(w.point).dot(state.D.row(w.joint)) / (state.tf * velocity_[w.joint]);
+      c[static_cast<std::size_t>(row)] =
+          hodograph_.row(w.point).dot(state.D.row(w.joint)) / (state.tf * velocity_[w.joint]);
     }
   }
 
-  void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
+  void jacobian(const SampleState& state, const Scatter& values) const override {
     const double tf = state.tf;
     for (std::size_t e = 0; e < points_.size(); ++e) {
       const Row& w = rows_[static_cast<std::size_t>(structure()[e].row)];
       const double scale = 1.0 / (tf * velocity_[w.joint]);
       const int point = points_[e];
-      values[static_cast<Eigen::Index>(e)] =
-          point < 0 ? -hodograph_.row(w.point).dot(state.D.row(w.joint)) * scale / tf
-                    : hodograph_.coeff(w.point, point) * scale;
+      values[e] = point < 0 ? -hodograph_.row(w.point).dot(state.D.row(w.joint)) * scale / tf
+                            : hodograph_.coeff(w.point, point) * scale;
     }
   }
 
@@ -71,12 +71,11 @@ class VelocityHullRows final : public ConstraintSet {
 
   // With c = h·d_i: ∂²/∂d∂t_f = -h / (t_f² q̇_max) and ∂²/∂t_f² = 2c / (t_f³ q̇_max).
   void addSecondDerivatives(const SampleState& state, const Eigen::VectorXd& lambda,
-                            const std::vector<int>& positions,
-                            Eigen::Ref<Eigen::VectorXd> values) const override {
+                            const Scatter& values) const override {
     if (hessianEntries().empty()) return;
     const double tf = state.tf;
     const auto& boundary = variables_.boundary();
-    const int tfPosition = positions[static_cast<std::size_t>(variables_.finalTimeIndex())];
+    const auto tfTf = static_cast<std::size_t>(variables_.finalTimeIndex());  // (t_f, t_f)
     for (int row = 0; row < numRows(); ++row) {
       const Row& w = rows_[static_cast<std::size_t>(row)];
       if (lambda[row] == 0.0) continue;
@@ -86,9 +85,9 @@ class VelocityHullRows final : public ConstraintSet {
         const int cp = static_cast<int>(it.col());
         c += it.value() * state.D(w.joint, cp);
         const int col = boundary.freeIndex(w.joint, cp);
-        if (col >= 0) values[positions[static_cast<std::size_t>(col)]] -= scale * it.value();
+        if (col >= 0) values[static_cast<std::size_t>(col)] -= scale * it.value();
       }
-      values[tfPosition] += 2.0 * scale * c / tf;
+      values[tfTf] += 2.0 * scale * c / tf;
     }
   }
 

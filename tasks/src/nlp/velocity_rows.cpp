@@ -17,7 +17,7 @@ class VelocityRows final : public SampledLimitRows {
                              {},
                              {}}) {}
 
-  void jacobian(const SampleState& state, Eigen::Ref<Eigen::VectorXd> values) const override {
+  void jacobian(const SampleState& state, const Scatter& values) const override {
     const double tf = state.tf;
     for (std::size_t e = 0; e < columns_.size(); ++e) {
       const Row& w = rows_[static_cast<std::size_t>(structure()[e].row)];
@@ -25,7 +25,7 @@ class VelocityRows final : public SampledLimitRows {
       double v =
           r < 0 ? -state.qd(w.joint, w.sample) / tf : variables_.basisAt(1, w.sample, r) / tf;
       v /= spec_.limits.velocity[w.joint];
-      values[static_cast<Eigen::Index>(e)] = v;
+      values[e] = v;
     }
   }
 
