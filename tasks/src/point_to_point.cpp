@@ -1,6 +1,6 @@
 // PointToPointProblem as a composition of its pieces (nlp/): it merges the constraint sets'
-// rows into one order, runs the dynamics pass that feeds every piece, and scatters the pieces'
-// values into the backend's arrays.
+// rows into one order, runs the dynamics pass that feeds every piece, and lets each set write
+// its values at its rows' places in the backend's arrays.
 
 #include "pemo/tasks/point_to_point.hpp"
 
