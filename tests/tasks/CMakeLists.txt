@@ -19,9 +19,6 @@ pemo_add_task_test(test_tasks_costs)
 pemo_add_task_test(test_tasks_refinement)
 pemo_add_task_test(test_tasks_hessian)
 pemo_add_task_test(test_tasks_warm_start)
-# The pieces of the NLP are internal to the tasks module (tasks/src/nlp/).
-pemo_add_task_test(test_tasks_nlp_pieces)
-target_include_directories(test_tasks_nlp_pieces PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
 
 # The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
 # away from ASan while ASan's free() still gets the pointers: not under asan or fuzz.
@@ -30,3 +27,7 @@ if(NOT PEMO_SANITIZED)
                      SOURCES ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
   target_include_directories(test_tasks_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endif()
+
+# The pieces of the NLP are internal to the tasks module (tasks/src/nlp/).
+pemo_add_task_test(test_tasks_nlp_pieces)
+target_include_directories(test_tasks_nlp_pieces PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
