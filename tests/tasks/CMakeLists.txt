@@ -29,3 +29,7 @@ if(NOT PEMO_SANITIZED)
                      SOURCES ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
   target_include_directories(test_tasks_allocation PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 endif()
+
+# The pieces of the NLP are internal to the tasks module (tasks/src/nlp/).
+pemo_add_task_test(test_tasks_nlp_pieces)
+target_include_directories(test_tasks_nlp_pieces PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
