@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(pemo VERSION 0.1.0 LANGUAGES CXX
+project(pemo VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Projection-equation motion optimizer for robot arms")
 
 set(CMAKE_CXX_STANDARD 17)

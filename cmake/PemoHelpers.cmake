@@ -15,8 +15,10 @@ function(pemo_add_module name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
   add_library(pemo_${name} ${sources} ${ARG_SOURCES})
   add_library(pemo::${name} ALIAS pemo_${name})
+  # Before 1.0 a minor release may break the ABI, so the soname carries major.minor.
   set_target_properties(pemo_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME pemo_${name}
-                                                VERSION ${PROJECT_VERSION} SOVERSION 0)
+                                                VERSION ${PROJECT_VERSION}
+                                                SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_include_directories(pemo_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -48,6 +50,7 @@ function(pemo_install_package)
   install(EXPORT pemoTargets NAMESPACE pemo:: DESTINATION ${config_dir})
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/pemoConfig.cmake.in
     ${PROJECT_BINARY_DIR}/pemoConfig.cmake INSTALL_DESTINATION ${config_dir})
+  # Before 1.0 a minor release may break the API: find_package(pemo 0.2) accepts 0.2.x only.
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/pemoConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   set(files ${PROJECT_BINARY_DIR}/pemoConfig.cmake ${PROJECT_BINARY_DIR}/pemoConfigVersion.cmake)
@@ -55,6 +58,27 @@ function(pemo_install_package)
     list(APPEND files ${PROJECT_SOURCE_DIR}/cmake/PemoCostPlugin.cmake)
   endif()
   install(FILES ${files} DESTINATION ${config_dir})
+  pemo_install_pkg_config()
+endfunction()
+
+# pemo.pc for `pkg-config --cflags --libs pemo`: every module's library, dependents first.
+function(pemo_install_pkg_config)
+  get_property(modules GLOBAL PROPERTY PEMO_MODULES)
+  list(REVERSE modules)
+  set(PEMO_PC_LIBS "")
+  foreach(module IN LISTS modules)
+    get_target_property(name ${module} OUTPUT_NAME)
+    string(APPEND PEMO_PC_LIBS "-l${name} ")
+  endforeach()
+  string(APPEND PEMO_PC_LIBS "-pthread")
+  list(TRANSFORM CMAKE_DL_LIBS PREPEND "-l" OUTPUT_VARIABLE dl)
+  string(JOIN " " PEMO_PC_DL_LIBS ${dl})
+  set(pc_dir ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  # ${pcfiledir} keeps the file valid wherever the tree is installed (cmake --install --prefix).
+  file(RELATIVE_PATH PEMO_PC_PREFIX_FROM_PCDIR /${pc_dir} /)
+  string(REGEX REPLACE "/$" "" PEMO_PC_PREFIX_FROM_PCDIR "${PEMO_PC_PREFIX_FROM_PCDIR}")
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/pemo.pc.in ${PROJECT_BINARY_DIR}/pemo.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pemo.pc DESTINATION ${pc_dir})
 endfunction()
 
 # pemo_add_gtest(<name> SOURCES ... [LIBS ...] [ENVIRONMENT VAR=value...])

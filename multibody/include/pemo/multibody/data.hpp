@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/fixed_rotation.hpp"
 #include "pemo/multibody/kernel_path.hpp"
 #include "pemo/multibody/model.hpp"

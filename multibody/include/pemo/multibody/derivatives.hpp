@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
 

@@ -6,6 +6,8 @@
 
 #include <array>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::multibody {
 
 /// Constant 3 x 3 rotation, applied as a signed permutation when it is one exactly.

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/core/log.hpp"
 #include "pemo/multibody/model.hpp"
 

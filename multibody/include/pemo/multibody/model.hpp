@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::multibody {
 
 /// Kind of a movable joint. URDF `continuous` is Revolute with Joint::continuous = true.

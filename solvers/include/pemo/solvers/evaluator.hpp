@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/solvers/nlp_problem.hpp"
 #include "pemo/solvers/solve_result.hpp"
 #include "pemo/solvers/solver_options.hpp"

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::solvers {
 
 /// One structurally nonzero entry of a sparse matrix (0-based row and column).

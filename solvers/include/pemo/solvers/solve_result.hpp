@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::solvers {
 
 /// Why a solve ended, the same vocabulary for every backend (see docs/solvers.md for the map).

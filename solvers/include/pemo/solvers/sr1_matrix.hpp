@@ -6,6 +6,8 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::solvers {
 
 /// B ≈ ∇²φ for one element function φ of n variables, by symmetric rank-one updates. SR1 rather

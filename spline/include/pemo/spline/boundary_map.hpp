@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::spline {
 
 /// The boundary conditions (8)–(11) of the paper as a map between the optimizer's free

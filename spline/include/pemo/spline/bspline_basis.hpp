@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::spline {
 
 /// Highest degree supported. Fixed so that basis evaluation needs no heap allocation.

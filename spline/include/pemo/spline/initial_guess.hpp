@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/spline/bspline_basis.hpp"
 
 namespace pemo::spline {

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/spline/bspline_basis.hpp"
 #include "pemo/spline/sampled_basis.hpp"
 

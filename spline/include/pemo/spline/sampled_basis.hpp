@@ -4,6 +4,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/spline/bspline_basis.hpp"
 
 namespace pemo::spline {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/tasks/cost_abi.h"
 #include "pemo/tasks/cost_plugin_model.hpp"
 #include "pemo/tasks/cost_plugin_search.hpp"

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/load_options.hpp"
 #include "pemo/solvers/solver_options.hpp"
 
