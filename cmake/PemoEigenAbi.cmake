@@ -13,11 +13,13 @@ function(pemo_record_eigen_abi header)
   get_directory_property(options COMPILE_OPTIONS)
   get_directory_property(definitions COMPILE_DEFINITIONS)
   list(TRANSFORM definitions PREPEND "-D")
+  set(probe "${PROJECT_SOURCE_DIR}/cmake/eigen_abi_probe.cpp")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${probe}")
   set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
   if(CMAKE_BUILD_TYPE)
     set(CMAKE_TRY_COMPILE_CONFIGURATION ${CMAKE_BUILD_TYPE})
   endif()
-  try_compile(compiled "${probe_dir}" SOURCES "${PROJECT_SOURCE_DIR}/cmake/eigen_abi_probe.cpp"
+  try_compile(compiled "${probe_dir}" SOURCES "${probe}"
     COMPILE_DEFINITIONS ${options} ${definitions}
     LINK_LIBRARIES Eigen3::Eigen
     CXX_STANDARD ${CMAKE_CXX_STANDARD} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
@@ -47,7 +49,7 @@ function(pemo_record_eigen_abi header)
   string(REPLACE "PEMO_EIGEN_SIMD:" "" PEMO_EIGEN_SIMD "${simd}")
 
   # What the guard's messages say pemo was built with; quotes would end the message early.
-  string(STRIP "${CMAKE_CXX_FLAGS} ${options}" flags)
+  string(JOIN " " flags ${CMAKE_CXX_FLAGS} ${options})
   string(REPLACE "\"" "'" flags "${flags}")
   string(REPLACE "\\" "/" flags "${flags}")
   if(PEMO_EIGEN_ROW_MAJOR)
@@ -56,7 +58,7 @@ function(pemo_record_eigen_abi header)
     set(order "column-major")
   endif()
   set(PEMO_EIGEN_ABI_SUMMARY
-      "pemo ${PROJECT_VERSION} was built with CMAKE_CXX_FLAGS='${flags}', Eigen ${PEMO_EIGEN_WORLD_VERSION}.${PEMO_EIGEN_MAJOR_VERSION}.${PEMO_EIGEN_MINOR_VERSION} vectorizing with ${PEMO_EIGEN_SIMD}: EIGEN_MAX_ALIGN_BYTES=${PEMO_EIGEN_MAX_ALIGN_BYTES}, EIGEN_MAX_STATIC_ALIGN_BYTES=${PEMO_EIGEN_MAX_STATIC_ALIGN_BYTES}, EIGEN_MALLOC_ALREADY_ALIGNED=${PEMO_EIGEN_MALLOC_ALREADY_ALIGNED}, ${PEMO_EIGEN_INDEX_BYTES}-byte Eigen::Index, ${order} by default")
+      "pemo ${PROJECT_VERSION} was built with the flags '${flags}' (CMAKE_CXX_FLAGS and compile options), Eigen ${PEMO_EIGEN_WORLD_VERSION}.${PEMO_EIGEN_MAJOR_VERSION}.${PEMO_EIGEN_MINOR_VERSION} vectorizing with ${PEMO_EIGEN_SIMD}: EIGEN_MAX_ALIGN_BYTES=${PEMO_EIGEN_MAX_ALIGN_BYTES}, EIGEN_MAX_STATIC_ALIGN_BYTES=${PEMO_EIGEN_MAX_STATIC_ALIGN_BYTES}, EIGEN_MALLOC_ALREADY_ALIGNED=${PEMO_EIGEN_MALLOC_ALREADY_ALIGNED}, ${PEMO_EIGEN_INDEX_BYTES}-byte Eigen::Index, ${order} by default")
   message(STATUS "pemo: ${PEMO_EIGEN_ABI_SUMMARY}")
   configure_file("${PROJECT_SOURCE_DIR}/core/eigen_abi.hpp.in" "${header}" @ONLY)
 endfunction()

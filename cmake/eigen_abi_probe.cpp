@@ -6,6 +6,8 @@
 #define PEMO_DIGITS(x) char('0' + (x) / 100 % 10), char('0' + (x) / 10 % 10), char('0' + (x) % 10)
 
 extern const char pemoEigenAbi[];
+// Kept by hand: the tag, then Eigen's version and the five ABI values.
+// clang-format off
 const char pemoEigenAbi[] = {
     'P', 'E', 'M', 'O', '_', 'E', 'I', 'G', 'E', 'N', '_', 'A', 'B', 'I', ':',
     PEMO_DIGITS(EIGEN_WORLD_VERSION), ':', PEMO_DIGITS(EIGEN_MAJOR_VERSION), ':',
@@ -13,6 +15,7 @@ const char pemoEigenAbi[] = {
     PEMO_DIGITS(EIGEN_MAX_STATIC_ALIGN_BYTES), ':', PEMO_DIGITS(EIGEN_MALLOC_ALREADY_ALIGNED), ':',
     PEMO_DIGITS(sizeof(Eigen::Index)), ':', PEMO_DIGITS(Eigen::MatrixXd::IsRowMajor ? 1 : 0),
     '\0'};
+// clang-format on
 
 // The widest instruction set Eigen vectorizes with: reported in the guard's message only, since
 // vectorization alone does not change a type's layout (the alignment values above do).
