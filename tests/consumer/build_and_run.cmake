@@ -4,26 +4,18 @@
 # agree with the in-tree `pemo dynamics`; where they give another, the guard in pemo's headers
 # must stop the build with a message naming each setting that differs.
 #   EXPECT  match: the flags must give pemo's configuration; reject: they must not; either.
+include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
 file(REMOVE_RECURSE "${BINARY}")
 string(STRIP "${CXX_FLAGS} ${EXTRA_FLAGS}" flags)
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BINARY} -G ${GENERATOR}
-                        -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
-                        "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}"
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "consumer configure failed (${rc})")
-endif()
+run("consumer configure"
+    COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BINARY} -G ${GENERATOR}
+            -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
+            "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}")
 
 # What Eigen makes of these flags (a program without pemo's headers), and what pemo recorded.
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY} --target eigen_config RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "eigen_config build failed (${rc})")
-endif()
-execute_process(COMMAND ${BINARY}/eigen_config OUTPUT_VARIABLE observed RESULT_VARIABLE rc
-                OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "eigen_config failed (${rc})")
-endif()
+run("eigen_config build" COMMAND ${CMAKE_COMMAND} --build ${BINARY} --target eigen_config)
+run("eigen_config" COMMAND ${BINARY}/eigen_config
+    OUTPUT_VARIABLE observed OUTPUT_STRIP_TRAILING_WHITESPACE)
 file(STRINGS ${PREFIX}/include/pemo/core/eigen_abi.hpp defines
      REGEX "^#define PEMO_EIGEN_[A-Z_]+ [0-9]+$")
 foreach(line IN LISTS defines)
@@ -41,10 +33,7 @@ if(observed STREQUAL recorded)
   if(EXPECT STREQUAL "reject")
     message(FATAL_ERROR "'${EXTRA_FLAGS}' was expected to change Eigen's configuration")
   endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} --build ${BINARY} --target consumer RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "consumer build failed (${rc})")
-  endif()
+  run("consumer build" COMMAND ${CMAKE_COMMAND} --build ${BINARY} --target consumer)
   # The installed example arm against the source tree's copy, and a 6-joint arm, in a state
   # where every term of the dynamics is active.
   set(arm_q "shoulder_flexion=0.3,shoulder_abduction=0.7,elbow=1.1")
@@ -69,12 +58,10 @@ if(observed STREQUAL recorded)
   set(ur5_installed ${PEMO_SOURCE_DIR}/tests/data/robots/ur5_robot.urdf)
   set(ur5_source ${ur5_installed})
   foreach(robot arm ur5)
-    execute_process(COMMAND ${PEMO} dynamics ${${robot}_source} --q ${${robot}_q}
-                            --qd ${${robot}_qd} --qdd ${${robot}_qdd}
-                    OUTPUT_FILE ${BINARY}/${robot}.json RESULT_VARIABLE rc)
-    if(NOT rc EQUAL 0)
-      message(FATAL_ERROR "in-tree pemo dynamics ${${robot}_source} failed (${rc})")
-    endif()
+    run("in-tree pemo dynamics ${${robot}_source}"
+        COMMAND ${PEMO} dynamics ${${robot}_source} --q ${${robot}_q} --qd ${${robot}_qd}
+                --qdd ${${robot}_qdd}
+        OUTPUT_FILE ${BINARY}/${robot}.json)
     execute_process(COMMAND ${BINARY}/consumer ${${robot}_installed} ${BINARY}/${robot}.json
                             ${${robot}_q} ${${robot}_qd} ${${robot}_qdd}
                     OUTPUT_VARIABLE out RESULT_VARIABLE rc)

@@ -3,20 +3,22 @@
 # registers. Every other function, the inline Eigen code pemo instantiates among them, is built
 # for the instruction set pemo's Eigen configuration was recorded with, and no AVX function is
 # exported for a consumer's (or the dynamic linker's) use.
+include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
 file(GLOB libraries "${PREFIX}/${LIBDIR}/libpemo_*.so")
 if(NOT libraries)
   message(FATAL_ERROR "no libpemo_*.so in ${PREFIX}/${LIBDIR}")
 endif()
 set(avx2_functions 0)
 foreach(library IN LISTS libraries)
-  # Function headers and the first use of a wide register in each: awk keeps the output small.
-  execute_process(COMMAND ${OBJDUMP} -d -C --no-show-raw-insn ${library}
-                  COMMAND awk "/^[0-9a-f]+ <.*>:$/ { f = $0; used = 0 }
-                               /%[yz]mm/ && !used { print f; used = 1 }"
-                  OUTPUT_VARIABLE wide RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "objdump ${library} failed (${rc})")
-  endif()
+  # The functions that use a wide register (awk keeps the output small; no ';' in its program,
+  # which run() would split).
+  run("objdump ${library}"
+      COMMAND ${OBJDUMP} -d -C --no-show-raw-insn ${library}
+      COMMAND awk "/^[0-9a-f]+ <.*>:$/ { f = $0
+                                          used = 0 }
+                   /%[yz]mm/ && !used { print f
+                                        used = 1 }"
+      OUTPUT_VARIABLE wide OUTPUT_STRIP_TRAILING_WHITESPACE)
   string(REPLACE "\n" ";" wide "${wide}")
   foreach(function IN LISTS wide)
     if(NOT function MATCHES "<(void )?pemo::multibody::detail::avx2::")
@@ -24,11 +26,7 @@ foreach(library IN LISTS libraries)
     endif()
     math(EXPR avx2_functions "${avx2_functions} + 1")
   endforeach()
-  execute_process(COMMAND ${NM} -D -C --defined-only ${library}
-                  OUTPUT_VARIABLE exported RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "nm ${library} failed (${rc})")
-  endif()
+  run("nm ${library}" COMMAND ${NM} -D -C --defined-only ${library} OUTPUT_VARIABLE exported)
   if(exported MATCHES "detail::avx2::")
     message(FATAL_ERROR "${library} exports AVX2 kernels")
   endif()

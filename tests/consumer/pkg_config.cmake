@@ -1,29 +1,24 @@
 # cmake -P script: compiles, links and runs a program against the installed pemo with nothing
 # but `pkg-config --cflags --libs pemo` (and the flags pemo was built with, which the
 # sanitizer builds need), the way a Makefile user would.
+include(${CMAKE_CURRENT_LIST_DIR}/run.cmake)
 set(ENV{PKG_CONFIG_PATH} "${PREFIX}/${LIBDIR}/pkgconfig")
-execute_process(COMMAND ${PKG_CONFIG} --modversion pemo OUTPUT_VARIABLE version RESULT_VARIABLE rc
-                OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT rc EQUAL 0 OR NOT version STREQUAL VERSION)
-  message(FATAL_ERROR "pkg-config --modversion pemo: '${version}' (${rc}), expected ${VERSION}")
+run("pkg-config --modversion pemo" COMMAND ${PKG_CONFIG} --modversion pemo
+    OUTPUT_VARIABLE version OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT version STREQUAL VERSION)
+  message(FATAL_ERROR "pkg-config --modversion pemo: '${version}', expected ${VERSION}")
 endif()
-execute_process(COMMAND ${PKG_CONFIG} --cflags --libs pemo OUTPUT_VARIABLE pc RESULT_VARIABLE rc
-                OUTPUT_STRIP_TRAILING_WHITESPACE)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "pkg-config --cflags --libs pemo failed (${rc})")
-endif()
+run("pkg-config --cflags --libs pemo" COMMAND ${PKG_CONFIG} --cflags --libs pemo
+    OUTPUT_VARIABLE pc OUTPUT_STRIP_TRAILING_WHITESPACE)
 message(STATUS "pkg-config --cflags --libs pemo: ${pc}")
 separate_arguments(pc UNIX_COMMAND "${pc}")
 separate_arguments(cxx_flags UNIX_COMMAND "${CXX_FLAGS}")
 separate_arguments(link_flags UNIX_COMMAND "${EXE_LINKER_FLAGS}")
 file(MAKE_DIRECTORY "${BINARY}")
 # The prefix is not on the loader's path: the program records it (what LD_LIBRARY_PATH does).
-execute_process(COMMAND ${CXX} -std=c++17 ${cxx_flags} ${SOURCE} -o ${BINARY}/pkg_config_consumer
-                        ${pc} ${link_flags} -Wl,-rpath,${PREFIX}/${LIBDIR}
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "compiling with pkg-config's flags failed (${rc})")
-endif()
+run("compiling with pkg-config's flags"
+    COMMAND ${CXX} -std=c++17 ${cxx_flags} ${SOURCE} -o ${BINARY}/pkg_config_consumer ${pc}
+            ${link_flags} -Wl,-rpath,${PREFIX}/${LIBDIR})
 execute_process(COMMAND ${BINARY}/pkg_config_consumer
                         ${PREFIX}/share/pemo/examples/humanoid_arm/humanoid_arm.urdf
                 OUTPUT_VARIABLE out RESULT_VARIABLE rc)
