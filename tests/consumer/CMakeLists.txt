@@ -59,6 +59,11 @@ add_test(NAME consumer.version
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake)
 set_tests_properties(consumer.version PROPERTIES FIXTURES_REQUIRED pemo_installed)
 
+add_test(NAME consumer.headers
+         COMMAND ${CMAKE_COMMAND} -DPREFIX=${PEMO_TEST_PREFIX}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
+set_tests_properties(consumer.headers PROPERTIES FIXTURES_REQUIRED pemo_installed)
+
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_OBJDUMP AND CMAKE_NM
    AND BUILD_SHARED_LIBS)
   add_test(NAME consumer.isa
