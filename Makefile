@@ -37,7 +37,7 @@ asan: deps
 	cmake --preset asan
 	cmake --build --preset asan
 
-# The asan test preset sets ASAN_OPTIONS/UBSAN_OPTIONS (docs/robustness-fuzzing.md says why).
+# The asan test preset sets ASAN_OPTIONS/UBSAN_OPTIONS (docs/robustness.md, "Sanitizers in CI", says why).
 test-asan: asan
 	ctest --preset asan
 

@@ -1,4 +1,4 @@
-// Loading the real robots of ../shared/robots: sizes, names, and merged masses checked against
+// Loading the real robots of tests/data/robots: sizes, names, and merged masses checked against
 // an independent walk of the same file with urdfdom.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
