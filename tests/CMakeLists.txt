@@ -1,7 +1,8 @@
 # Benchmarks are not part of `all`; `make bench` builds this target and runs what it holds.
 add_custom_target(benchmarks)
 
-foreach(suite core multibody spline solvers tasks plugins apps hostile consumer bench fuzz sanitizers)
+foreach(suite core multibody spline solvers tasks plugins apps hostile consumer bench fuzz sanitizers
+              docs)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()
