@@ -360,8 +360,8 @@ class FigureFolder : public ::testing::Test {
 };
 
 TEST_F(FigureFolder, GnuplotDrawsEverySvgNextToItsScript) {
-  if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "gnuplot not installed";
+  ASSERT_EQ(std::system("gnuplot --version >/dev/null 2>&1"), 0)
+      << "gnuplot is a dependency (Debian gnuplot-nox, scripts/debian-packages.txt)";
   std::ostringstream messages;
   pemo::Log log(pemo::Verbosity::Normal, messages);
   const auto made = renderFigures((root / "figures").string(), figures, log);
@@ -394,8 +394,8 @@ TEST_F(FigureFolder, MissingGnuplotWarnsAndKeepsTheScripts) {
 }
 
 TEST_F(FigureFolder, FailingScriptIsAWarningNotAnError) {
-  if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "gnuplot not installed";
+  ASSERT_EQ(std::system("gnuplot --version >/dev/null 2>&1"), 0)
+      << "gnuplot is a dependency (Debian gnuplot-nox, scripts/debian-packages.txt)";
   std::ostringstream messages;
   pemo::Log log(pemo::Verbosity::Normal, messages);
   const auto made = renderFigures((root / "figures").string(),

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fuzz_entry.hpp"
@@ -37,24 +40,46 @@ Outcome feed(Entry entry, const fs::path& file) {
   return entry(bytes.data(), bytes.size());
 }
 
+struct Finding {
+  std::string target;
+  Entry entry;
+  fs::path file;
+};
+
+void PrintTo(const Finding& finding, std::ostream* out) {
+  *out << finding.file;
+}
+
+// Every committed finding, one test each; a target without findings has no test.
+std::vector<Finding> committedFindings() {
+  std::vector<Finding> findings;
+  const fs::path root = fs::path(PEMO_SOURCE_DIR) / "tests/fuzz/regressions";
+  const std::pair<const char*, Entry> targets[] = {
+      {"urdf", pemo::fuzz::fuzzUrdfOnce}, {"problem_file", pemo::fuzz::fuzzProblemFileOnce}};
+  for (const auto& [target, entry] : targets) {
+    for (const auto& file : filesIn(root / target)) findings.push_back({target, entry, file});
+  }
+  return findings;
+}
+
+std::string findingName(const ::testing::TestParamInfo<Finding>& info) {
+  std::string name = info.param.target + "_" + info.param.file.stem().string();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+class FuzzRegressions : public ::testing::TestWithParam<Finding> {};
+
 // A finding is fixed when its input runs to an accepted or a pemo::Error rejection: the entry
 // point swallows only pemo::Error, so anything else escapes here (or crashes the test).
-void replay(const std::string& target, Entry entry) {
-  const auto files = filesIn(fs::path(PEMO_SOURCE_DIR) / "tests/fuzz/regressions" / target);
-  if (files.empty()) GTEST_SKIP() << "no findings committed for fuzz target " << target;
-  for (const auto& file : files) {
-    SCOPED_TRACE(file.string());
-    EXPECT_NO_THROW(feed(entry, file));
-  }
+TEST_P(FuzzRegressions, RunsToAcceptanceOrAPemoError) {
+  EXPECT_NO_THROW(feed(GetParam().entry, GetParam().file));
 }
 
-TEST(FuzzRegressions, Urdf) {
-  replay("urdf", pemo::fuzz::fuzzUrdfOnce);
-}
-
-TEST(FuzzRegressions, ProblemFile) {
-  replay("problem_file", pemo::fuzz::fuzzProblemFileOnce);
-}
+INSTANTIATE_TEST_SUITE_P(Committed, FuzzRegressions, ::testing::ValuesIn(committedFindings()),
+                         findingName);
 
 // If the seeds were rejected, the fuzzer would start at the parsers' error paths and hardly
 // ever reach model building, dynamics or the problem checks.

@@ -30,7 +30,7 @@ SolveResult solveHs071(const std::map<std::string, std::string>& backendOptions)
 
 TEST(SolversIpoptHslSlot, PemosSolverRunsAfterIpoptLoadedHsl) {
   int* calls = fakeMa27Calls();
-  if (calls == nullptr) GTEST_SKIP() << "no fake libhsl.so on LD_LIBRARY_PATH (ctest sets it)";
+  ASSERT_NE(calls, nullptr) << "no fake libhsl.so on LD_LIBRARY_PATH (ctest sets it)";
   const SolveResult before = solveHs071({});
   ASSERT_TRUE(before.success()) << before.backendMessage;
   const SolveResult loadsHsl =
@@ -48,7 +48,7 @@ TEST(SolversIpoptHslSlot, PemosSolverRunsAfterIpoptLoadedHsl) {
 TEST(SolversIpoptHslSlot, Mc19WithPemosSolverIsRefusedInWords) {
   SolverOptions options;
   options.backendOptions["ipopt.linear_system_scaling"] = "mc19";
-  if (fakeMa27Calls() == nullptr) GTEST_SKIP() << "without libhsl.so mc19 is refused anyway";
+  ASSERT_NE(fakeMa27Calls(), nullptr) << "no fake libhsl.so on LD_LIBRARY_PATH (ctest sets it)";
   try {
     makeSolver("ipopt")->checkOptions(options);
     FAIL() << "mc19 accepted with pemo's linear solver";
