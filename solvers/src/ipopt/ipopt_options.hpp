@@ -27,13 +27,10 @@ struct IpoptDefault {
 };
 
 /// pemo's Ipopt defaults, set on every solve before the user's ipopt.* keys (which win).
-/// linear_solver pemo: pemo's own LDLᵀ (solvers/src/ldl) instead of MUMPS. On the KKT systems of
-/// the paper's tasks (750-1 600 rows, 48-49 variables) MUMPS spent 80 % of a solve's
-/// instructions in per-front overhead (docs/benchmarks.md); the same iterations took 2.6-3.3 x
-/// less time with pemo's solver. mumps_pivot_order 0 (AMD) instead of MUMPS's automatic choice
-/// (7), for a user who picks mumps: AMD's factorization takes 36 % fewer instructions on
-/// vertical_torque and time_optimal and 14 % fewer on joint_load; it changes only the
-/// elimination order, not the pivoting.
+/// linear_solver pemo: pemo's own LDLᵀ (solvers/src/ldl) instead of MUMPS, whose per-front
+/// overhead dominates on the small KKT systems of pemo's tasks. mumps_pivot_order 0 (AMD)
+/// instead of MUMPS's automatic choice (7), for a user who picks mumps: it changes only the
+/// elimination order, not the pivoting. docs/solvers.md gives the measurements behind both.
 inline constexpr IpoptDefault kIpoptDefaults[] = {{"linear_solver", "pemo"},
                                                   {"mumps_pivot_order", "0"}};
 

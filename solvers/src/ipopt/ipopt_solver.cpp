@@ -102,14 +102,13 @@ bool wantsPreciseClocks(const SolverOptions& options) {
   return false;
 }
 
-// Warm-start values, measured on the refinement rounds of the paper's tasks (docs/benchmarks.md).
-// The new rows of a round are violated at its start, so the start is not near-optimal: moving x,
-// the slacks and the multipliers 1e-2 into the interior (Ipopt's cold bound_push) took 346
-// iterations over time_optimal and vertical_torque, 3e-2 338, 1e-3 351, 1e-6 413, 1e-9 601
-// (cold: 438). mu_init acts only with mu_strategy monotone (Ipopt's
-// default with an exact Hessian, i.e. solver.hessian: partitioned_sr1), where 0.1 drives the
-// iterate away from the start (time_optimal: 155 + 337 iterations in rounds 2 and 3, 22 + 23
-// with 1e-6); with limited-memory Ipopt picks mu adaptively and ignores it.
+// Warm-start values, chosen on the refinement rounds of the paper's tasks (docs/solvers.md,
+// "Multipliers and warm starts"). The new rows of a round are violated at its start, so the
+// start is not near-optimal: x, the slacks and the multipliers are moved 1e-2 into the interior,
+// as far as Ipopt's cold bound_push; pushes closer to the bounds took more iterations. mu_init
+// acts only with mu_strategy monotone (Ipopt's default with an exact Hessian, i.e.
+// solver.hessian: partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the start;
+// with limited-memory Ipopt picks mu adaptively and ignores it.
 constexpr double kWarmBoundPush = 1e-2;
 constexpr double kWarmMultBoundPush = 1e-2;
 constexpr double kWarmMuInit = 1e-6;

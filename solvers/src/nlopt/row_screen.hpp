@@ -13,8 +13,8 @@ namespace pemo::solvers::detail {
 /// their range. A two-sided row is carried when it has used more than (1 - margin) of its half
 /// width towards either bound; one-sided rows and equalities always are. After a run, the rows
 /// left out are checked at its final point: those that came within the margin join, and the run
-/// goes on from that point (restarting from x0 instead cost time_optimal 50 % more iterations,
-/// docs/solvers.md). A row still left out at the end lies strictly inside its range, so its
+/// goes on from that point (restarting from x0 instead took more iterations, docs/solvers.md).
+/// A row still left out at the end lies strictly inside its range, so its
 /// multiplier is zero and the final point is a KKT point of the full problem too. A run that
 /// ends infeasible after rows joined (SLSQP can stop on ftol there) is not the answer: the solve
 /// then starts again from x0 with every row (shouldRetry).
