@@ -1,9 +1,16 @@
+# Everything of the tool but main() is an internal static library, so that the tests of its
+# output writers (tests/apps) link the same objects instead of compiling them again.
 file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-add_executable(pemo ${app_sources})
-target_link_libraries(pemo PRIVATE pemo::pemo CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(pemo PRIVATE PEMO_BUILD_PLUGIN_DIR="${PEMO_BUILD_PLUGIN_DIR}"
-                                        PEMO_INSTALL_PLUGIN_SUBDIR="${PEMO_INSTALL_PLUGIN_DIR}"
-                                        PEMO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+list(REMOVE_ITEM app_sources "${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp")
+add_library(pemo_app STATIC ${app_sources})
+target_include_directories(pemo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pemo_app PUBLIC pemo::pemo CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(pemo_app PRIVATE
+  PEMO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+pemo_set_warnings(pemo_app)
+
+add_executable(pemo src/main.cpp)
+target_link_libraries(pemo PRIVATE pemo_app pemo_ipopt_clock)
 pemo_set_warnings(pemo)
 install(TARGETS pemo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # `pemo paper` finds the problems at <prefix>/share/pemo/examples when installed.

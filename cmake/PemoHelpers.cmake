@@ -8,11 +8,15 @@ function(pemo_set_warnings target)
   endif()
 endfunction()
 
-# pemo_add_module(<folder> [DEPS ...] [PRIVATE_DEPS ...] [SOURCES ...])
-# Builds pemo_<folder> (alias pemo::<folder>) from <folder>/src/**.cpp plus SOURCES.
+# pemo_add_module(<folder> [DEPS ...] [PRIVATE_DEPS ...] [SOURCES ...] [EXCLUDE regex])
+# Builds pemo_<folder> (alias pemo::<folder>) from <folder>/src/**.cpp plus SOURCES; EXCLUDE
+# leaves out the globbed files that match (those a folder compiles into an object library).
 function(pemo_add_module name)
-  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS;SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "EXCLUDE" "DEPS;PRIVATE_DEPS;SOURCES" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+  if(ARG_EXCLUDE)
+    list(FILTER sources EXCLUDE REGEX "${ARG_EXCLUDE}")
+  endif()
   add_library(pemo_${name} ${sources} ${ARG_SOURCES})
   add_library(pemo::${name} ALIAS pemo_${name})
   set_target_properties(pemo_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME pemo_${name}

@@ -1,5 +1,5 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/pemo/core/version.hpp @ONLY)
-pemo_add_module(core DEPS Threads::Threads PRIVATE_DEPS Boost::filesystem ${CMAKE_DL_LIBS})
+pemo_add_module(core DEPS Threads::Threads PRIVATE_DEPS ${CMAKE_DL_LIBS})
 target_include_directories(pemo_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pemo/core/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pemo/core)

@@ -10,12 +10,8 @@ endfunction()
 
 pemo_add_cli_test(test_cli_basics SOURCES test_cli_basics.cpp)
 
-# Output writers of `pemo solve/paper/bench`, compiled from apps/src and tested on synthetic data.
-set(pemo_app_writers trajectory_csv figures bench_stats solution_metrics paper_claims report)
-list(TRANSFORM pemo_app_writers PREPEND ${PROJECT_SOURCE_DIR}/apps/src/)
-list(TRANSFORM pemo_app_writers APPEND .cpp)
-pemo_add_gtest(test_outputs SOURCES test_outputs.cpp ${pemo_app_writers} LIBS pemo::tasks)
-target_include_directories(test_outputs PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
+# Output writers of `pemo solve/paper/bench` (the tool's internal library), on synthetic data.
+pemo_add_gtest(test_outputs SOURCES test_outputs.cpp LIBS pemo_app)
 
 # `pemo solve` end to end (each paper problem x backend) and its invalid-input contract.
 pemo_add_cli_test(test_cli_solve SOURCES test_cli_solve.cpp

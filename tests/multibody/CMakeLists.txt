@@ -1,13 +1,9 @@
 # Multibody suites. The dynamics tests need Orocos KDL as the independent reference.
 set(_mb_support mb_random_model.cpp)
-if(TARGET orocos-kdl OR orocos_kdl_FOUND)
-  pemo_add_gtest(test_mb_kdl
-    SOURCES test_mb_kdl.cpp mb_kdl_reference.cpp ${_mb_support}
-    LIBS pemo::multibody ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
-  target_include_directories(test_mb_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-else()
-  message(WARNING "Orocos KDL not found: test_mb_kdl disabled")
-endif()
+pemo_add_gtest(test_mb_kdl
+  SOURCES test_mb_kdl.cpp mb_kdl_reference.cpp ${_mb_support}
+  LIBS pemo::multibody ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+target_include_directories(test_mb_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 
 # URDF loader ("urdf" helper): urdfdom is linked for independent walks of the same files.
 pemo_add_gtest(test_urdf
