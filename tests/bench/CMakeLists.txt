@@ -5,10 +5,8 @@ if(NOT TARGET benchmark::benchmark)
 endif()
 pemo_add_benchmark(bench_spline SOURCES bench_spline.cpp LIBS pemo::spline)
 pemo_add_benchmark(bench_solvers SOURCES bench_solvers.cpp LIBS pemo::solvers)
-# pemo's LDLᵀ is internal to the solvers module; its benchmark compiles it directly.
-file(GLOB pemo_bench_ldl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solvers/src/ldl/*.cpp)
-pemo_add_benchmark(bench_ldl SOURCES bench_ldl.cpp ${pemo_bench_ldl_sources})
-target_include_directories(bench_ldl PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
+# pemo's LDLᵀ is internal to the solvers module; its benchmark links the module's object library.
+pemo_add_benchmark(bench_ldl SOURCES bench_ldl.cpp LIBS pemo_solvers_ldl)
 if(TARGET pemo_multibody AND orocos_kdl_FOUND)
   pemo_add_benchmark(bench_multibody SOURCES bench_multibody.cpp
                      LIBS pemo::multibody ${orocos_kdl_LIBRARIES})

@@ -10,25 +10,19 @@ pemo_add_gtest(test_solvers
           test_solvers_multipliers.cpp
           test_solvers_ipopt_defaults.cpp
           test_solvers_row_screen.cpp
-  LIBS pemo::solvers Threads::Threads)
+  LIBS pemo::solvers pemo_ipopt_clock Threads::Threads)
 
-# The KKT LDLᵀ is internal to the solvers module; its tests compile it directly: on its own, and
-# in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt drives them.
-file(GLOB pemo_ldl_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/solvers/src/ldl/*.cpp)
+# The KKT LDLᵀ is internal to the solvers module; its tests link the module's object library of
+# it: on its own, and in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt
+# drives them.
 pemo_add_gtest(test_solvers_ldl
   SOURCES test_solvers_ldl_order.cpp
           test_solvers_ldl_factor.cpp
           test_solvers_ldl_storage.cpp
           ldl_test_support.cpp
-          ${pemo_ldl_sources}
-  LIBS Eigen3::Eigen)
-pemo_add_gtest(test_solvers_ma27_slot
-  SOURCES test_solvers_ma27_slot.cpp ${PROJECT_SOURCE_DIR}/solvers/src/ipopt/ldl_slot.cpp
-          ${pemo_ldl_sources}
-  LIBS Eigen3::Eigen PkgConfig::IPOPT)
-foreach(target test_solvers_ldl test_solvers_ma27_slot)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
-endforeach()
+  LIBS pemo_solvers_ldl Eigen3::Eigen)
+pemo_add_gtest(test_solvers_ma27_slot SOURCES test_solvers_ma27_slot.cpp
+               LIBS pemo_solvers_ldl Eigen3::Eigen)
 
 # A fake libhsl.so (fake_hsl.cpp) on the library path, to show that pemo's LDLᵀ keeps Ipopt's MA27
 # slot after Ipopt's loader has loaded HSL.

@@ -291,7 +291,7 @@ std::string describe(const FactorInfo& info) {
 
 Factorization prepare(const Input& in, int delayed, std::vector<int> order) {
   Factorization f;
-  f.order = order.empty() ? minimumDegreeOrder(in.pattern()) : std::move(order);
+  f.order = order.empty() ? amdOrder(in.pattern()) : std::move(order);
   if (!isPermutation(f.order, in.n)) {
     ADD_FAILURE() << "the order is not a permutation of 0.." << in.n - 1 << "; using 0..n-1";
     f.order = naturalOrder(in.n);

@@ -188,7 +188,7 @@ struct Factorization {
 /// FactorInfo as one line of text, for failure messages and recorded properties.
 std::string describe(const FactorInfo& info);
 
-/// The order (minimum degree unless given), factorSizes(delayed) and arrays of that size.
+/// The order (amdOrder unless given), factorSizes(delayed) and arrays of that size.
 Factorization prepare(const Input& in, int delayed, std::vector<int> order = {});
 
 /// One factor() call, checking the guard zones and what FactorInfo promises.

@@ -1,6 +1,7 @@
 // pemo's own Ipopt defaults: listed by `pemo solvers ipopt`, set on every solve, and overridden
 // by a user's ipopt.* key. What Ipopt received is read back from Ipopt itself: with
 // print_user_options it writes every option set on the application, and whether it was used.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -13,6 +14,8 @@
 #include <sstream>
 #include <string>
 #include <thread>
+
+#include <IpUtils.hpp>
 
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/registry.hpp"
@@ -127,10 +130,21 @@ TEST(SolversIpoptDefaults, HslChoicesThatClashAreRefusedInWords) {
   EXPECT_NO_THROW(ipopt->checkOptions(with("mumps")));
 }
 
-// pemo gives Ipopt a cheap clock for the timing it does on every step (ipopt_clock.cpp) unless
-// Ipopt's CPU time matters: with max_cpu_time set, a callback that sleeps uses wall time but
-// no CPU time, so the solve must not stop on CPU time. (With the cheap clock, a wall clock, it
-// stops at once; this test fails then.)
+// The pemo executable, and this test, link a cheap clock for the timing Ipopt does on every step
+// (solvers/ipopt_clock/). libipopt's calls must reach it: the process's first definition of
+// each clock, the one a PLT binds to, is the program's.
+TEST(SolversIpoptClocks, TheOptInReplacesIpoptsClocksForTheWholeProgram) {
+  EXPECT_EQ(dlsym(RTLD_DEFAULT, "_ZN5Ipopt7CpuTimeEv"), reinterpret_cast<void*>(&Ipopt::CpuTime));
+  EXPECT_EQ(dlsym(RTLD_DEFAULT, "_ZN5Ipopt7SysTimeEv"), reinterpret_cast<void*>(&Ipopt::SysTime));
+  test::SpecProblem problem(test::hs071().spec);
+  const SolveResult r = makeSolver("ipopt")->solve(problem, SolverOptions{});
+  ASSERT_TRUE(r.success()) << r.backendMessage;
+  EXPECT_EQ(Ipopt::SysTime(), 0.0) << "a solve without timing options left the precise clocks on";
+}
+
+// The cheap clock forwards to Ipopt's own when Ipopt's CPU time matters: with max_cpu_time set,
+// a callback that sleeps uses wall time but no CPU time, so the solve must not stop on CPU time.
+// (With the cheap clock, a wall clock, it stops at once; this test fails then.)
 TEST(SolversIpoptClocks, MaxCpuTimeCountsCpuSecondsNotSleep) {
   // The limit is set from this machine's own CPU cost of the solve, so that a slow build
   // (sanitizers, a loaded CI runner) cannot exceed it with real work; the sleep then adds

@@ -99,7 +99,7 @@ TEST(LdlFactor, CountsBothEigenvaluesOfNegativeDefinitePivots) {
   }
 }
 
-// factor() must be right for any order it is given, not only minimum degree's: natural,
+// factor() must be right for any order it is given, not only AMD's: natural,
 // reversed and random orders bring more fill and other pivots fail the threshold test.
 TEST(LdlFactor, IsCorrectForAnyEliminationOrder) {
   std::mt19937 rng(70);

@@ -1,5 +1,5 @@
-// minimumDegreeOrder of the sparse LDLᵀ (solvers/src/ldl), judged by a symbolic elimination
-// written here (ldl_test_support.hpp).
+// amdOrder of the sparse LDLᵀ (solvers/src/ldl), judged by a symbolic elimination written here
+// (ldl_test_support.hpp).
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ namespace pemo::solvers::ldl::test {
 namespace {
 
 // =============================================================================================
-// minimumDegreeOrder
+// amdOrder
 
 // Everything downstream indexes through the order: it must be a permutation of 0..n-1 whatever
 // the triplets look like (duplicates, either triangle, base 1, indices in no triplet,
@@ -34,9 +34,9 @@ TEST(LdlOrder, IsAPermutationOfAllIndicesAndDeterministic) {
       Input in = toInput(zeroRows(fromDense(A), empty, false), static_cast<Layout>(variant),
                          variant % 2, 7 + variant);
       addOutOfRange(in, rng);
-      const std::vector<int> order = minimumDegreeOrder(in.pattern());
+      const std::vector<int> order = amdOrder(in.pattern());
       EXPECT_TRUE(isPermutation(order, n));
-      EXPECT_EQ(order, minimumDegreeOrder(in.pattern()));
+      EXPECT_EQ(order, amdOrder(in.pattern()));
     }
   }
 }
@@ -59,7 +59,7 @@ TEST(LdlOrder, TakesTheLeavesOfAStarBeforeItsHub) {
     for (int hub : {0, n / 2, n - 1}) {
       SCOPED_TRACE("n " + std::to_string(n) + " hub " + std::to_string(hub));
       const Input in = toInput(star(n, hub));
-      const std::vector<int> order = minimumDegreeOrder(in.pattern());
+      const std::vector<int> order = amdOrder(in.pattern());
       ASSERT_TRUE(isPermutation(order, n));
       const auto at = std::find(order.begin(), order.end(), hub) - order.begin();
       EXPECT_GE(at, n - 2);
@@ -95,34 +95,55 @@ TEST(LdlOrder, CreatesNoFillOnPathsAndTrees) {
           std::make_tuple("random tree", random, randomPermutation(n, rng))}) {
       SCOPED_TRACE(std::string(what) + " n " + std::to_string(n));
       const Input in = toInput(tree(parent, label), Layout::Mixed, 0, 3);
-      const std::vector<int> order = minimumDegreeOrder(in.pattern());
+      const std::vector<int> order = amdOrder(in.pattern());
       ASSERT_TRUE(isPermutation(order, n));
       EXPECT_EQ(eliminate(graphOf(in), order).fill, 0);
     }
   }
 }
 
-// The header promises minimum degree on the explicit elimination graph. Replaying the order on
-// that graph, every node taken must have the least degree among the nodes left (ties allowed).
-TEST(LdlOrder, TakesANodeOfLeastDegreeAtEveryStep) {
+// AMD sees the pattern only through the columns amdOrder builds from the triplets: one matrix
+// in any layout (either triangle, split duplicates, base 0 or 1, out-of-range triplets) must get
+// one order.
+TEST(LdlOrder, GivesOneOrderToOneMatrixWhateverItsTriplets) {
+  for (int n : {5, 40, 200}) {
+    std::mt19937 rng(300 + n);
+    const SymMatrix S = fromDense(randomOffDiagonal(n, 0.08, rng));
+    const std::vector<int> reference = amdOrder(toInput(S, Layout::Lower, 0).pattern());
+    ASSERT_TRUE(isPermutation(reference, n));
+    for (int variant = 0; variant < 4; ++variant) {
+      SCOPED_TRACE("n " + std::to_string(n) + " layout " + kLayoutNames[variant]);
+      Input in = toInput(S, static_cast<Layout>(variant), variant % 2, 21 + variant);
+      addOutOfRange(in, rng);
+      EXPECT_EQ(amdOrder(in.pattern()), reference);
+    }
+  }
+}
+
+// The order is there to cut fill: on KKT systems like Ipopt's (slacks, multipliers, banded
+// variables) and on random patterns it must fill far less than eliminating in index order.
+TEST(LdlOrder, FillsLessThanTheIndexOrder) {
   std::mt19937 rng(12);
   std::vector<std::pair<std::string, Input>> patterns;
-  patterns.emplace_back("random n 40", toInput(fromDense(randomOffDiagonal(40, 0.1, rng))));
   patterns.emplace_back("random n 200", toInput(fromDense(randomOffDiagonal(200, 0.03, rng))));
   patterns.emplace_back("kkt", kktCase({20, 60, 4, 0.0, Hessian::Banded, Regime::Moderate, 13}).in);
+  patterns.emplace_back("kkt dense W",
+                        kktCase({30, 90, 6, 0.0, Hessian::Indefinite, Regime::Moderate, 15}).in);
   for (const auto& [name, in] : patterns) {
     SCOPED_TRACE(name);
-    const std::vector<int> order = minimumDegreeOrder(in.pattern());
+    const std::vector<int> order = amdOrder(in.pattern());
     ASSERT_TRUE(isPermutation(order, in.n));
-    const Elimination e = eliminate(graphOf(in), order);
-    EXPECT_EQ(e.worstExcess, 0) << "a node was taken with degree above the least";
-    ::testing::Test::RecordProperty(name + " fill", std::to_string(e.fill));
+    const Graph g = graphOf(in);
+    const int fill = eliminate(g, order).fill;
+    const int natural = eliminate(g, naturalOrder(in.n)).fill;
+    EXPECT_LT(fill, natural / 2) << "fill " << fill << " against " << natural << " in index order";
+    ::testing::Test::RecordProperty(name + " fill", std::to_string(fill));
   }
 }
 
 // In a KKT system a slack couples only to its own multiplier (degree 1); here every other node
-// has degree ≥ 2 before and while the slacks go, so minimum degree takes all slacks first (the
-// header's claim). How the multipliers and variables follow depends on the supports; recorded.
+// has degree ≥ 2, so the slacks are the leaves that amdOrder takes first (the header's claim).
+// How the multipliers and variables follow is AMD's choice; recorded.
 TEST(LdlOrder, TakesTheSlacksOfAKktSystemFirst) {
   const KktSpec spec{20, 60, 4, 0.0, Hessian::Banded, Regime::Moderate, 14};
   const Kkt k = randomKkt(spec);
@@ -134,7 +155,7 @@ TEST(LdlOrder, TakesTheSlacksOfAKktSystemFirst) {
       ASSERT_GE(degree, 2) << "test construction, node " << v;
     }
   }
-  const std::vector<int> order = minimumDegreeOrder(in.pattern());
+  const std::vector<int> order = amdOrder(in.pattern());
   ASSERT_TRUE(isPermutation(order, in.n));
   for (int p = 0; p < k.md; ++p)
     EXPECT_TRUE(order[p] >= k.s(0) && order[p] <= k.s(k.md - 1))

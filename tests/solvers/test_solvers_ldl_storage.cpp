@@ -122,7 +122,7 @@ TEST(LdlStorage, NeverWritesPastTooSmallArrays) {
 // the header written one past an array one int short), and its solve touches nothing.
 TEST(LdlStorage, AnEmptyMatrixStaysInsideItsArrays) {
   const Triplets empty{0, 0, nullptr, nullptr, 0};
-  const std::vector<int> order = minimumDegreeOrder(empty);
+  const std::vector<int> order = amdOrder(empty);
   ASSERT_TRUE(order.empty());
   const Sizes sizes = factorSizes(empty, order.data(), 0);
   for (long less : {1L, 0L}) {
@@ -156,7 +156,7 @@ TEST(LdlStorage, RoomForEveryPivotNeedsNoRetry) {
                         kktCase({25, 250, 0, 0.0, Hessian::Banded, Regime::NearConvergence, 163})};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const std::vector<int> order = minimumDegreeOrder(c.in.pattern());
+    const std::vector<int> order = amdOrder(c.in.pattern());
     ASSERT_TRUE(isPermutation(order, c.in.n));
     Sizes previous{0, 0};
     for (int delayed : {0, 1, 4, c.in.n / 2, c.in.n}) {
@@ -213,7 +213,7 @@ TEST(LdlStorage, ResultsDoNotDependOnWhatTheArraysHeld) {
 // Refactorization, as Ipopt does it every iteration
 
 // Ipopt factors new values on the same pattern every iteration into the same arrays, without
-// calling minimumDegreeOrder or factorSizes again. An interior-point-like sequence from moderate
+// calling amdOrder or factorSizes again. An interior-point-like sequence from moderate
 // values to near convergence (Σs of the active rows growing to 1e10, of the others shrinking to
 // 1e-9, δ switching on and off, W changing) must factor and solve at every step.
 TEST(LdlRefactor, FollowsAnInteriorPointSequenceInTheSameStorage) {
@@ -271,7 +271,7 @@ TEST(LdlRefactor, SwitchesBetweenValuesThatDelayAndValuesThatDoNot) {
 TEST(LdlRefactor, AnAnalysedPatternFactorsAsTheTripletsDo) {
   Kkt k = randomKkt({25, 100, 5, 0.0, Hessian::Indefinite, Regime::NearConvergence, 230});
   Input in = toInput(assemble(k), Layout::Split, 1, 231);
-  const std::vector<int> order = minimumDegreeOrder(in.pattern());
+  const std::vector<int> order = amdOrder(in.pattern());
   Symbolic symbolic;
   analyse(in.pattern(), order.data(), symbolic);
   for (int delayed : {0, 4, in.n}) {
@@ -305,7 +305,7 @@ TEST(LdlRefactor, AnAnalysedPatternFactorsAsTheTripletsDo) {
 TEST(LdlRefactor, UpdatesWithoutRelativeIndicesGiveTheSameFactors) {
   Kkt k = randomKkt({25, 100, 5, 0.0, Hessian::Indefinite, Regime::NearConvergence, 232});
   const Input in = toInput(assemble(k), Layout::Lower, 1, 233);
-  const std::vector<int> order = minimumDegreeOrder(in.pattern());
+  const std::vector<int> order = amdOrder(in.pattern());
   Symbolic indexed, searching;
   analyse(in.pattern(), order.data(), indexed);
   analyse(in.pattern(), order.data(), searching);

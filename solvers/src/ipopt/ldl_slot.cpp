@@ -118,7 +118,7 @@ void ma27ad(ipfint* n, ipfint* nz, const ipfint* irn, const ipfint* icn, ipfint*
     return;
   }
   const Triplets t{*n, *nz, irn, icn, 1};
-  const std::vector<int> order = ldl::minimumDegreeOrder(t);
+  const std::vector<int> order = ldl::amdOrder(t);
   std::copy(order.begin(), order.end(), ikeep);
   const std::uint64_t id = newId();
   writeId(ikeep, *n, id);

@@ -15,10 +15,12 @@ struct Triplets {
   int base = 0;
 };
 
-/// An elimination order by minimum degree on the explicit elimination graph: order[k] is the
-/// index (counted from 0) eliminated k-th, ties to the lower index. On an Ipopt KKT system it
-/// takes the slacks first (degree 1); multipliers and variables follow as their degrees say.
-std::vector<int> minimumDegreeOrder(const Triplets& pattern);
+/// An elimination order by SuiteSparse's AMD (approximate minimum degree, default controls),
+/// with the leaves of the graph moved first: order[k] is the index (counted from 0) eliminated
+/// k-th. On an Ipopt KKT system the slacks (degree 1) come first; multipliers and variables
+/// follow in AMD's order. Deterministic; its work grows with the nonzeros of the pattern.
+/// @throws std::bad_alloc when AMD runs out of memory.
+std::vector<int> amdOrder(const Triplets& pattern);
 
 /// Storage for factor(): doubles and ints. `delayed` is the number of pivots beyond the root
 /// clique the dense block may take before factor() asks for more.

@@ -1,8 +1,6 @@
 #include "ldl/symbolic.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <queue>
 #include <utility>
 
 namespace pemo::solvers::ldl {
@@ -18,63 +16,6 @@ bool inRange(const Triplets& t, int k) {
 // Triplet k's row and column (in range) as positions in the order.
 std::pair<int, int> permuted(const Triplets& t, const std::vector<int>& permutedIndex, int k) {
   return {permutedIndex[t.rows[k] - t.base], permutedIndex[t.cols[k] - t.base]};
-}
-
-// Off-diagonal neighbours of every index, sorted, without duplicates.
-std::vector<std::vector<int>> adjacency(const Triplets& t) {
-  std::vector<std::vector<int>> adj(static_cast<std::size_t>(t.n));
-  for (int k = 0; k < t.nz; ++k) {
-    if (!inRange(t, k)) continue;
-    const int r = t.rows[k] - t.base;
-    const int c = t.cols[k] - t.base;
-    if (r == c) continue;
-    adj[r].push_back(c);
-    adj[c].push_back(r);
-  }
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
-  return adj;
-}
-
-// The sorted union of a and b without `drop1` and `drop2`.
-void unite(const std::vector<int>& a, const std::vector<int>& b, int drop1, int drop2,
-           std::vector<int>& out) {
-  out.clear();
-  std::size_t i = 0, j = 0;
-  while (i < a.size() || j < b.size()) {
-    int v;
-    if (j == b.size() || (i < a.size() && a[i] < b[j])) {
-      v = a[i++];
-    } else if (i == a.size() || b[j] < a[i]) {
-      v = b[j++];
-    } else {
-      v = a[i++];
-      ++j;
-    }
-    if (v != drop1 && v != drop2) out.push_back(v);
-  }
-}
-
-// a := (a without `eliminated`) ∪ (clique without `self`), all sorted. A small clique against a
-// long list (a multiplier's dozen variables against a variable's hundreds of rows) goes in by
-// binary search and insertion, which moves memory instead of merging element by element.
-void absorb(std::vector<int>& a, const std::vector<int>& clique, int self, int eliminated,
-            std::vector<int>& scratch) {
-  if (8 * clique.size() > a.size()) {
-    unite(a, clique, self, eliminated, scratch);
-    a.swap(scratch);
-    return;
-  }
-  const auto gone = std::lower_bound(a.begin(), a.end(), eliminated);
-  if (gone != a.end() && *gone == eliminated) a.erase(gone);
-  auto from = a.begin();
-  for (const int w : clique) {
-    if (w == self) continue;
-    from = std::lower_bound(from, a.end(), w);
-    if (from == a.end() || *from != w) from = a.insert(from, w);
-  }
 }
 
 void relativeIndices(Symbolic& s) {
@@ -106,38 +47,6 @@ void relativeIndices(Symbolic& s) {
 }
 
 }  // namespace
-
-std::vector<int> minimumDegreeOrder(const Triplets& pattern) {
-  const int n = pattern.n;
-  std::vector<std::vector<int>> adj = adjacency(pattern);
-  using Entry = std::pair<int, int>;  // (degree, index): ties go to the lower index
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<int> degree(static_cast<std::size_t>(n));
-  for (int v = 0; v < n; ++v) {
-    degree[v] = static_cast<int>(adj[v].size());
-    queue.push({degree[v], v});
-  }
-  std::vector<char> eliminated(static_cast<std::size_t>(n), 0);
-  std::vector<int> order;
-  order.reserve(static_cast<std::size_t>(n));
-  std::vector<int> merged;
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (eliminated[v] || d != degree[v]) continue;  // a stale entry
-    eliminated[v] = 1;
-    order.push_back(v);
-    // Eliminating v makes its neighbours a clique; the graph only ever holds live indices.
-    const std::vector<int> clique = std::move(adj[v]);
-    adj[v].clear();
-    for (const int u : clique) {
-      absorb(adj[u], clique, u, v, merged);
-      degree[u] = static_cast<int>(adj[u].size());
-      queue.push({degree[u], u});
-    }
-  }
-  return order;
-}
 
 int Symbolic::cliqueStart() const {
   const int n = static_cast<int>(parent.size());
