@@ -70,14 +70,20 @@ std::vector<int> amdOrder(const Triplets& pattern) {
   // Leaves first (an Ipopt KKT system's slacks, each coupled to its multiplier only): taking a
   // leaf fills nothing, while a leaf taken after its neighbour would fill with that neighbour's
   // clique, and a multiplier taken before its slack has a zero pivot that the factorization must
-  // delay. AMD's approximate degrees do not always see that; moving the leaves ahead of the rest,
-  // each part in AMD's order, never adds fill.
+  // delay. AMD's approximate degrees do not always see that. The leaves go by degree, then
+  // index, so of two leaves coupled only to each other (a variable and the multiplier of a row
+  // on it alone) Ipopt's variable, with its nonzero diagonal, comes first; the rest follow in
+  // AMD's order. Moving leaves ahead never adds fill.
   std::vector<int> degree(static_cast<std::size_t>(pattern.n), 0);
   for (int j = 0; j < pattern.n; ++j) {
     degree[j] += start[j + 1] - start[j];
     for (int a = start[j]; a < start[j + 1]; ++a) ++degree[rows[a]];
   }
-  std::stable_partition(order.begin(), order.end(), [&degree](int v) { return degree[v] <= 1; });
+  const auto rest = std::stable_partition(order.begin(), order.end(),
+                                          [&degree](int v) { return degree[v] <= 1; });
+  std::sort(order.begin(), rest, [&degree](int a, int b) {
+    return degree[a] != degree[b] ? degree[a] < degree[b] : a < b;
+  });
   return order;
 }
 
