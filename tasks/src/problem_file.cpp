@@ -13,6 +13,7 @@
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "pemo/solvers/registry.hpp"
+#include "limits_section.hpp"
 #include "yaml_view.hpp"
 
 namespace fs = std::filesystem;
@@ -156,53 +157,6 @@ void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
   if (t.has("seed")) spec.seed = static_cast<unsigned>(t["seed"].integer());
 }
 
-LimitSet readLimits(const multibody::Model& model, const YamlView* overrides,
-                    const std::string& path) {
-  const int n = model.nq();
-  LimitSet limits{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
-  for (int i = 0; i < n; ++i) {
-    const auto& l = model.joints[i].limits;
-    limits.lower[i] = l.lower;
-    limits.upper[i] = l.upper;
-    limits.velocity[i] = l.velocity;
-    limits.effort[i] = l.effort;
-  }
-  if (overrides != nullptr) {
-    overrides->expectMap();
-    for (const auto& joint : overrides->keys()) {
-      const auto o = (*overrides)[joint];
-      int i = -1;
-      try {
-        i = model.jointIndex(joint);
-      } catch (const Error&) {
-        o.fail("unknown joint '" + joint + "'");
-      }
-      o.expectMap({"lower", "upper", "velocity", "effort"});
-      // A continuous joint has no position limits (pemo reads it as unbounded and keeps no
-      // position rows for it); bounding it silently would contradict the URDF.
-      for (const char* bound : {"lower", "upper"})
-        if (model.joints[i].continuous && o.has(bound))
-          o[bound].fail("joint '" + joint +
-                        "' is continuous and has no position limits (make it revolute in the "
-                        "URDF to bound it)");
-      if (o.has("lower")) limits.lower[i] = o["lower"].number();
-      if (o.has("upper")) limits.upper[i] = o["upper"].number();
-      if (o.has("velocity")) limits.velocity[i] = o["velocity"].positive();
-      if (o.has("effort")) limits.effort[i] = o["effort"].positive();
-      if (!(limits.lower[i] <= limits.upper[i]))
-        o.fail("lower limit above upper limit: the feasible set is empty");
-    }
-  }
-  for (int i = 0; i < n; ++i) {
-    const std::string& name = model.joints[i].name;
-    if (!std::isfinite(limits.velocity[i]) || !std::isfinite(limits.effort[i]))
-      throw InputError(path + ": limits." + name + ": joint '" + name + "' of " + model.source +
-                       " has no finite velocity and effort limits, which an optimized joint "
-                       "needs (set them here or in the URDF <limit>)");
-  }
-  return limits;
-}
-
 void checkInside(const YamlView& where, const Eigen::VectorXd& q, const LimitSet& limits,
                  const multibody::Model& model) {
   for (int i = 0; i < q.size(); ++i)
@@ -335,22 +289,14 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
 
 ParsedProblem parseProblemText(const std::string& text, const std::string& path,
                                const std::vector<std::string>& overrides) {
-  // YAML text is Unicode, but yaml-cpp passes any bytes through; the JSON writer behind plugin
-  // parameters and summaries throws on them, too late to name the line.
-  if (const std::string problem = utf8Problem(text); !problem.empty())
-    throw InputError(path + ":" + problem);
   // An override is named by its position: quoting it would put the bad bytes in the message.
   for (std::size_t i = 0; i < overrides.size(); ++i)
     if (const std::string problem = utf8Problem(overrides[i]); !problem.empty())
       throw InputError(path + ": override " + std::to_string(i + 1) + ": " +
                        problem.substr(problem.find(' ') + 1));
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
-                     ": not valid YAML: " + yamlErrorText(e));
-  }
+  // The JSON writer behind plugin parameters and summaries throws on bytes that are not
+  // UTF-8, too late to name the line; loadYaml() refuses them first.
+  YAML::Node root = loadYaml(text, path);
   for (const auto& o : overrides) applyOverride(root, o, path);
   const YamlView top(root, path, "");
   if (!root.IsMap())
@@ -389,9 +335,9 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
               std::to_string(static_cast<long long>(kMaxJacobianEntries)));
   if (top.has("limits")) {
     const auto l = top["limits"];
-    spec.limits = readLimits(model, &l, path);
+    spec.limits = detail::readLimitsSection(model, &l, path, nullptr);
   } else {
-    spec.limits = readLimits(model, nullptr, path);
+    spec.limits = detail::readLimitsSection(model, nullptr, path, nullptr);
   }
   spec.start = jointVector(top["start"], model);
   spec.goal = jointVector(top["goal"], model);

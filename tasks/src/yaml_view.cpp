@@ -7,6 +7,7 @@
 #include <yaml-cpp/depthguard.h>
 
 #include "pemo/core/error.hpp"
+#include "pemo/core/utf8.hpp"
 
 namespace pemo::tasks {
 namespace {
@@ -151,6 +152,17 @@ std::string yamlErrorText(const YAML::Exception& error) {
   if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&error))
     return "nested " + std::to_string(deep->depth()) + " levels deep, more than yaml-cpp parses";
   return error.msg;
+}
+
+YAML::Node loadYaml(const std::string& text, const std::string& file) {
+  if (const std::string problem = utf8Problem(text); !problem.empty())
+    throw InputError(file + ":" + problem);
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + yamlErrorText(e));
+  }
 }
 
 void YamlView::fail(const std::string& what) const {

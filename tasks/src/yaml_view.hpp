@@ -58,6 +58,10 @@ inline constexpr double kMaxMagnitude = 1e9;
 /// Returns false if the text is neither.
 bool parseNumberExpression(const std::string& text, double& value);
 
+/// @p text parsed as YAML; InputError naming `file:line` for text that is not UTF-8 (yaml-cpp
+/// passes any bytes through) or not YAML.
+YAML::Node loadYaml(const std::string& text, const std::string& file);
+
 /// What a yaml-cpp exception says, in words a user can act on.
 std::string yamlErrorText(const YAML::Exception& error);
 

@@ -27,4 +27,14 @@ struct SolutionSamples {
 SolutionSamples sampleSolution(const multibody::Model& model,
                                const spline::JointTrajectory& trajectory, int points);
 
+/// The same at the given times `t` [s] in [0, t_f], any grid (e.g. a controller's rate).
+SolutionSamples sampleSolutionAt(const multibody::Model& model,
+                                 const spline::JointTrajectory& trajectory,
+                                 const Eigen::VectorXd& t);
+
+/// The inverse dynamics of `model` along given motion: q, qd, qdd are J x M at the M times
+/// `t` [s] (any grid). Throws pemo::InputError on mismatched sizes.
+SolutionSamples samplesWithDynamics(const multibody::Model& model, Eigen::VectorXd t,
+                                    Eigen::MatrixXd q, Eigen::MatrixXd qd, Eigen::MatrixXd qdd);
+
 }  // namespace pemo::tasks

@@ -1,0 +1,32 @@
+#pragma once
+/// @file limits_file.hpp
+/// Limits a given trajectory is checked against (`pemo verify --limits FILE`): the URDF's, with
+/// the problem file's `limits:` section format on top, plus acceleration and jerk limits that
+/// only such a file can give. docs/cli.md describes the file.
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "pemo/multibody/model.hpp"
+#include "pemo/tasks/task_spec.hpp"
+
+namespace pemo::tasks {
+
+/// Model joint order; an infinite entry is a limit not checked.
+struct CheckedLimits {
+  LimitSet limits;              ///< position [rad | m], velocity [/s], effort [N m | N]
+  Eigen::VectorXd acceleration;  ///< [rad/s^2 | m/s^2]
+  Eigen::VectorXd jerk;          ///< [rad/s^3 | m/s^3]
+};
+
+/// The URDF `<limit>` values of @p model; no acceleration or jerk limits.
+CheckedLimits modelLimits(const multibody::Model& model);
+
+/// modelLimits() replaced, joint by joint and key by key, by the file at @p path: a YAML
+/// mapping with one key `limits:` holding `{joint: {lower, upper, velocity, effort,
+/// acceleration, jerk}}`, numbers as in problem files (`pi/2`).
+/// @throws pemo::InputError naming the file, the line and the key.
+CheckedLimits readLimitsFile(const std::string& path, const multibody::Model& model);
+
+}  // namespace pemo::tasks

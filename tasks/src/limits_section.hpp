@@ -1,0 +1,18 @@
+#pragma once
+// The `limits:` section shared by problem files and `pemo verify --limits` files.
+
+#include <string>
+
+#include "pemo/multibody/model.hpp"
+#include "pemo/tasks/limits_file.hpp"
+#include "yaml_view.hpp"
+
+namespace pemo::tasks::detail {
+
+/// URDF limits of @p model replaced by @p section (may be null). With @p extra null (a problem
+/// file) every joint needs finite velocity and effort limits and acceleration/jerk keys are
+/// unknown; otherwise those keys fill @p extra and infinite limits are left unchecked.
+LimitSet readLimitsSection(const multibody::Model& model, const YamlView* section,
+                           const std::string& path, CheckedLimits* extra);
+
+}  // namespace pemo::tasks::detail
