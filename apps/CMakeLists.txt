@@ -1,6 +1,33 @@
 file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-add_executable(pemo ${app_sources})
-target_link_libraries(pemo PRIVATE pemo::pemo CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# animation.html inlines three.js r111 and its OrbitControls from Debian's libjs-three, compiled
+# into the binary so that a page opens with no network and pemo needs no data files at run time.
+find_file(PEMO_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+find_file(PEMO_ORBIT_CONTROLS_JS OrbitControls.js
+          PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH)
+if(NOT PEMO_THREE_JS OR NOT PEMO_ORBIT_CONTROLS_JS)
+  message(FATAL_ERROR "three.js not found: install libjs-three (scripts/debian-packages.txt)")
+endif()
+set(pemo_assets_cpp "${CMAKE_CURRENT_BINARY_DIR}/animation_assets.cpp")
+set(pemo_asset_list
+    "kThreeJs=${PEMO_THREE_JS}" "kOrbitControlsJs=${PEMO_ORBIT_CONTROLS_JS}"
+    "kAnimationHtml=${CMAKE_CURRENT_SOURCE_DIR}/assets/animation.html"
+    "kAnimationViewerJs=${CMAKE_CURRENT_SOURCE_DIR}/assets/animation_viewer.js")
+string(REPLACE ";" "|" pemo_asset_arg "${pemo_asset_list}")
+add_custom_command(
+  OUTPUT ${pemo_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} "-DASSETS=${pemo_asset_arg}" -DOUTPUT=${pemo_assets_cpp}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake ${PEMO_THREE_JS} ${PEMO_ORBIT_CONTROLS_JS}
+          ${CMAKE_CURRENT_SOURCE_DIR}/assets/animation.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/assets/animation_viewer.js
+  COMMENT "Embedding the animation page's scripts"
+  VERBATIM)
+
+# Each script is one string literal, far longer than the 4095 characters ISO C++ promises.
+set_source_files_properties(${pemo_assets_cpp} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
+add_executable(pemo ${app_sources} ${pemo_assets_cpp})
+target_link_libraries(pemo PRIVATE pemo::pemo CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(pemo PRIVATE PEMO_BUILD_PLUGIN_DIR="${PEMO_BUILD_PLUGIN_DIR}"
                                         PEMO_INSTALL_PLUGIN_SUBDIR="${PEMO_INSTALL_PLUGIN_DIR}"
                                         PEMO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

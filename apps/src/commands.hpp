@@ -29,4 +29,7 @@ void register_paper(CLI::App& app, Context& ctx);     ///< pemo paper [--out DIR
 void register_bench(CLI::App& app, Context& ctx);     ///< pemo bench PROBLEM.yaml...
 void register_plugins(CLI::App& app, Context& ctx);   ///< pemo plugins [--json]
 void register_solvers(CLI::App& app, Context& ctx);   ///< pemo solvers
+void register_animate(CLI::App& app, Context& ctx);   ///< pemo animate OUTDIR
+void register_export(CLI::App& app, Context& ctx);    ///< pemo export OUTDIR --format ...
+void register_verify(CLI::App& app, Context& ctx);    ///< pemo verify URDF TRAJECTORY
 }  // namespace pemo::app

@@ -15,7 +15,8 @@ namespace {
 const std::vector<pemo::app::RegisterCommand> kCommands = {
     pemo::app::register_dynamics, pemo::app::register_inspect, pemo::app::register_solve,
     pemo::app::register_paper,    pemo::app::register_bench,   pemo::app::register_plugins,
-    pemo::app::register_solvers,
+    pemo::app::register_solvers,  pemo::app::register_animate, pemo::app::register_export,
+    pemo::app::register_verify,
 };
 
 int usageError(pemo::Log& log, const std::string& message) {

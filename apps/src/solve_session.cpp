@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "animation_page.hpp"
 #include "figures.hpp"
+#include "mesh_files.hpp"
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
 #include "summary_json.hpp"
@@ -71,6 +73,12 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
   const auto csv = (root / "trajectory.csv").string();
   writeFileAtomically(csv, trajectoryCsv(out.samples, joints));
   out.files.push_back(csv);
+  const auto page = (root / "animation.html").string();
+  writeAnimationPage(page,
+                     {task.model, result.trajectory, task.spec.limits.effort, task.spec.urdf,
+                      task.spec.name + " (" + task.spec.solver + ")", packageRoots({})},
+                     log);
+  out.files.push_back(page);
 
   const auto scripts = solutionFigures(joints, task.spec.limits, joints.front());
   for (const auto& script : scripts)
@@ -100,8 +108,8 @@ std::string solveSummaryText(const tasks::Task& task, const tasks::TaskResult& r
     << printf1("%.2e", v.velocity.value) << ", torque " << printf1("%.2e", v.torque.value)
     << "; tolerance " << printf1("%.0e", tolerance) << ")\n";
   if (!result.solve.message.empty()) s << "  " << result.solve.message << "\n";
-  s << "  wrote " << outputs.dir << "/{summary.json, trajectory.csv}, " << outputs.figures.size()
-    << " figures in " << outputs.dir << "/figures";
+  s << "  wrote " << outputs.dir << "/{summary.json, trajectory.csv, animation.html}, "
+    << outputs.figures.size() << " figures in " << outputs.dir << "/figures";
   return s.str();
 }
 

@@ -32,8 +32,8 @@ struct SolveOutputs {
   tasks::SolutionSamples samples;    ///< the dense grid written to trajectory.csv
 };
 
-/// Creates `dir` and `dir/figures` and writes summary.json, trajectory.csv, the gnuplot
-/// scripts and the SVGs gnuplot made from them, each file atomically.
+/// Creates `dir` and `dir/figures` and writes summary.json, trajectory.csv, animation.html, the
+/// gnuplot scripts and the SVGs gnuplot made from them, each file atomically.
 /// @throws pemo::InputError when the folder cannot be created or written.
 SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
                                const tasks::TaskResult& result, Log& log);

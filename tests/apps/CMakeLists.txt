@@ -27,3 +27,18 @@ add_dependencies(test_cli_solve_errors pemo_cost_plugins)
 # `pemo inspect` / `pemo dynamics` ("urdf" helper).
 pemo_add_cli_test(test_cli_multibody SOURCES test_cli_multibody.cpp
                   LIBS pemo::multibody nlohmann_json::nlohmann_json)
+
+# `pemo export` / `pemo verify` end to end.
+pemo_add_cli_test(test_cli_verify SOURCES test_cli_verify.cpp
+                  LIBS pemo::multibody nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_verify pemo_cost_plugins)
+
+# animation.html in headless Chromium, `pemo animate`.
+pemo_add_cli_test(test_cli_animate SOURCES test_cli_animate.cpp
+                  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_animate pemo_cost_plugins)
+
+# The interpolants of `pemo verify`, compiled from apps/src.
+pemo_add_gtest(test_piecewise_motion SOURCES test_piecewise_motion.cpp
+               ${PROJECT_SOURCE_DIR}/apps/src/piecewise_motion.cpp LIBS Eigen3::Eigen)
+target_include_directories(test_piecewise_motion PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)

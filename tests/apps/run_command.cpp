@@ -27,12 +27,17 @@ std::string slurp(const std::filesystem::path& path) {
 }  // namespace
 
 CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir) {
+  return runCommand(PEMO_EXECUTABLE, args, workDir);
+}
+
+CommandResult runCommand(const std::string& program, const std::vector<std::string>& args,
+                         const std::string& workDir) {
   static int counter = 0;
   const auto base = std::filesystem::temp_directory_path() /
                     ("pemo_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::string command;
   if (!workDir.empty()) command += "cd " + quote(workDir) + " && ";
-  command += quote(PEMO_EXECUTABLE);
+  command += quote(program);
   for (const auto& arg : args) command += " " + quote(arg);
   command +=
       " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err") + " </dev/null";

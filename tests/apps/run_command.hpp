@@ -15,6 +15,10 @@ struct CommandResult {
 /// Runs the built pemo binary with `args` (each shell-quoted), in `workDir` when given.
 CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir = "");
 
+/// Runs `program` (looked up in PATH) with `args` the same way.
+CommandResult runCommand(const std::string& program, const std::vector<std::string>& args,
+                         const std::string& workDir = "");
+
 /// Number of lines in `text` (a trailing newline does not start a new line).
 int lineCount(const std::string& text);
 
