@@ -174,8 +174,9 @@ std::string filled(const std::string& page,
 std::string animationPage(const AnimationInput& in, Log& log) {
   const multibody::Model& model = in.model;
   const double tf = in.trajectory.finalTime();
-  const int frames =
-      std::clamp(static_cast<int>(std::ceil(tf * kAnimationFrameRate)) + 1, 2, kMaxAnimationFrames);
+  // Clamped as a double: a summary may hold any t_f, and an int cast of 1e300 is undefined.
+  const int frames = static_cast<int>(
+      std::clamp(std::ceil(tf * kAnimationFrameRate) + 1.0, 2.0, double{kMaxAnimationFrames}));
   const auto samples = tasks::sampleSolution(model, in.trajectory, frames);
   multibody::Data data(model);
   json poses = json::array();

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "pemo/core/error.hpp"
 
 namespace pemo::app {
@@ -42,7 +44,9 @@ std::string jointTrajectoryYaml(const tasks::SolutionSamples& samples,
                                 const std::string& comment) {
   std::string out = "# " + comment + "\n";
   out += "header:\n  stamp: {sec: 0, nanosec: 0}\n  frame_id: \"\"\njoint_names: [";
-  for (std::size_t j = 0; j < joints.size(); ++j) out += (j ? ", " : "") + joints[j];
+  // Double-quoted, so a name with YAML syntax in it (": ", "#") stays one string.
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    out += (j ? ", " : "") + nlohmann::json(joints[j]).dump();
   out += "]\npoints:\n";
   for (Eigen::Index m = 0; m < samples.t.size(); ++m) {
     appendList(out, "  - positions", samples.q, m);

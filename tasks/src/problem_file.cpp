@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "limits_section.hpp"
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/core/utf8.hpp"
@@ -13,7 +14,6 @@
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "pemo/solvers/registry.hpp"
-#include "limits_section.hpp"
 #include "yaml_view.hpp"
 
 namespace fs = std::filesystem;

@@ -49,3 +49,6 @@ foreach(_suite test_mb_kdl test_mb_identities test_mb_allocation)
                          PROPERTIES ENVIRONMENT "PEMO_KERNEL=portable")
   endif()
 endforeach()
+
+# URDF visual geometry on the model's bodies (for pemo's animation page).
+pemo_add_gtest(test_urdf_visuals SOURCES test_urdf_visuals.cpp LIBS pemo::multibody)

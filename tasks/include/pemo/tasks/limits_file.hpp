@@ -15,7 +15,7 @@ namespace pemo::tasks {
 
 /// Model joint order; an infinite entry is a limit not checked.
 struct CheckedLimits {
-  LimitSet limits;              ///< position [rad | m], velocity [/s], effort [N m | N]
+  LimitSet limits;               ///< position [rad | m], velocity [/s], effort [N m | N]
   Eigen::VectorXd acceleration;  ///< [rad/s^2 | m/s^2]
   Eigen::VectorXd jerk;          ///< [rad/s^3 | m/s^3]
 };
