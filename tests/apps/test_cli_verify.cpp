@@ -229,27 +229,42 @@ TEST_F(CliVerify, SeesViolationsBetweenSamplesOfASampledOnlySolve) {
   EXPECT_GT(std::abs(t / step - std::round(t / step)), 0.02) << t << " is at a sample";
 }
 
+// Shoulder flexion by pi/2 in 1 s as one quintic at rest at both ends: peak |q''| =
+// 10 sqrt(3)/3 * pi/2 = 9.07 rad/s^2, and |q'''| = 60 * pi/2 = 94.2 rad/s^3 at both ends.
 TEST_F(CliVerify, LimitsFileAddsJerkAndAccelerationLimits) {
-  const auto out = dir / "limits";
-  ASSERT_EQ(
-      runPemo({"solve", (kArm / "joint_load.yaml").string(), "--out", out.string(), "--every", "0"})
-          .exitStatus,
-      0);
-  ASSERT_EQ(runPemo({"export", out.string()}).exitStatus, 0);
-  const auto yaml = (out / "joint_trajectory_1000hz.yaml").string();
-  const auto tight = write("tight.yaml", "limits:\n  elbow: {jerk: 0.5, acceleration: 1000}\n");
+  const std::string yaml = write("slow.yaml",
+                                 "joint_names: [shoulder_flexion, shoulder_abduction, elbow]\n"
+                                 "points:\n"
+                                 "  - positions: [-0.7853981633974483, 0, 0]\n"
+                                 "    velocities: [0, 0, 0]\n"
+                                 "    accelerations: [0, 0, 0]\n"
+                                 "    time_from_start: {sec: 0, nanosec: 0}\n"
+                                 "  - positions: [0.7853981633974483, 0, 0]\n"
+                                 "    velocities: [0, 0, 0]\n"
+                                 "    accelerations: [0, 0, 0]\n"
+                                 "    time_from_start: {sec: 1, nanosec: 0}\n");
+  EXPECT_TRUE(verifyJson({kUrdf, yaml}, 0)["max_violation"]["jerk"].is_null());
+  const auto tight = write("tight.yaml",
+                           "limits:\n  shoulder_flexion: {jerk: 90, acceleration: 9.1}\n"
+                           "  elbow: {jerk: 1}\n");
   const json v = verifyJson({kUrdf, yaml, "--limits", tight}, 1);
-  EXPECT_FALSE(v["max_violation"]["jerk"]["holds"].get<bool>());
-  EXPECT_EQ(v["max_violation"]["jerk"]["joint"], "elbow");
+  const json& jerk = v["max_violation"]["jerk"];
+  EXPECT_FALSE(jerk["holds"].get<bool>());
+  EXPECT_EQ(jerk["joint"], "shoulder_flexion");
+  EXPECT_NEAR(jerk["value"].get<double>(), 60 * M_PI / 2 / 90 - 1, 1e-9);
   EXPECT_TRUE(v["max_violation"]["acceleration"]["holds"].get<bool>());
-  EXPECT_TRUE(v["max_violation"]["velocity"]["holds"].get<bool>());
+  EXPECT_NEAR(v["max_violation"]["acceleration"]["value"].get<double>(),
+              10 * std::sqrt(3.0) / 3 * M_PI / 2 / 9.1 - 1, 1e-5);
   // A lower effort limit in the file replaces the URDF's.
-  const auto weak = write("weak.yaml", "limits:\n  elbow: {effort: 1}\n");
+  const auto weak = write("weak.yaml", "limits:\n  shoulder_flexion: {effort: 1}\n");
   const json w = verifyJson({kUrdf, yaml, "--limits", weak}, 1);
-  EXPECT_EQ(w["max_violation"]["torque"]["joint"], "elbow");
+  EXPECT_EQ(w["max_violation"]["torque"]["joint"], "shoulder_flexion");
   expectInvalid(
       {"verify", kUrdf, yaml, "--limits", write("bad.yaml", "limits:\n  elbow: {snap: 1}\n")},
       "snap");
+  expectInvalid(
+      {"verify", kUrdf, yaml, "--limits", write("knee.yaml", "limits:\n  knee: {jerk: 1}\n")},
+      "knee");
 }
 
 TEST_F(CliVerify, BadInputExitsTwoWithOneLine) {
