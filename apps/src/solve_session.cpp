@@ -108,8 +108,8 @@ std::string solveSummaryText(const tasks::Task& task, const tasks::TaskResult& r
     << printf1("%.2e", v.velocity.value) << ", torque " << printf1("%.2e", v.torque.value)
     << "; tolerance " << printf1("%.0e", tolerance) << ")\n";
   if (!result.solve.message.empty()) s << "  " << result.solve.message << "\n";
-  s << "  wrote " << outputs.dir << "/{summary.json, trajectory.csv, animation.html}, "
-    << outputs.figures.size() << " figures in " << outputs.dir << "/figures";
+  s << "  wrote " << outputs.dir << "/{summary.json, trajectory.csv}, " << outputs.figures.size()
+    << " figures in " << outputs.dir << "/figures";
   return s.str();
 }
 

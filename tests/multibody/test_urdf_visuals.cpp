@@ -18,6 +18,13 @@ using namespace pemo::multibody;
 
 const std::string kPanda = std::string(PEMO_ROBOTS_DIR) + "/panda.urdf";
 
+// The panda arm with its (mimic) fingers held closed.
+Model pandaArm() {
+  LoadOptions options;
+  options.locked = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};
+  return loadUrdf(kPanda, options);
+}
+
 // World pose of every link of `visuals` at q.
 std::map<std::string, Eigen::Isometry3d> linkPoses(const Model& model,
                                                    const std::vector<LinkVisual>& visuals,
@@ -67,8 +74,7 @@ TEST(UrdfVisuals, HeldJointsPlaceLinksAsIfTheyMovedThere) {
 }
 
 TEST(UrdfVisuals, ReadsShapesChildrenAndCentresOfMass) {
-  const Model model =
-      loadUrdf(kPanda, {{}, {{"panda_finger_joint1", 0}, {"panda_finger_joint2", 0}}});
+  const Model model = pandaArm();
   const auto visuals = loadUrdfVisuals(kPanda, model);
   EXPECT_EQ(visuals.front().link, "panda_link0");
   EXPECT_EQ(visuals.front().body, -1);
@@ -85,8 +91,7 @@ TEST(UrdfVisuals, ReadsShapesChildrenAndCentresOfMass) {
 }
 
 TEST(UrdfVisuals, ModelOfAnotherFileIsRefused) {
-  const Model model =
-      loadUrdf(kPanda, {{}, {{"panda_finger_joint1", 0}, {"panda_finger_joint2", 0}}});
+  const Model model = pandaArm();
   EXPECT_THROW(loadUrdfVisuals(std::string(PEMO_ROBOTS_DIR) + "/ur5_robot.urdf", model),
                pemo::InputError);
 }
