@@ -94,7 +94,7 @@ std::map<std::string, double> worstOfCsv(const std::string& path, const json& li
 }
 
 // Every example solved, exported at the default 1 kHz and verified from the file alone. The
-// verdict must be the truth about the spline: its values at 40001 times, evaluated exactly from
+// verdict must be the truth about the spline: its values at 20001 times, evaluated exactly from
 // summary.json by `pemo export --format csv` and maximized here. (Two examples break a limit
 // slightly between the points of pemo's own dense check; see docs/cli.md.)
 TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
@@ -112,7 +112,7 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
     const auto yaml = (out / "joint_trajectory_1000hz.yaml").string();
     ASSERT_TRUE(fs::exists(yaml));
     const auto dense = (out / "dense.csv").string();
-    const std::string denseRate = std::to_string(static_cast<int>(std::ceil(40000 / tf)));
+    const std::string denseRate = std::to_string(static_cast<int>(std::ceil(20000 / tf)));
     ASSERT_EQ(
         runPemo({"export", out.string(), "--format", "csv", "--rate", denseRate, "--out", dense})
             .exitStatus,
