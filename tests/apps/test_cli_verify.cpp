@@ -57,6 +57,20 @@ class CliVerify : public ::testing::Test {
     }
   }
 
+  // Shoulder flexion from -pi/4 to pi/4, at rest at both points (the others held at 0), reaching
+  // the second point at time_from_start {end}.
+  static std::string restToRest(const std::string& name, const std::string& end) {
+    return write(name,
+                 "joint_names: [shoulder_flexion, shoulder_abduction, elbow]\npoints:\n"
+                 "  - positions: [-0.7853981633974483, 0, 0]\n"
+                 "    velocities: [0, 0, 0]\n    accelerations: [0, 0, 0]\n"
+                 "    time_from_start: {sec: 0, nanosec: 0}\n"
+                 "  - positions: [0.7853981633974483, 0, 0]\n"
+                 "    velocities: [0, 0, 0]\n    accelerations: [0, 0, 0]\n"
+                 "    time_from_start: {" +
+                     end + "}\n");
+  }
+
   void expectInvalid(const std::vector<std::string>& args, const std::string& mentioned) {
     const auto r = runPemo(args);
     EXPECT_EQ(r.exitStatus, 2) << r.out << r.err;
@@ -156,17 +170,7 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
 // q_0), zero at both points: the limit is broken only between them.
 TEST_F(CliVerify, FindsATorqueViolationBetweenThePoints) {
   const double T = 0.15, delta = M_PI / 2;
-  const std::string yaml = write("between.yaml",
-                                 "joint_names: [shoulder_flexion, shoulder_abduction, elbow]\n"
-                                 "points:\n"
-                                 "  - positions: [-0.7853981633974483, 0, 0]\n"
-                                 "    velocities: [0, 0, 0]\n"
-                                 "    accelerations: [0, 0, 0]\n"
-                                 "    time_from_start: {sec: 0, nanosec: 0}\n"
-                                 "  - positions: [0.7853981633974483, 0, 0]\n"
-                                 "    velocities: [0, 0, 0]\n"
-                                 "    accelerations: [0, 0, 0]\n"
-                                 "    time_from_start: {sec: 0, nanosec: 150000000}\n");
+  const std::string yaml = restToRest("between.yaml", "sec: 0, nanosec: 150000000");
   const auto model = pemo::multibody::loadUrdf(kUrdf);
   pemo::multibody::Data data(model);
   pemo::multibody::computeMassMatrix(model, data, Eigen::Vector3d(0.0, 0.0, 0.0));
@@ -232,17 +236,7 @@ TEST_F(CliVerify, SeesViolationsBetweenSamplesOfASampledOnlySolve) {
 // Shoulder flexion by pi/2 in 1 s as one quintic at rest at both ends: peak |q''| =
 // 10 sqrt(3)/3 * pi/2 = 9.07 rad/s^2, and |q'''| = 60 * pi/2 = 94.2 rad/s^3 at both ends.
 TEST_F(CliVerify, LimitsFileAddsJerkAndAccelerationLimits) {
-  const std::string yaml = write("slow.yaml",
-                                 "joint_names: [shoulder_flexion, shoulder_abduction, elbow]\n"
-                                 "points:\n"
-                                 "  - positions: [-0.7853981633974483, 0, 0]\n"
-                                 "    velocities: [0, 0, 0]\n"
-                                 "    accelerations: [0, 0, 0]\n"
-                                 "    time_from_start: {sec: 0, nanosec: 0}\n"
-                                 "  - positions: [0.7853981633974483, 0, 0]\n"
-                                 "    velocities: [0, 0, 0]\n"
-                                 "    accelerations: [0, 0, 0]\n"
-                                 "    time_from_start: {sec: 1, nanosec: 0}\n");
+  const std::string yaml = restToRest("slow.yaml", "sec: 1, nanosec: 0");
   EXPECT_TRUE(verifyJson({kUrdf, yaml}, 0)["max_violation"]["jerk"].is_null());
   const auto tight = write("tight.yaml",
                            "limits:\n  shoulder_flexion: {jerk: 90, acceleration: 9.1}\n"
