@@ -4,7 +4,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "animation_page.hpp"
 #include "figures.hpp"
+#include "mesh_files.hpp"
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
 #include "summary_json.hpp"
@@ -71,6 +73,12 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
   const auto csv = (root / "trajectory.csv").string();
   writeFileAtomically(csv, trajectoryCsv(out.samples, joints));
   out.files.push_back(csv);
+  const auto page = (root / "animation.html").string();
+  writeAnimationPage(page,
+                     {task.model, result.trajectory, task.spec.limits.effort, task.spec.urdf,
+                      task.spec.name + " (" + task.spec.solver + ")", packageRoots({})},
+                     log);
+  out.files.push_back(page);
 
   const auto scripts = solutionFigures(joints, task.spec.limits, joints.front());
   for (const auto& script : scripts)
