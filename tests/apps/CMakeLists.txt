@@ -34,7 +34,5 @@ pemo_add_cli_test(test_cli_animate SOURCES test_cli_animate.cpp
                   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_animate pemo_cost_plugins)
 
-# The interpolants of `pemo verify`, compiled from apps/src.
-pemo_add_gtest(test_piecewise_motion SOURCES test_piecewise_motion.cpp
-               ${PROJECT_SOURCE_DIR}/apps/src/piecewise_motion.cpp LIBS Eigen3::Eigen)
-target_include_directories(test_piecewise_motion PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
+# The interpolants of `pemo verify`, from the tool's library.
+pemo_add_gtest(test_piecewise_motion SOURCES test_piecewise_motion.cpp LIBS pemo_app)
