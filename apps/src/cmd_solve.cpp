@@ -1,11 +1,15 @@
 // `pemo solve PROBLEM.yaml`: one problem file solved, verified and written out.
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "heap_policy.hpp"
 #include "pemo/core/exit_status.hpp"
+#include "run_control.hpp"
 #include "solve_session.hpp"
 
 namespace pemo::app {
@@ -24,12 +28,27 @@ void runSolve(const SolveArgs& args, Context& ctx) {
   if (!args.solver.empty()) overrides.push_back("solver.backend=" + args.solver);
   // Loading and solving validate everything before the output folder exists, so invalid input
   // leaves nothing behind.
+  setActivity("loading " + args.problem);
   auto task = loadProblem(args.problem, overrides, ctx);
+  testSignalAt("load");
+  const auto footprint = estimateSolveFootprint(task);
+  checkFitsAddressSpace(footprint);
   ctx.log.info("solving " + task.spec.name + " (" + task.spec.file + ") with " + task.spec.solver);
-  const auto options = progressOptions(task, ctx.log, args.every);
-  const auto result = tasks::solveTask(task, options, ctx.log);
+  auto options = progressOptions(task, ctx.log, args.every);
+  // max_wall_time counts from pemo's start: loading, every round and the figures share it.
+  const double limit = options.maxWallTime;
+  if (std::isfinite(limit)) options.maxWallTime = std::max(1e-3, limit - runElapsed());
+  setActivity("setting up and solving; the largest part is " + footprint.what);
+  auto result = tasks::solveTask(task, options, ctx.log);
+  markInterrupted(result);
+  if (result.solve.status == solvers::SolveStatus::TimeLimit)
+    result.solve.message =
+        "wall-time limit of " + std::to_string(limit) + " s reached (counted from pemo's start)";
   const std::string dir = args.out.empty() ? "out/" + task.spec.name : args.out;
-  const auto outputs = writeSolveOutputs(dir, task, result, ctx.log);
+  // The figures get what is left, plus the slack the limit allows (a second or 10 %) minus a
+  // margin for writing the summary after them.
+  const double slack = std::max(1.0, 0.1 * limit);
+  const auto outputs = writeSolveOutputs(dir, task, result, ctx.log, limit + 0.5 * slack);
   ctx.log.info(solveSummaryText(task, result, outputs));
   ctx.exitStatus = static_cast<int>(
       result.success(task.spec.verify.tolerance) ? ExitStatus::Solved : ExitStatus::NotSolved);

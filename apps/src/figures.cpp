@@ -1,32 +1,18 @@
 #include "figures.hpp"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <limits>
 #include <sstream>
 
-#include "pemo/core/atomic_file.hpp"
-
 namespace pemo::app {
 namespace {
-
-namespace fs = std::filesystem;
 
 std::string number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
-}
-
-std::string shellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
 }
 
 // Common preamble: SVG, no enhanced text (joint names have underscores), output overridable.
@@ -48,6 +34,11 @@ std::string header(const std::string& stem, const std::string& title, const std:
   return s.str();
 }
 
+// The data source of every curve: `csv`, every `every`-th row of it when decimated.
+std::string source(int every) {
+  return every > 1 ? "csv every " + std::to_string(every) + " " : "csv ";
+}
+
 std::string column(const std::string& name) {
   return "column(" + gnuplotString(name) + ")";
 }
@@ -63,7 +54,7 @@ std::string limitLine(double value, const std::string& style) {
 FigureScript normalized(const std::string& stem, const std::string& title,
                         const std::string& ylabel, const std::string& prefix,
                         const std::vector<std::string>& joints, const Eigen::VectorXd& limit,
-                        const std::string& csv) {
+                        const std::string& csv, int every) {
   std::ostringstream s;
   s << header(stem, title, "t [s]", ylabel) << "set yrange [-1.15:1.15]\n"
     << limitLine(1.0, "lc rgb 'black'") << limitLine(-1.0, "lc rgb 'black'")
@@ -73,9 +64,9 @@ FigureScript normalized(const std::string& stem, const std::string& title,
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const double max = limit(static_cast<Eigen::Index>(j));
     if (!std::isfinite(max) || max <= 0.0) continue;
-    s << (first ? "" : ", \\\n     ") << "csv using (column('t')):(" << column(prefix + joints[j])
-      << " / " << number(max) << ") with lines lw 2 lt " << j + 1 << " title "
-      << gnuplotString(joints[j]);
+    s << (first ? "" : ", \\\n     ") << source(every) << "using (column('t')):("
+      << column(prefix + joints[j]) << " / " << number(max) << ") with lines lw 2 lt " << j + 1
+      << " title " << gnuplotString(joints[j]);
     first = false;
   }
   if (first) s << "NaN notitle";  // no finite limit of this kind: an empty frame
@@ -85,12 +76,12 @@ FigureScript normalized(const std::string& stem, const std::string& title,
 
 FigureScript wrenchPart(const std::string& stem, const std::string& title,
                         const std::string& ylabel, const std::string& joint,
-                        const char* const (&components)[3], const std::string& csv) {
+                        const char* const (&components)[3], const std::string& csv, int every) {
   std::ostringstream s;
   s << header(stem, title, "t [s]", ylabel) << "csv = " << gnuplotString(csv) << "\n"
     << "plot ";
   for (int c = 0; c < 3; ++c) {
-    s << (c ? ", \\\n     " : "") << "csv using (column('t')):("
+    s << (c ? ", \\\n     " : "") << source(every) << "using (column('t')):("
       << column("wrench." + joint + "." + components[c]) << ") with lines lw 2 lt " << c + 1
       << " title " << gnuplotString(components[c]);
   }
@@ -99,7 +90,7 @@ FigureScript wrenchPart(const std::string& stem, const std::string& title,
 }
 
 FigureScript angles(const std::vector<std::string>& joints, const tasks::LimitSet& limits,
-                    const std::string& csv) {
+                    const std::string& csv, int every) {
   const std::string stem = "joint_angles";
   std::ostringstream s;
   s << header(stem, "Joint angles and their limits (dashed)", "t [s]", "q [rad]");
@@ -121,8 +112,9 @@ FigureScript angles(const std::vector<std::string>& joints, const tasks::LimitSe
   s << "csv = " << gnuplotString(csv) << "\n"
     << "plot ";
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    s << (j ? ", \\\n     " : "") << "csv using (column('t')):(" << column("q." + joints[j])
-      << ") with lines lw 2 lt " << j + 1 << " title " << gnuplotString(joints[j]);
+    s << (j ? ", \\\n     " : "") << source(every) << "using (column('t')):("
+      << column("q." + joints[j]) << ") with lines lw 2 lt " << j + 1 << " title "
+      << gnuplotString(joints[j]);
   }
   s << "\n";
   return {stem, s.str()};
@@ -139,19 +131,19 @@ std::string gnuplotString(const std::string& text) {
 std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints,
                                           const tasks::LimitSet& limits,
                                           const std::string& wrenchJoint,
-                                          const std::string& csvPath) {
+                                          const std::string& csvPath, int every) {
   static const char* const kForces[3] = {"fx", "fy", "fz"};
   static const char* const kMoments[3] = {"mx", "my", "mz"};
   return {
       normalized("torque_normalized", "Normalized motor torques", "τ / τ_max [-]", "tau.", joints,
-                 limits.effort, csvPath),
+                 limits.effort, csvPath, every),
       normalized("velocity_normalized", "Normalized joint velocities", "q̇ / q̇_max [-]", "qd.",
-                 joints, limits.velocity, csvPath),
+                 joints, limits.velocity, csvPath, every),
       wrenchPart("wrench_forces", "Coupling forces of joint " + wrenchJoint + " (its frame)",
-                 "f [N]", wrenchJoint, kForces, csvPath),
+                 "f [N]", wrenchJoint, kForces, csvPath, every),
       wrenchPart("wrench_moments", "Coupling moments of joint " + wrenchJoint + " (its frame)",
-                 "m [N m]", wrenchJoint, kMoments, csvPath),
-      angles(joints, limits, csvPath),
+                 "m [N m]", wrenchJoint, kMoments, csvPath, every),
+      angles(joints, limits, csvPath, every),
   };
 }
 
@@ -169,51 +161,6 @@ FigureScript performanceProfileFigure(const std::vector<std::string>& solvers,
       << ") with steps lw 2 lt " << i + 1 << " title " << gnuplotString(solvers[i]);
   s << "\n";
   return {stem, s.str()};
-}
-
-std::vector<std::string> renderFigures(const std::string& dir,
-                                       const std::vector<FigureScript>& figures, Log& log) {
-  const char* custom = std::getenv("PEMO_GNUPLOT");
-  const std::string gnuplot = (custom && *custom) ? custom : "gnuplot";
-  for (const auto& figure : figures)
-    writeFileAtomically((fs::path(dir) / (figure.stem + ".gp")).string(), figure.script);
-  std::vector<std::string> made;
-  for (const auto& figure : figures) {
-    const fs::path script = fs::path(dir) / (figure.stem + ".gp");
-    // gnuplot writes a temporary name that we rename, so no reader sees half an SVG.
-    const std::string temporary = "." + figure.stem + ".svg.tmp";
-    const std::string command = "cd " + shellQuote(dir) + " && " + shellQuote(gnuplot) + " -e " +
-                                shellQuote("outfile='" + temporary + "'") + " " +
-                                shellQuote(figure.stem + ".gp") + " 2>&1";
-    std::string output;
-    int status = -1;
-    if (FILE* pipe = ::popen(command.c_str(), "r")) {
-      char buffer[512];
-      while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
-      status = ::pclose(pipe);
-    }
-    const fs::path produced = fs::path(dir) / temporary;
-    const bool ok = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
-                    fs::exists(produced) && fs::file_size(produced) > 0;
-    if (!ok) {
-      std::error_code ignored;
-      fs::remove(produced, ignored);
-      const bool missing = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 127;
-      std::string reason = missing ? gnuplot + " not found" : gnuplot + " failed";
-      const auto firstLine = output.substr(0, output.find('\n'));
-      if (!missing && !firstLine.empty()) reason += " (" + firstLine + ")";
-      if (missing) {  // the same for every other figure; their scripts are written
-        log.warn(reason + "; figures not drawn, their gnuplot scripts are in " + dir);
-        break;
-      }
-      log.warn(reason + "; kept " + script.string() + " to draw " + figure.stem + ".svg by hand");
-      continue;
-    }
-    const fs::path svg = fs::path(dir) / (figure.stem + ".svg");
-    fs::rename(produced, svg);
-    made.push_back(svg.string());
-  }
-  return made;
 }
 
 }  // namespace pemo::app

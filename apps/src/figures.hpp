@@ -4,6 +4,8 @@
 /// The figures of a solution, as gnuplot scripts kept next to their SVGs so users can restyle
 /// them, and the runner that renders any such script.
 
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -22,22 +24,45 @@ struct FigureScript {
 /// The figures of one solution read from `csvPath` (relative to the figure folder):
 /// normalized torques and velocities with the ±1 limit lines (paper Figs. 4, 6, 8), forces and
 /// moments of `wrenchJoint`'s wrench (Figs. 5, 7, 9), joint angles with their limits. Joints
-/// whose limit of a kind is infinite are left out of that kind's normalized plot.
+/// whose limit of a kind is infinite are left out of that kind's normalized plot. With
+/// `every` > 1 the curves use every `every`-th row only (figureDecimation()).
 std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints,
                                           const tasks::LimitSet& limits,
                                           const std::string& wrenchJoint,
-                                          const std::string& csvPath = "../trajectory.csv");
+                                          const std::string& csvPath = "../trajectory.csv",
+                                          int every = 1);
+
+/// Row step that leaves at most kFigurePoints points per curve of a CSV with `rows` rows: an
+/// SVG 900 pixels wide shows no more, and gnuplot reads the whole CSV once per curve.
+int figureDecimation(int rows);
+inline constexpr int kFigurePoints = 2000;
 
 /// The Dolan-Moré performance profile of `solvers` read from `csvPath` (columns tau and one
 /// per solver, see performanceProfileCsv()).
 FigureScript performanceProfileFigure(const std::vector<std::string>& solvers,
                                       const std::string& csvPath);
 
-/// Writes every script as `<dir>/<stem>.gp` and runs gnuplot on it from `dir` (the executable
-/// is `gnuplot`, or $PEMO_GNUPLOT). Returns the paths of the SVGs made. A missing or failing
-/// gnuplot is a warning, never an error: the scripts stay for the user to run.
-std::vector<std::string> renderFigures(const std::string& dir,
-                                       const std::vector<FigureScript>& figures, Log& log);
+/// Bounds of renderFigures().
+struct RenderLimits {
+  double timeoutSeconds = 60.0;  ///< for all figures together; gnuplot is killed after it [s]
+  std::function<bool()> stop;    ///< polled while gnuplot runs; true kills it
+  bool writeScripts = true;      ///< false: the caller has written `<dir>/<stem>.gp` itself
+};
+
+/// What renderFigures() drew and what not.
+struct FigureRun {
+  std::vector<std::string> made;     ///< paths of the SVGs drawn
+  std::vector<std::string> missing;  ///< stems of the figures not drawn
+  std::string reason;                ///< why not (empty when all were drawn)
+  bool stopped = false;              ///< limits.stop said so while gnuplot ran
+};
+
+/// Writes every script as `<dir>/<stem>.gp` and draws them all with one gnuplot process run
+/// from `dir` (the executable is `gnuplot`, or $PEMO_GNUPLOT), each SVG through a temporary
+/// name. A missing, failing or slow gnuplot is a warning, never an error: the scripts stay for
+/// the user to run.
+FigureRun renderFigures(const std::string& dir, const std::vector<FigureScript>& figures, Log& log,
+                        const RenderLimits& limits = {});
 
 /// `text` as a single-quoted gnuplot string literal.
 std::string gnuplotString(const std::string& text);

@@ -1,5 +1,6 @@
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,8 @@
 #include "pemo/core/error.hpp"
 #include "pemo/core/exit_status.hpp"
 #include "pemo/core/version.hpp"
+#include "pemo/tasks/cost_plugin_search.hpp"
+#include "run_control.hpp"
 
 namespace {
 
@@ -27,6 +30,7 @@ int usageError(pemo::Log& log, const std::string& message) {
 
 int main(int argc, char** argv) {
   pemo::app::keepSolverWorkspaceMapped();
+  pemo::app::installInterruptHandlers();
   pemo::app::Context ctx;
   CLI::App app{
       "pemo - optimal point-to-point motions of robot arms (Projection Equation, "
@@ -43,6 +47,8 @@ int main(int argc, char** argv) {
     ctx.log.setVerbosity(quiet     ? pemo::Verbosity::Quiet
                          : verbose ? pemo::Verbosity::Verbose
                                    : pemo::Verbosity::Normal);
+    for (const auto& dir : pemo::tasks::missingSearchDirs(ctx.pluginPaths))
+      ctx.log.warn("--plugin-path " + dir + ": no such folder; not searched");
   });
   for (const auto registerCommand : kCommands) registerCommand(app, ctx);
 
@@ -52,9 +58,15 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return usageError(ctx.log, e.what());
+  } catch (const pemo::app::InterruptedWrite& e) {
+    ctx.log.error(e.what());
+    return static_cast<int>(pemo::ExitStatus::NotSolved);
   } catch (const pemo::Error& e) {
     ctx.log.error(e.what());
     return static_cast<int>(pemo::exitStatusFor(e));
+  } catch (const std::bad_alloc&) {
+    ctx.log.error("out of memory while " + pemo::app::activity() + "; nothing was written");
+    return static_cast<int>(pemo::ExitStatus::Internal);
   } catch (const std::exception& e) {
     ctx.log.error(std::string("internal: ") + e.what());
     return static_cast<int>(pemo::ExitStatus::Internal);

@@ -1,12 +1,15 @@
 #include "solve_session.hpp"
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 
 #include "figures.hpp"
-#include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
+#include "pemo/core/result_stage.hpp"
+#include "run_control.hpp"
 #include "summary_json.hpp"
 #include "trajectory_csv.hpp"
 
@@ -32,9 +35,10 @@ tasks::Task loadProblem(const std::string& path, const std::vector<std::string>&
 
 solvers::SolverOptions progressOptions(const tasks::Task& task, Log& log, int every) {
   solvers::SolverOptions options = task.spec.solverOptions;
-  if (every <= 0) return options;
   options.onIteration = [&log, every](const solvers::IterationInfo& info) {
-    if (info.iteration % every == 0) {
+    testSignalAt("solve");
+    if (interruptSignal() != 0) return false;
+    if (every > 0 && info.iteration % every == 0) {
       char line[160];
       std::snprintf(line, sizeof line, "iter %5d  objective %+.8e  violation %.2e  %.3f s",
                     info.iteration, info.objective, info.maxViolation, info.elapsed);
@@ -45,40 +49,89 @@ solvers::SolverOptions progressOptions(const tasks::Task& task, Log& log, int ev
   return options;
 }
 
+void markInterrupted(tasks::TaskResult& result) {
+  const int signal = interruptSignal();
+  if (signal == 0 || result.solve.status != solvers::SolveStatus::UserStop) return;
+  result.solve.status = solvers::SolveStatus::Interrupted;
+  result.solve.message = "interrupted by " + signalName(signal) + "; the last iterate is kept";
+}
+
 int denseGridPoints(const tasks::TaskSpec& spec) {
   return spec.verify.density * (spec.trajectory.samples - 1) + 1;
 }
 
 SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
-                               const tasks::TaskResult& result, Log& log) {
+                               const tasks::TaskResult& result, Log& log, double figureDeadline) {
   SolveOutputs out;
-  out.dir = dir;
-  const fs::path root(dir);
-  const fs::path figureDir = root / "figures";
-  std::error_code error;
-  fs::create_directories(figureDir, error);
-  if (error) throw InputError(dir + ": cannot create the output folder (" + error.message() + ")");
-
   const auto joints = task.model.jointNames();
-  out.samples = tasks::sampleSolution(task.model, result.trajectory, denseGridPoints(task.spec));
-
-  const auto summary = (root / "summary.json").string();
-  writeFileAtomically(
-      summary,
-      summaryJson(task, result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
-          "\n");
-  out.files.push_back(summary);
-  const auto csv = (root / "trajectory.csv").string();
-  writeFileAtomically(csv, trajectoryCsv(out.samples, joints));
-  out.files.push_back(csv);
-
-  const auto scripts = solutionFigures(joints, task.spec.limits, joints.front());
+  const int rows = denseGridPoints(task.spec);
+  const auto columns = 1 + 10 * joints.size();
+  setActivity("sampling the dense grid (" + std::to_string(rows) + " points x " +
+              std::to_string(columns) + " columns)");
+  out.samples = tasks::sampleSolution(task.model, result.trajectory, rows);
+  setActivity("formatting trajectory.csv (" + std::to_string(rows) + " rows x " +
+              std::to_string(columns) + " columns)");
+  // The files of the result; summary.json comes last, once the figures are known.
+  std::vector<OutputFile> files;
+  files.push_back({"trajectory.csv", trajectoryCsv(out.samples, joints)});
+  const auto scripts = solutionFigures(joints, task.spec.limits, joints.front(),
+                                       "../trajectory.csv", figureDecimation(rows));
   for (const auto& script : scripts)
-    out.files.push_back((figureDir / (script.stem + ".gp")).string());
-  for (const auto& svg : renderFigures(figureDir.string(), scripts, log)) {
-    out.files.push_back(svg);
-    out.figures.push_back(fs::path(svg).filename().string());
+    files.push_back({"figures/" + script.stem + ".gp", script.script});
+
+  setActivity("writing " + dir);
+  // A signal before the write began was the solve's; only one that arrives now abandons it.
+  const bool solveInterrupted = interruptSignal() != 0;
+  const auto checkSignal = [&] {
+    if (!solveInterrupted) throwIfInterrupted(dir);
+  };
+  ResultStage stage(dir, newRunId(), [&](bool first) {
+    if (first) log.info("waiting: another pemo is writing " + dir);
+    checkSignal();
+  });
+  out.dir = dir;
+  out.runId = stage.runId();
+  stage.createFolder("figures");
+  for (const auto& file : files) {
+    stage.write(file.name, file.content);
+    out.files.push_back((fs::path(dir) / file.name).string());
+    testSignalAt("write");
+    checkSignal();
   }
+
+  RenderLimits limits;
+  limits.timeoutSeconds = std::isfinite(figureDeadline) ? figureDeadline - runElapsed() : 60.0;
+  limits.writeScripts = false;
+  const auto drawStart = std::chrono::steady_clock::now();
+  limits.stop = [&] {
+    // The test signal comes once gnuplot has surely started, so that it is gnuplot that ends.
+    if (std::chrono::steady_clock::now() - drawStart > std::chrono::milliseconds(300))
+      testSignalAt("figures");
+    return !solveInterrupted && interruptSignal() != 0;
+  };
+  const auto figures = renderFigures(stage.path("figures"), scripts, log, limits);
+  checkSignal();
+  for (const auto& svg : figures.made) {
+    const auto name = fs::path(svg).filename().string();
+    stage.adopt("figures/" + name);
+    out.files.push_back((fs::path(dir) / "figures" / name).string());
+    out.figures.push_back(name);
+  }
+  out.missingFigures = figures.missing;
+
+  auto summary = summaryJson(task, result);
+  summary["run_id"] = out.runId;
+  summary["trajectory_csv"] = {{"rows", out.samples.numPoints()}, {"columns", columns}};
+  summary["figures"] = {{"drawn", out.figures},
+                        {"missing", figures.missing},
+                        {"reason", figures.missing.empty() ? Json(nullptr) : Json(figures.reason)}};
+  stage.write("summary.json",
+              summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  out.files.push_back((fs::path(dir) / "summary.json").string());
+  checkSignal();
+  stage.commit();
+  out.files.push_back((fs::path(dir) / ResultStage::kManifest).string());
+  setActivity("finishing");
   return out;
 }
 

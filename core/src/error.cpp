@@ -14,6 +14,8 @@ const char* toString(ErrorCategory category) {
       return "plugin";
     case ErrorCategory::Solver:
       return "solver";
+    case ErrorCategory::Io:
+      return "io";
     case ErrorCategory::Internal:
       return "internal";
   }
@@ -26,6 +28,8 @@ ExitStatus exitStatusFor(ErrorCategory category) {
     case ErrorCategory::Input:
     case ErrorCategory::Plugin:
       return ExitStatus::InvalidInput;
+    case ErrorCategory::Io:
+      return ExitStatus::OutputError;
     case ErrorCategory::Solver:
     case ErrorCategory::Internal:
       return ExitStatus::Internal;

@@ -20,6 +20,8 @@ const char* toString(SolveStatus status) {
       return "evaluation_error";
     case SolveStatus::UserStop:
       return "user_stop";
+    case SolveStatus::Interrupted:
+      return "interrupted";
     case SolveStatus::InvalidProblem:
       return "invalid_problem";
   }

@@ -108,6 +108,15 @@ std::vector<std::string> costPluginSearchDirs(const PluginSearchPaths& paths) {
   return dirs;
 }
 
+std::vector<std::string> missingSearchDirs(const std::vector<std::string>& dirs) {
+  std::vector<std::string> missing;
+  for (const auto& dir : dirs) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) missing.push_back(dir);
+  }
+  return missing;
+}
+
 std::optional<std::string> findCostPlugin(const std::string& nameOrPath,
                                           const PluginSearchPaths& paths) {
   if (nameOrPath.empty()) return std::nullopt;

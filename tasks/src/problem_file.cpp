@@ -351,6 +351,7 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) +
                      ": not valid YAML: " + yamlErrorText(e));
   }
+  rejectDuplicateKeys(text, path);
   for (const auto& o : overrides) applyOverride(root, o, path);
   const YamlView top(root, path, "");
   if (!root.IsMap())
@@ -371,8 +372,13 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(urdf, ec);
   spec.urdf = ec ? urdf.string() : canonical.string();
-  if (ec || !fs::is_regular_file(spec.urdf, ec))
-    m["urdf"].fail("no such file: " + spec.urdf + (ec ? " (" + ec.message() + ")" : ""));
+  const auto status = fs::status(spec.urdf, ec);
+  if (status.type() == fs::file_type::not_found) m["urdf"].fail("no such file: " + spec.urdf);
+  if (ec) m["urdf"].fail("cannot read " + spec.urdf + " (" + ec.message() + ")");
+  if (status.type() == fs::file_type::directory)
+    m["urdf"].fail(spec.urdf + " is a folder, not a URDF file");
+  if (status.type() != fs::file_type::regular)
+    m["urdf"].fail(spec.urdf + " is not a regular file (a device, pipe or socket)");
   out.model = multibody::loadUrdf(spec.urdf, spec.load);
   const auto& model = out.model;
 

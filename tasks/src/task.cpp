@@ -1,6 +1,8 @@
 #include "pemo/tasks/task.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <sstream>
@@ -76,6 +78,10 @@ bool TaskResult::success(double tolerance) const {
 }
 
 TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&start] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const TaskSpec& spec = task.spec;
   auto solver = solvers::makeSolver(spec.solver);
   solver->checkOptions(options);
@@ -111,7 +117,11 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
           problem.multipliersFrom(*previous, result.solve.constraintMultipliers);
       dual.boundMultipliers = result.solve.boundMultipliers;
     }
-    result.solve = solver->solve(problem, options, dual);
+    // Set-up, every round and its verification share one wall-time budget.
+    solvers::SolverOptions roundOptions = options;
+    if (std::isfinite(options.maxWallTime))
+      roundOptions.maxWallTime = std::max(1e-3, options.maxWallTime - elapsed());
+    result.solve = solver->solve(problem, roundOptions, dual);
     result.rounds = round + 1;
     result.constraintSamples = static_cast<int>(problem.sampleTaus().size());
     result.iterations += result.solve.iterations;
@@ -127,6 +137,12 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violations.empty())
       break;
+    if (elapsed() >= options.maxWallTime) {  // a refinement round is due but there is no time
+      result.solve.status = solvers::SolveStatus::TimeLimit;
+      result.solve.message = "wall-time limit of " + std::to_string(options.maxWallTime) +
+                             " s reached before refinement round " + std::to_string(round + 2);
+      break;
+    }
     const auto added =
         refinementRows(result.verification.violations, problem, K, spec.verify.density);
     if (added.empty()) break;

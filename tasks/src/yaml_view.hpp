@@ -58,6 +58,10 @@ inline constexpr double kMaxMagnitude = 1e9;
 /// Returns false if the text is neither.
 bool parseNumberExpression(const std::string& text, double& value);
 
+/// Throws InputError "file:line: key.path: duplicate key (first at line N)" for the first
+/// key that a mapping of `text` (valid YAML) holds twice; yaml-cpp itself keeps the first.
+void rejectDuplicateKeys(const std::string& text, const std::string& file);
+
 /// What a yaml-cpp exception says, in words a user can act on.
 std::string yamlErrorText(const YAML::Exception& error);
 

@@ -11,7 +11,7 @@ endfunction()
 pemo_add_cli_test(test_cli_basics SOURCES test_cli_basics.cpp)
 
 # Output writers of `pemo solve/paper/bench`, compiled from apps/src and tested on synthetic data.
-set(pemo_app_writers trajectory_csv figures bench_stats solution_metrics paper_claims report)
+set(pemo_app_writers trajectory_csv figures figure_render child_process bench_stats solution_metrics paper_claims report)
 list(TRANSFORM pemo_app_writers PREPEND ${PROJECT_SOURCE_DIR}/apps/src/)
 list(TRANSFORM pemo_app_writers APPEND .cpp)
 pemo_add_gtest(test_outputs SOURCES test_outputs.cpp ${pemo_app_writers} LIBS pemo::tasks)
@@ -27,3 +27,11 @@ add_dependencies(test_cli_solve_errors pemo_cost_plugins)
 # `pemo inspect` / `pemo dynamics` ("urdf" helper).
 pemo_add_cli_test(test_cli_multibody SOURCES test_cli_multibody.cpp
                   LIBS pemo::multibody nlohmann_json::nlohmann_json)
+
+# `pemo solve` under faults: failing writes, signals, concurrent runs, memory and time limits.
+pemo_add_cli_test(test_cli_result_faults SOURCES test_cli_result_faults.cpp
+                  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_result_faults pemo_cost_plugins)
+if(PEMO_SANITIZED)
+  target_compile_definitions(test_cli_result_faults PRIVATE PEMO_SANITIZED)
+endif()

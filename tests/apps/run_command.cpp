@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,13 +27,14 @@ std::string slurp(const std::filesystem::path& path) {
 
 }  // namespace
 
-CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir) {
-  static int counter = 0;
+CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir,
+                      const std::string& shellPrefix) {
+  static std::atomic<int> counter{0};
   const auto base = std::filesystem::temp_directory_path() /
                     ("pemo_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::string command;
   if (!workDir.empty()) command += "cd " + quote(workDir) + " && ";
-  command += quote(PEMO_EXECUTABLE);
+  command += shellPrefix + quote(PEMO_EXECUTABLE);
   for (const auto& arg : args) command += " " + quote(arg);
   command +=
       " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err") + " </dev/null";

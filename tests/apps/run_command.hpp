@@ -12,8 +12,11 @@ struct CommandResult {
   std::string err;  ///< standard error
 };
 
-/// Runs the built pemo binary with `args` (each shell-quoted), in `workDir` when given.
-CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir = "");
+/// Runs the built pemo binary with `args` (each shell-quoted), in `workDir` when given, after
+/// `shellPrefix` (shell text such as "ulimit -v 300000 && " or "VAR=value "). Safe to call
+/// from several threads at once.
+CommandResult runPemo(const std::vector<std::string>& args, const std::string& workDir = "",
+                      const std::string& shellPrefix = "");
 
 /// Number of lines in `text` (a trailing newline does not start a new line).
 int lineCount(const std::string& text);

@@ -11,6 +11,7 @@ enum class ErrorCategory {
   Input,     ///< a file, option or value given by the user is invalid
   Plugin,    ///< a cost plugin could not be found, loaded, created or evaluated
   Solver,    ///< a solver backend failed in a way that is not a normal solve status
+  Io,        ///< an output could not be written (disk full, read-only, no permission)
   Internal,  ///< a bug in pemo
 };
 
@@ -45,6 +46,13 @@ class InputError : public Error {
 class PluginError : public Error {
  public:
   explicit PluginError(const std::string& message) : Error(ErrorCategory::Plugin, message) {}
+};
+
+/// Writing an output failed for a reason of the file system, not of the input: the message
+/// names the file and the system's reason (e.g. "No space left on device").
+class IoError : public Error {
+ public:
+  explicit IoError(const std::string& message) : Error(ErrorCategory::Io, message) {}
 };
 
 /// A solver backend failed outside its normal status reporting.

@@ -16,11 +16,12 @@ enum class SolveStatus {
   NumericalError,   ///< NaN/Inf in an evaluation, or the backend failed numerically
   EvaluationError,  ///< an evaluation threw a pemo::Error (e.g. a cost plugin failed)
   UserStop,         ///< the iteration callback returned false
+  Interrupted,      ///< the callback stopped the solve for a SIGINT/SIGTERM (set by the caller)
   InvalidProblem,   ///< the problem was rejected before or by the backend
 };
 
 /// "solved", "acceptable", "iteration_limit", "time_limit", "infeasible", "numerical_error",
-/// "evaluation_error", "user_stop", "invalid_problem".
+/// "evaluation_error", "user_stop", "interrupted", "invalid_problem".
 const char* toString(SolveStatus status);
 
 /// How often the backend asked for each quantity, and how often the problem's hooks actually

@@ -29,6 +29,10 @@ bool isCostPluginPath(const std::string& nameOrPath);
 /// The folders searched for bare names, in order, without duplicates or missing folders.
 std::vector<std::string> costPluginSearchDirs(const PluginSearchPaths& paths);
 
+/// The folders of @p dirs that do not exist (or are not folders): costPluginSearchDirs() skips
+/// them, and a user who named one on the command line should hear of it.
+std::vector<std::string> missingSearchDirs(const std::vector<std::string>& dirs);
+
 /// The file to load for @p nameOrPath: a path is returned as given (relative ones resolved
 /// against problemDir when set), existing or not, so loading it reports what is wrong; a bare
 /// name is the first `pemo_cost_<name>.so` in costPluginSearchDirs(), or nullopt.

@@ -53,7 +53,9 @@ struct TaskResult {
 };
 
 /// Solves `task` with its backend (task.spec.solver) and `options` (task.spec.solverOptions
-/// with the caller's callback, usually). Never throws for a solver failure: the status says it.
+/// with the caller's callback, usually). options.maxWallTime bounds all rounds together; a
+/// refinement round that is due when it has run out ends the solve with status TimeLimit.
+/// Never throws for a solver failure: the status says it.
 /// @throws pemo::InputError for an unknown backend or options it rejects.
 TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log);
 

@@ -1,0 +1,226 @@
+// `pemo solve` under faults (docs/robustness.md, "Writing a result"): a failing write, a
+// signal in every phase, concurrent runs into one folder, an address-space limit, a wall-time
+// limit. After each, the output folder holds a complete, self-consistent result (every file of
+// its manifest with its size, one run id, as many CSV rows as summary.json says) or the
+// previous one, and nothing stray lies beside it.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "pemo/core/atomic_file.hpp"
+#include "pemo/core/result_stage.hpp"
+#include "run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using pemo::test::lineCount;
+using pemo::test::runPemo;
+
+class CliResultFaults : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root = fs::temp_directory_path() /
+           ("pemo_result_faults_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root);
+    fs::create_directories(root);
+    out = root / "result";
+  }
+  void TearDown() override { fs::remove_all(root); }
+
+  // A cheap solve: a few iterations of the paper's joint-load task on a coarse grid.
+  std::vector<std::string> solveArgs(const std::vector<std::string>& extra = {}) const {
+    std::vector<std::string> args{
+        "solve",
+        (fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm" / "joint_load.yaml").string(),
+        "--every",
+        "0",
+        "--set",
+        "trajectory.samples=20",
+        "--set",
+        "verify.refine=false",
+        "--set",
+        "solver.options.max_iterations=5",
+        "--out",
+        out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
+
+  // Checks that `out` is one complete result and returns its run id.
+  std::string completeResult() const {
+    std::string runId;
+    const auto files = pemo::readResultManifest(out.string(), &runId);
+    EXPECT_FALSE(runId.empty()) << "no manifest in " << out;
+    std::set<std::string> listed{pemo::ResultStage::kManifest};
+    for (const auto& [bytes, name] : files) {
+      listed.insert(name);
+      std::error_code ec;
+      EXPECT_EQ(fs::file_size(out / name, ec), bytes) << name << " " << ec.message();
+    }
+    for (const auto& entry : fs::recursive_directory_iterator(out))
+      if (entry.is_regular_file())
+        EXPECT_TRUE(listed.count(fs::relative(entry.path(), out).string()))
+            << "not in the manifest: " << entry.path();
+    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary.at("run_id").get<std::string>(), runId);
+    std::ifstream csv(out / "trajectory.csv");
+    int lines = 0;
+    for (std::string line; std::getline(csv, line);) ++lines;
+    EXPECT_EQ(lines - 1, summary.at("trajectory_csv").at("rows").get<int>());
+    for (const auto& svg : summary.at("figures").at("drawn"))
+      EXPECT_TRUE(listed.count("figures/" + svg.get<std::string>())) << svg;
+    const auto drawn = summary.at("figures").at("drawn").size();
+    const auto missing = summary.at("figures").at("missing").size();
+    EXPECT_EQ(drawn + missing, 5u);
+    return runId;
+  }
+
+  // Nothing beside the result folder but the folder and its lock file.
+  void expectNoStrays() const {
+    for (const auto& entry : fs::directory_iterator(root)) {
+      const auto name = entry.path().filename().string();
+      EXPECT_TRUE(name == "result" || name == ".result.lock") << "stray: " << entry.path();
+    }
+  }
+
+  fs::path root, out;
+};
+
+TEST_F(CliResultFaults, AResultIsCompleteAndASecondRunReplacesItWhole) {
+  const auto first = runPemo(solveArgs(), root.string());
+  ASSERT_TRUE(first.exitStatus == 0 || first.exitStatus == 1) << first.err;
+  const auto firstId = completeResult();
+  pemo::writeFileAtomically((out / "notes.txt").string(), "mine");  // a user's file
+  const auto second = runPemo(solveArgs(), root.string());
+  ASSERT_TRUE(second.exitStatus == 0 || second.exitStatus == 1) << second.err;
+  EXPECT_NE(completeResult(), firstId);
+  EXPECT_EQ(pemo::readTextFile((out / "notes.txt").string()), "mine");
+  expectNoStrays();
+}
+
+TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
+  // Into a folder that does not exist: nothing is left.
+  const auto fresh = runPemo(solveArgs(), root.string(), "PEMO_TEST_FAIL_WRITE=1 ");
+  EXPECT_EQ(fresh.exitStatus, 4) << fresh.err;
+  EXPECT_FALSE(fs::exists(out));
+  expectNoStrays();
+
+  ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
+  const auto previous = completeResult();
+  // The CSV, five scripts, summary.json and the manifest: every one of them fails in turn.
+  for (int n = 1; n <= 8; ++n) {
+    SCOPED_TRACE("write " + std::to_string(n));
+    const auto r = runPemo(solveArgs(), root.string(),
+                           "PEMO_TEST_FAIL_WRITE=" + std::to_string(n) + " PEMO_GNUPLOT=false ");
+    EXPECT_EQ(r.exitStatus, 4) << r.err;
+    EXPECT_EQ(lineCount(r.err.substr(r.err.find("error: "))), 1) << r.err;
+    EXPECT_NE(r.err.find("error: " + out.string() + "/"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+    EXPECT_EQ(completeResult(), previous);
+    expectNoStrays();
+  }
+}
+
+TEST_F(CliResultFaults, AReadOnlyParentIsAnIoErrorNamingIt) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
+  fs::permissions(root, fs::perms::owner_read | fs::perms::owner_exec);
+  const auto r = runPemo(solveArgs(), "/");
+  fs::permissions(root, fs::perms::owner_all);
+  EXPECT_EQ(r.exitStatus, 4) << r.err;
+  EXPECT_NE(r.err.find(root.string()), std::string::npos) << r.err;
+}
+
+TEST_F(CliResultFaults, ASignalWhileSolvingWritesTheLastIterateAsInterrupted) {
+  for (const char* phase : {"load", "solve"}) {
+    SCOPED_TRACE(phase);
+    const auto r =
+        runPemo(solveArgs(), root.string(), std::string("PEMO_TEST_SIGNAL_AT=") + phase + " ");
+    EXPECT_EQ(r.exitStatus, 1) << r.err;
+    completeResult();
+    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary.at("status"), "interrupted");
+    EXPECT_NE(summary.at("message").get<std::string>().find("SIGTERM"), std::string::npos);
+    EXPECT_EQ(summary.at("spline").at("coefficients").size(), 3u);
+    expectNoStrays();
+  }
+}
+
+TEST_F(CliResultFaults, ASignalWhileWritingKeepsThePreviousResultAndEndsGnuplot) {
+  ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
+  const auto previous = completeResult();
+  // A gnuplot that would run for a minute, to show that it ends with pemo.
+  const auto slow = root / "slow_gnuplot.sh";
+  const auto pidFile = root / "gnuplot.pid";
+  pemo::writeFileAtomically(slow.string(),
+                            "#!/bin/sh\necho $$ > '" + pidFile.string() + "'\nexec sleep 60\n");
+  fs::permissions(slow, fs::perms::owner_all);
+  for (const char* phase : {"write", "figures"}) {
+    SCOPED_TRACE(phase);
+    fs::remove(pidFile);
+    const auto started = std::chrono::steady_clock::now();
+    const auto r = runPemo(
+        solveArgs(), root.string(),
+        std::string("PEMO_TEST_SIGNAL_AT=") + phase + " PEMO_GNUPLOT='" + slow.string() + "' ");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+              30.0);
+    EXPECT_EQ(r.exitStatus, 1) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("interrupted by SIGTERM while writing"), std::string::npos) << r.err;
+    EXPECT_EQ(completeResult(), previous);
+    if (std::string(phase) == "figures") {
+      for (int i = 0; i < 50 && !fs::exists(pidFile); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::ifstream in(pidFile);
+      pid_t child = 0;
+      if (in >> child) EXPECT_NE(::kill(child, 0), 0) << "gnuplot " << child << " outlived pemo";
+    }
+    fs::remove(pidFile);
+    for (const auto& entry : fs::directory_iterator(root)) {
+      const auto name = entry.path().filename().string();
+      EXPECT_TRUE(name == "result" || name == ".result.lock" || name == "slow_gnuplot.sh")
+          << "stray: " << entry.path();
+    }
+  }
+}
+
+TEST_F(CliResultFaults, FourConcurrentRunsLeaveOneOfTheirResults) {
+  std::vector<pemo::test::CommandResult> results(4);
+  std::vector<std::thread> runs;
+  for (auto& result : results)
+    runs.emplace_back([&] { result = runPemo(solveArgs(), root.string()); });
+  for (auto& run : runs) run.join();
+  for (const auto& r : results) EXPECT_LE(r.exitStatus, 1) << r.err;
+  const auto id = completeResult();
+  EXPECT_NE(id.find("-"), std::string::npos);
+  expectNoStrays();
+}
+
+#ifndef PEMO_SANITIZED  // ASan reserves terabytes of address space up front
+TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePreviousResult) {
+  ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
+  const auto previous = completeResult();
+  // 100000 samples pass every cap; the dense grid alone needs 1e6 x 31 doubles (236 MiB).
+  const auto r = runPemo(solveArgs({"--set", "trajectory.samples=100000", "--solver", "ipopt"}),
+                         root.string(), "ulimit -v 400000 && ");
+  EXPECT_EQ(r.exitStatus, 3) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("error: out of memory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("MiB"), std::string::npos) << r.err;
+  EXPECT_EQ(completeResult(), previous);
+  expectNoStrays();
+}
+#endif
+
+}  // namespace
