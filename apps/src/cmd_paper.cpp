@@ -79,7 +79,8 @@ void runPaper(const PaperArgs& args, Context& ctx) {
     const std::string label = job.task.spec.name + " with " + job.task.spec.solver;
     ctx.log.progress("paper: solving " + label);
     const auto options = progressOptions(job.task, ctx.log, 0);
-    const auto result = tasks::solveTask(job.task, options, ctx.log);
+    auto result = tasks::solveTask(job.task, options, ctx.log);
+    markInterrupted(result);
     const auto outputs =
         writeSolveOutputs((fs::path(args.out) / job.folder).string(), job.task, result, ctx.log);
     runs.push_back(describe(job.task, result, outputs, job.folder));

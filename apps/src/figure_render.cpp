@@ -70,8 +70,12 @@ FigureRun renderFigures(const std::string& dir, const std::vector<FigureScript>&
     for (const auto& figure : figures)
       writeFileAtomically((fs::path(dir) / (figure.stem + ".gp")).string(), figure.script);
 
+  // Less than this is not enough to start gnuplot, let alone draw.
+  constexpr double kMinimumSeconds = 0.05;
+  const bool noTime = !(limits.timeoutSeconds >= kMinimumSeconds);
   const auto outcome =
-      runChild({gnuplot}, dir, driver(figures), limits.timeoutSeconds, limits.stop);
+      noTime ? ChildOutcome{}
+             : runChild({gnuplot}, dir, driver(figures), limits.timeoutSeconds, limits.stop);
   std::error_code ignored;
   for (const auto& figure : figures) {
     const fs::path produced = fs::path(dir) / temporaryName(figure.stem);
@@ -90,7 +94,9 @@ FigureRun renderFigures(const std::string& dir, const std::vector<FigureScript>&
   }
   if (run.missing.empty()) return run;
 
-  if (outcome.startErrno == ENOENT)
+  if (noTime)
+    run.reason = "no time left for figures (max_wall_time)";
+  else if (outcome.startErrno == ENOENT)
     run.reason = gnuplot + " not found";
   else if (outcome.startErrno != 0)
     run.reason = "cannot start " + gnuplot + " (" + outcome.startStep + ": " +
@@ -109,7 +115,8 @@ FigureRun renderFigures(const std::string& dir, const std::vector<FigureScript>&
   std::string names;
   for (const auto& stem : run.missing) names += (names.empty() ? "" : ", ") + stem;
   if (!run.stopped)
-    log.warn(run.reason + "; not drawn: " + names + " (their gnuplot scripts are in " + dir + ")");
+    log.warn(run.reason + "; not drawn: " + names + " (their gnuplot scripts are in " +
+             (limits.shownDir.empty() ? dir : limits.shownDir) + ")");
   return run;
 }
 

@@ -47,6 +47,7 @@ struct RenderLimits {
   double timeoutSeconds = 60.0;  ///< for all figures together; gnuplot is killed after it [s]
   std::function<bool()> stop;    ///< polled while gnuplot runs; true kills it
   bool writeScripts = true;      ///< false: the caller has written `<dir>/<stem>.gp` itself
+  std::string shownDir;          ///< the folder as warnings name it (empty: `dir`)
 };
 
 /// What renderFigures() drew and what not.
@@ -59,8 +60,8 @@ struct FigureRun {
 
 /// Writes every script as `<dir>/<stem>.gp` and draws them all with one gnuplot process run
 /// from `dir` (the executable is `gnuplot`, or $PEMO_GNUPLOT), each SVG through a temporary
-/// name. A missing, failing or slow gnuplot is a warning, never an error: the scripts stay for
-/// the user to run.
+/// name; with no time left it does not start gnuplot at all. A missing, failing or slow gnuplot
+/// is a warning, never an error: the scripts stay for the user to run.
 FigureRun renderFigures(const std::string& dir, const std::vector<FigureScript>& figures, Log& log,
                         const RenderLimits& limits = {});
 

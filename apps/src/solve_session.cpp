@@ -102,6 +102,7 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
   RenderLimits limits;
   limits.timeoutSeconds = std::isfinite(figureDeadline) ? figureDeadline - runElapsed() : 60.0;
   limits.writeScripts = false;
+  limits.shownDir = (fs::path(dir) / "figures").string();
   const auto drawStart = std::chrono::steady_clock::now();
   limits.stop = [&] {
     // The test signal comes once gnuplot has surely started, so that it is gnuplot that ends.

@@ -42,6 +42,7 @@ class CliResultFaults : public ::testing::Test {
   // A cheap solve: a few iterations of the paper's joint-load task on a coarse grid.
   std::vector<std::string> solveArgs(const std::vector<std::string>& extra = {}) const {
     std::vector<std::string> args{
+        "-q",
         "solve",
         (fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm" / "joint_load.yaml").string(),
         "--every",
@@ -58,21 +59,25 @@ class CliResultFaults : public ::testing::Test {
     return args;
   }
 
-  // Checks that `out` is one complete result and returns its run id.
-  std::string completeResult() const {
+  // Checks that `out` is one complete result (plus the user's files `foreign`) and returns its
+  // run id.
+  std::string completeResult(const std::set<std::string>& foreign = {}) const {
     std::string runId;
     const auto files = pemo::readResultManifest(out.string(), &runId);
     EXPECT_FALSE(runId.empty()) << "no manifest in " << out;
-    std::set<std::string> listed{pemo::ResultStage::kManifest};
+    std::set<std::string> listed = foreign;
+    listed.insert(pemo::ResultStage::kManifest);
     for (const auto& [bytes, name] : files) {
       listed.insert(name);
       std::error_code ec;
       EXPECT_EQ(fs::file_size(out / name, ec), bytes) << name << " " << ec.message();
     }
-    for (const auto& entry : fs::recursive_directory_iterator(out))
-      if (entry.is_regular_file())
+    for (const auto& entry : fs::recursive_directory_iterator(out)) {
+      if (entry.is_regular_file()) {
         EXPECT_TRUE(listed.count(fs::relative(entry.path(), out).string()))
             << "not in the manifest: " << entry.path();
+      }
+    }
     const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
     EXPECT_EQ(summary.at("run_id").get<std::string>(), runId);
     std::ifstream csv(out / "trajectory.csv");
@@ -105,7 +110,7 @@ TEST_F(CliResultFaults, AResultIsCompleteAndASecondRunReplacesItWhole) {
   pemo::writeFileAtomically((out / "notes.txt").string(), "mine");  // a user's file
   const auto second = runPemo(solveArgs(), root.string());
   ASSERT_TRUE(second.exitStatus == 0 || second.exitStatus == 1) << second.err;
-  EXPECT_NE(completeResult(), firstId);
+  EXPECT_NE(completeResult({"notes.txt"}), firstId);
   EXPECT_EQ(pemo::readTextFile((out / "notes.txt").string()), "mine");
   expectNoStrays();
 }
@@ -125,8 +130,8 @@ TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
     const auto r = runPemo(solveArgs(), root.string(),
                            "PEMO_TEST_FAIL_WRITE=" + std::to_string(n) + " PEMO_GNUPLOT=false ");
     EXPECT_EQ(r.exitStatus, 4) << r.err;
-    EXPECT_EQ(lineCount(r.err.substr(r.err.find("error: "))), 1) << r.err;
-    EXPECT_NE(r.err.find("error: " + out.string() + "/"), std::string::npos) << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + out.string() + "/", 0), 0u) << r.err;
     EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
     EXPECT_EQ(completeResult(), previous);
     expectNoStrays();
@@ -184,7 +189,8 @@ TEST_F(CliResultFaults, ASignalWhileWritingKeepsThePreviousResultAndEndsGnuplot)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       std::ifstream in(pidFile);
       pid_t child = 0;
-      if (in >> child) EXPECT_NE(::kill(child, 0), 0) << "gnuplot " << child << " outlived pemo";
+      ASSERT_TRUE(in >> child) << "the slow gnuplot never started";
+      EXPECT_NE(::kill(child, 0), 0) << "gnuplot " << child << " outlived pemo";
     }
     fs::remove(pidFile);
     for (const auto& entry : fs::directory_iterator(root)) {
@@ -205,6 +211,56 @@ TEST_F(CliResultFaults, FourConcurrentRunsLeaveOneOfTheirResults) {
   const auto id = completeResult();
   EXPECT_NE(id.find("-"), std::string::npos);
   expectNoStrays();
+}
+
+// A chain of `joints` revolute joints, alternating axes, and a problem moving every joint by
+// 0.5 rad in 2 s with the joint-load cost, written into `dir`; returns the problem file.
+std::string chainProblem(const fs::path& dir, int joints) {
+  std::ostringstream urdf;
+  urdf << "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"l0\"/>\n";
+  for (int j = 1; j <= joints; ++j) {
+    urdf << "  <joint name=\"j" << j << "\" type=\"revolute\"><parent link=\"l" << j - 1
+         << "\"/><child link=\"l" << j << "\"/><origin xyz=\"0 0 " << (j == 1 ? 0.0 : 0.05)
+         << "\"/><axis xyz=\"" << (j % 2 ? "0 1 0" : "1 0 0")
+         << "\"/><limit lower=\"-3\" upper=\"3\" velocity=\"10\" effort=\"1000\"/></joint>\n"
+         << "  <link name=\"l" << j << "\"><inertial><origin xyz=\"0 0 0.025\"/><mass value=\"0.2\"/>"
+         << "<inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-5\"/>"
+         << "</inertial></link>\n";
+  }
+  urdf << "</robot>\n";
+  pemo::writeFileAtomically((dir / "chain.urdf").string(), urdf.str());
+  std::ostringstream start, goal;
+  for (int j = 1; j <= joints; ++j) {
+    start << (j > 1 ? ", " : "") << "j" << j << ": 0";
+    goal << (j > 1 ? ", " : "") << "j" << j << ": 0.5";
+  }
+  const auto problem = (dir / "chain.yaml").string();
+  pemo::writeFileAtomically(problem, "model: {urdf: chain.urdf}\n"
+                                     "trajectory: {control_points: 12, samples: 60, final_time: 2}\n"
+                                     "start: {" + start.str() + "}\ngoal: {" + goal.str() + "}\n"
+                                     "cost: {plugin: joint_load, parameters: {joint: j1}}\n");
+  return problem;
+}
+
+TEST_F(CliResultFaults, TheWallTimeLimitHoldsForTheWholeRunOnALargeChain) {
+  const auto problem = chainProblem(root, 20);
+  const double limit = 2.0;
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    SCOPED_TRACE(solver);
+    const auto started = std::chrono::steady_clock::now();
+    const auto r = runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
+                            "solver.options.max_wall_time=" + std::to_string(limit), "--out",
+                            out.string()},
+                           root.string());
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(r.exitStatus, 1) << r.err;
+    EXPECT_LT(elapsed, limit + 1.0) << r.err;
+    completeResult();
+    const auto summary =
+        nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
+  }
 }
 
 #ifndef PEMO_SANITIZED  // ASan reserves terabytes of address space up front

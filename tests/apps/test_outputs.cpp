@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -364,8 +366,10 @@ TEST_F(FigureFolder, GnuplotDrawsEverySvgNextToItsScript) {
     GTEST_SKIP() << "gnuplot not installed";
   std::ostringstream messages;
   pemo::Log log(pemo::Verbosity::Normal, messages);
-  const auto made = renderFigures((root / "figures").string(), figures, log);
-  EXPECT_EQ(made.size(), figures.size()) << messages.str();
+  const auto run = renderFigures((root / "figures").string(), figures, log);
+  EXPECT_EQ(run.made.size(), figures.size()) << messages.str();
+  EXPECT_TRUE(run.missing.empty());
+  EXPECT_EQ(run.reason, "");
   for (const auto& f : figures) {
     const auto svg = root / "figures" / (f.stem + ".svg");
     ASSERT_TRUE(fs::exists(svg)) << svg;
@@ -383,8 +387,9 @@ TEST_F(FigureFolder, MissingGnuplotWarnsAndKeepsTheScripts) {
   setenv("PEMO_GNUPLOT", "/nonexistent/gnuplot", 1);
   std::ostringstream messages;
   pemo::Log log(pemo::Verbosity::Normal, messages);
-  const auto made = renderFigures((root / "figures").string(), figures, log);
-  EXPECT_TRUE(made.empty());
+  const auto run = renderFigures((root / "figures").string(), figures, log);
+  EXPECT_TRUE(run.made.empty());
+  EXPECT_EQ(run.missing.size(), figures.size());
   for (const auto& f : figures) {
     EXPECT_TRUE(fs::exists(root / "figures" / (f.stem + ".gp"))) << f.stem;
     EXPECT_FALSE(fs::exists(root / "figures" / (f.stem + ".svg"))) << f.stem;
@@ -398,11 +403,57 @@ TEST_F(FigureFolder, FailingScriptIsAWarningNotAnError) {
     GTEST_SKIP() << "gnuplot not installed";
   std::ostringstream messages;
   pemo::Log log(pemo::Verbosity::Normal, messages);
-  const auto made = renderFigures((root / "figures").string(),
-                                  {{"broken", "plot '../no_such.csv' using 1:2\n"}}, log);
-  EXPECT_TRUE(made.empty());
+  const auto run = renderFigures(
+      (root / "figures").string(),
+      {figures[0], {"broken", "plot '../no_such.csv' using 1:2\n"}, figures[1]}, log);
+  // One gnuplot draws them all: the broken script costs only its own figure.
+  ASSERT_EQ(run.made.size(), 2u) << messages.str();
+  EXPECT_EQ(run.missing, std::vector<std::string>{"broken"});
   EXPECT_TRUE(fs::exists(root / "figures" / "broken.gp"));
+  EXPECT_FALSE(fs::exists(root / "figures" / "broken.svg"));
   EXPECT_NE(messages.str().find("failed"), std::string::npos) << messages.str();
+  EXPECT_NE(messages.str().find("no_such.csv"), std::string::npos) << messages.str();
+}
+
+TEST_F(FigureFolder, AGnuplotThatCannotStartIsNotCalledMissing) {
+  const auto notExecutable = root / "gnuplot";
+  pemo::writeFileAtomically(notExecutable.string(), "not a program");
+  setenv("PEMO_GNUPLOT", notExecutable.c_str(), 1);
+  std::ostringstream messages;
+  pemo::Log log(pemo::Verbosity::Normal, messages);
+  const auto run = renderFigures((root / "figures").string(), figures, log);
+  EXPECT_TRUE(run.made.empty());
+  EXPECT_EQ(run.reason.find("not found"), std::string::npos) << run.reason;
+  EXPECT_NE(run.reason.find("cannot start"), std::string::npos) << run.reason;
+  EXPECT_NE(run.reason.find("exec: Permission denied"), std::string::npos) << run.reason;
+}
+
+TEST_F(FigureFolder, ASlowGnuplotIsKilledAtItsTimeLimit) {
+  const auto slow = root / "slow_gnuplot.sh";
+  pemo::writeFileAtomically(slow.string(), "#!/bin/sh\nexec sleep 30\n");
+  fs::permissions(slow, fs::perms::owner_all);
+  setenv("PEMO_GNUPLOT", slow.c_str(), 1);
+  std::ostringstream messages;
+  pemo::Log log(pemo::Verbosity::Normal, messages);
+  RenderLimits limits;
+  limits.timeoutSeconds = 0.3;
+  const auto started = std::chrono::steady_clock::now();
+  const auto run = renderFigures((root / "figures").string(), figures, log, limits);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_LT(elapsed, 5.0);
+  EXPECT_GE(elapsed, 0.3);
+  EXPECT_EQ(run.missing.size(), figures.size());
+  EXPECT_NE(run.reason.find("did not finish within the 0.3 s"), std::string::npos) << run.reason;
+}
+
+TEST(Figures, LongCsvsAreDecimatedToAtMostTwoThousandPointsPerCurve) {
+  EXPECT_EQ(figureDecimation(2000), 1);
+  EXPECT_EQ(figureDecimation(2001), 2);
+  EXPECT_EQ(figureDecimation(1000001), 501);
+  const auto scripts = solutionFigures({"a", "b", "c"}, limits3(), "a", "../trajectory.csv", 7);
+  for (const auto& s : scripts)
+    EXPECT_NE(s.script.find("csv every 7 using"), std::string::npos) << s.stem;
 }
 
 }  // namespace

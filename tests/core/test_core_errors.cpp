@@ -25,6 +25,8 @@ TEST(CoreErrors, UserFixableProblemsExitTwoAndBugsExitThree) {
   EXPECT_EQ(pemo::exitStatusFor(pemo::InputError("i")), pemo::ExitStatus::InvalidInput);
   EXPECT_EQ(pemo::exitStatusFor(pemo::PluginError("p")), pemo::ExitStatus::InvalidInput);
   EXPECT_EQ(pemo::exitStatusFor(pemo::SolverError("s")), pemo::ExitStatus::Internal);
+  EXPECT_EQ(pemo::exitStatusFor(pemo::IoError("disk full")), pemo::ExitStatus::OutputError);
+  EXPECT_EQ(static_cast<int>(pemo::ExitStatus::OutputError), 4);
   EXPECT_EQ(pemo::exitStatusFor(std::logic_error("bug")), pemo::ExitStatus::Internal);
   EXPECT_EQ(static_cast<int>(pemo::ExitStatus::NotSolved), 1);
 }

@@ -30,13 +30,28 @@ TEST(CoreFiles, AtomicWriteReplacesContentAndLeavesNoTemporary) {
   EXPECT_EQ(entries, 1);
 }
 
-TEST(CoreFiles, WriteIntoMissingFolderIsAnInputErrorNamingThePath) {
+TEST(CoreFiles, WriteIntoMissingFolderIsAnIoErrorNamingThePath) {
   const std::string path = "/nonexistent_pemo_dir/x.json";
   try {
     pemo::writeFileAtomically(path, "x");
     FAIL() << "expected an error";
+  } catch (const pemo::IoError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot write (", 0), 0u) << e.what();
+  }
+}
+
+TEST(CoreFiles, ReadNamesFoldersAndDevices) {
+  try {
+    pemo::readTextFile("/dev/null");
+    FAIL() << "expected an error";
   } catch (const pemo::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("not a regular file (a device"), std::string::npos);
+  }
+  try {
+    pemo::readTextFile(fs::temp_directory_path().string());
+    FAIL() << "expected an error";
+  } catch (const pemo::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos);
   }
 }
 
