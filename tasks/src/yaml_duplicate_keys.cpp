@@ -45,7 +45,7 @@ class DuplicateKeyFinder final : public YAML::EventHandler {
     std::string path;
     std::string key;  // of the value being read
     std::size_t index = 0;
-    std::unordered_map<std::string, int> lines;  // key -> line where it first appeared
+    std::unordered_map<std::string, YAML::Mark> marks;  // key -> where it first appeared
   };
 
   std::string childPath(const Frame& f) const {
@@ -61,12 +61,15 @@ class DuplicateKeyFinder final : public YAML::EventHandler {
       f.key = value ? *value : "";
       f.atKey = false;
       if (!value || *value == "<<") return;  // null keys and merge keys are not names
-      const int line = mark.line + 1;
-      const auto [first, inserted] = f.lines.emplace(*value, line);
+      const auto [first, inserted] = f.marks.emplace(*value, mark);
       if (!inserted) {
+        const YAML::Mark& before = first->second;
         std::ostringstream s;
-        s << file_ << ":" << line << ": " << childPath(f) << ": duplicate key (first at line "
-          << first->second << "); give each key once";
+        s << file_ << ":" << mark.line + 1 << ": " << childPath(f)
+          << ": duplicate key (first at line " << before.line + 1;
+        if (before.line == mark.line)
+          s << ", column " << before.column + 1 << "; again at column " << mark.column + 1;
+        s << "); give each key once";
         throw InputError(s.str());
       }
       return;

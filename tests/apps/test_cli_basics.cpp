@@ -36,6 +36,15 @@ TEST(CliBasics, UnknownOptionExitsTwoWithOneLine) {
   EXPECT_NE(r.err.find("--no-such-option"), std::string::npos) << r.err;
 }
 
+TEST(CliBasics, AMissingPluginPathIsAWarningNamingIt) {
+  const auto r = runPemo({"--plugin-path", "/no/such/pemo_plugins", "plugins"});
+  EXPECT_EQ(r.exitStatus, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: --plugin-path /no/such/pemo_plugins: no such folder"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(runPemo({"--plugin-path", "/tmp", "plugins"}).err.find("warning"), std::string::npos);
+}
+
 TEST(CliBasics, NoSubcommandPrintsUsageAndExitsTwo) {
   const auto r = runPemo({});
   EXPECT_EQ(r.exitStatus, 2);

@@ -223,7 +223,8 @@ std::string chainProblem(const fs::path& dir, int joints) {
          << "\"/><child link=\"l" << j << "\"/><origin xyz=\"0 0 " << (j == 1 ? 0.0 : 0.05)
          << "\"/><axis xyz=\"" << (j % 2 ? "0 1 0" : "1 0 0")
          << "\"/><limit lower=\"-3\" upper=\"3\" velocity=\"10\" effort=\"1000\"/></joint>\n"
-         << "  <link name=\"l" << j << "\"><inertial><origin xyz=\"0 0 0.025\"/><mass value=\"0.2\"/>"
+         << "  <link name=\"l" << j
+         << "\"><inertial><origin xyz=\"0 0 0.025\"/><mass value=\"0.2\"/>"
          << "<inertia ixx=\"1e-4\" ixy=\"0\" ixz=\"0\" iyy=\"1e-4\" iyz=\"0\" izz=\"1e-5\"/>"
          << "</inertial></link>\n";
   }
@@ -235,10 +236,13 @@ std::string chainProblem(const fs::path& dir, int joints) {
     goal << (j > 1 ? ", " : "") << "j" << j << ": 0.5";
   }
   const auto problem = (dir / "chain.yaml").string();
-  pemo::writeFileAtomically(problem, "model: {urdf: chain.urdf}\n"
-                                     "trajectory: {control_points: 12, samples: 60, final_time: 2}\n"
-                                     "start: {" + start.str() + "}\ngoal: {" + goal.str() + "}\n"
-                                     "cost: {plugin: joint_load, parameters: {joint: j1}}\n");
+  pemo::writeFileAtomically(problem,
+                            "model: {urdf: chain.urdf}\n"
+                            "trajectory: {control_points: 12, samples: 60, final_time: 2}\n"
+                            "start: {" +
+                                start.str() + "}\ngoal: {" + goal.str() +
+                                "}\n"
+                                "cost: {plugin: joint_load, parameters: {joint: j1}}\n");
   return problem;
 }
 
@@ -248,17 +252,16 @@ TEST_F(CliResultFaults, TheWallTimeLimitHoldsForTheWholeRunOnALargeChain) {
   for (const char* solver : {"ipopt", "slsqp"}) {
     SCOPED_TRACE(solver);
     const auto started = std::chrono::steady_clock::now();
-    const auto r = runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
-                            "solver.options.max_wall_time=" + std::to_string(limit), "--out",
-                            out.string()},
-                           root.string());
+    const auto r =
+        runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
+                 "solver.options.max_wall_time=" + std::to_string(limit), "--out", out.string()},
+                root.string());
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     EXPECT_EQ(r.exitStatus, 1) << r.err;
     EXPECT_LT(elapsed, limit + 1.0) << r.err;
     completeResult();
-    const auto summary =
-        nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
     EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
   }
 }

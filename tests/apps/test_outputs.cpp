@@ -403,9 +403,9 @@ TEST_F(FigureFolder, FailingScriptIsAWarningNotAnError) {
     GTEST_SKIP() << "gnuplot not installed";
   std::ostringstream messages;
   pemo::Log log(pemo::Verbosity::Normal, messages);
-  const auto run = renderFigures(
-      (root / "figures").string(),
-      {figures[0], {"broken", "plot '../no_such.csv' using 1:2\n"}, figures[1]}, log);
+  const auto run =
+      renderFigures((root / "figures").string(),
+                    {figures[0], {"broken", "plot '../no_such.csv' using 1:2\n"}, figures[1]}, log);
   // One gnuplot draws them all: the broken script costs only its own figure.
   ASSERT_EQ(run.made.size(), 2u) << messages.str();
   EXPECT_EQ(run.missing, std::vector<std::string>{"broken"});

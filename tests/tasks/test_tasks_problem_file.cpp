@@ -99,6 +99,23 @@ TEST(TasksProblemFile, NotUtf8NamesTheLine) {
                    {"trajectory.samples=40", "name=caf\xC3"});
 }
 
+TEST(TasksProblemFile, DuplicateKeysAreRefusedWithBothLines) {
+  expectInputError(kValid + "trajectory:\n  samples: 9\n",
+                   {"test_problem.yaml:10: trajectory: duplicate key (first at line 3)"});
+  expectInputError(replace(kValid, "  final_time: 2.0", "  final_time: 2.0\n  samples: 60"),
+                   {":6: trajectory.samples: duplicate key (first at line 4)"});
+  expectInputError(kValid + "cost:\n  plugin: joint_load\n", {"cost: duplicate key"});
+  // Inside a list of mappings, and in a flow mapping on one line.
+  expectInputError(kValid + "support_points:\n  - {t: 0.5, t: 0.6}\n",
+                   {"support_points[0].t: duplicate key (first at line 11, column 6; again at "
+                    "column 14)"});
+  // The same key in different mappings, and an alias, are fine.
+  EXPECT_NO_THROW(parseProblemText(replace(kValid, "start: {", "start: &s {") +
+                                       "limits:\n  elbow: {effort: 100}\n"
+                                       "  shoulder_flexion: {effort: 100}\n",
+                                   kPath));
+}
+
 TEST(TasksProblemFile, UnknownTopLevelKey) {
   expectInputError(kValid + "colour: blue\n", {"colour", "unknown key"});
 }
