@@ -280,6 +280,23 @@ TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePrevious
   EXPECT_EQ(completeResult(), previous);
   expectNoStrays();
 }
+
+TEST_F(CliResultFaults, AGnuplotThatRunsOutOfMemoryIsNotCalledMissing) {
+  if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot not installed";
+  // 30 MB: enough for this small solve, too little for gnuplot's shared libraries.
+  auto args = solveArgs();
+  args.erase(args.begin());  // not quiet: the warning is the point
+  const auto r = runPemo(args, root.string(), "ulimit -v 30000 && ");
+  EXPECT_LE(r.exitStatus, 1) << r.err;
+  EXPECT_NE(r.err.find("warning: gnuplot"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("not found"), std::string::npos) << r.err;
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("figures").at("missing").size(), 5u);
+  EXPECT_NE(summary.at("figures").at("reason").get<std::string>().find("gnuplot"),
+            std::string::npos);
+}
 #endif
 
 }  // namespace
