@@ -213,6 +213,8 @@ TEST_F(CliResultFaults, FourConcurrentRunsLeaveOneOfTheirResults) {
   expectNoStrays();
 }
 
+#ifndef PEMO_SANITIZED  // timing means nothing under the sanitizers; ASan reserves terabytes of
+                        // address space up front, which defeats RLIMIT_AS
 // A chain of `joints` revolute joints, alternating axes, and a problem moving every joint by
 // 0.5 rad in 2 s with the joint-load cost, written into `dir`; returns the problem file.
 std::string chainProblem(const fs::path& dir, int joints) {
@@ -266,7 +268,6 @@ TEST_F(CliResultFaults, TheWallTimeLimitHoldsForTheWholeRunOnALargeChain) {
   }
 }
 
-#ifndef PEMO_SANITIZED  // ASan reserves terabytes of address space up front
 TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePreviousResult) {
   ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
   const auto previous = completeResult();
