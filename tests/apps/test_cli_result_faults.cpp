@@ -138,13 +138,25 @@ TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
   }
 }
 
-TEST_F(CliResultFaults, AReadOnlyParentIsAnIoErrorNamingIt) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
-  fs::permissions(root, fs::perms::owner_read | fs::perms::owner_exec);
-  const auto r = runPemo(solveArgs(), "/");
+TEST_F(CliResultFaults, AnUnwritableParentIsAnIoErrorNamingIt) {
+  // Root writes into folders without write permission, but not into sysfs.
+  fs::path parent = root;
+  if (::geteuid() == 0)
+    parent = "/sys";
+  else
+    fs::permissions(root, fs::perms::owner_read | fs::perms::owner_exec);
+  auto args = solveArgs();
+  args.back() = (parent / "pemo_result").string();
+  const auto r = runPemo(args, "/");
   fs::permissions(root, fs::perms::owner_all);
   EXPECT_EQ(r.exitStatus, 4) << r.err;
-  EXPECT_NE(r.err.find(root.string()), std::string::npos) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("error: " + (parent / ".pemo_result.lock").string() +
+                            ": cannot create the lock file (",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_FALSE(fs::exists(parent / "pemo_result"));
 }
 
 TEST_F(CliResultFaults, ASignalWhileSolvingWritesTheLastIterateAsInterrupted) {
