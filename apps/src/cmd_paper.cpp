@@ -14,6 +14,7 @@
 #include "pemo/core/error.hpp"
 #include "pemo/core/exit_status.hpp"
 #include "report.hpp"
+#include "run_control.hpp"
 #include "solution_metrics.hpp"
 #include "solve_session.hpp"
 
@@ -59,6 +60,7 @@ PaperRun describe(const tasks::Task& task, const tasks::TaskResult& result,
 }
 
 void runPaper(const PaperArgs& args, Context& ctx) {
+  installInterruptHandlers();
   const std::string dir = problemsDir(args);
   // Every problem is loaded before anything is written, so a broken installation leaves no
   // half-made report folder.

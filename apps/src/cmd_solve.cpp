@@ -28,6 +28,7 @@ void runSolve(const SolveArgs& args, Context& ctx) {
   if (!args.solver.empty()) overrides.push_back("solver.backend=" + args.solver);
   // Loading and solving validate everything before the output folder exists, so invalid input
   // leaves nothing behind.
+  installInterruptHandlers();
   setActivity("loading " + args.problem);
   auto task = loadProblem(args.problem, overrides, ctx);
   testSignalAt("load");

@@ -30,7 +30,6 @@ int usageError(pemo::Log& log, const std::string& message) {
 
 int main(int argc, char** argv) {
   pemo::app::keepSolverWorkspaceMapped();
-  pemo::app::installInterruptHandlers();
   pemo::app::Context ctx;
   CLI::App app{
       "pemo - optimal point-to-point motions of robot arms (Projection Equation, "

@@ -9,7 +9,8 @@ namespace pemo::app {
 namespace {
 
 volatile std::sig_atomic_t received = 0;
-std::chrono::steady_clock::time_point runStart = std::chrono::steady_clock::now();
+// Set while the program starts, before main().
+const std::chrono::steady_clock::time_point runStart = std::chrono::steady_clock::now();
 
 std::string& currentActivity() {
   static std::string text = "starting";
@@ -28,7 +29,6 @@ extern "C" void onInterrupt(int signal) {
 }  // namespace
 
 void installInterruptHandlers() {
-  runStart = std::chrono::steady_clock::now();
   struct sigaction action {};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);

@@ -11,7 +11,8 @@ namespace pemo::app {
 
 /// Installs handlers for SIGINT and SIGTERM. The first signal only sets a flag, which the
 /// solver's iteration callback, the wait for a result folder's lock and the figure runner poll;
-/// a second one ends pemo at once (the default action). Also starts the run's clock.
+/// a second one ends pemo at once (the default action). Installed by the commands that write a
+/// result (solve, paper); the others end on the first signal as before.
 void installInterruptHandlers();
 
 /// The signal received (SIGINT or SIGTERM), or 0.
@@ -30,7 +31,7 @@ void testSignalAt(const char* phase);
 void setActivity(std::string what);
 const std::string& activity();
 
-/// Seconds since installInterruptHandlers() (pemo's start).
+/// Seconds since pemo started.
 double runElapsed();
 
 /// Thrown when a signal arrives while a result is being written; the previous result stays.
