@@ -16,6 +16,7 @@
 #include "pemo/core/exit_status.hpp"
 #include "pemo/tasks/multi_start.hpp"
 #include "report.hpp"
+#include "run_control.hpp"
 #include "solution_metrics.hpp"
 #include "solve_session.hpp"
 
@@ -64,6 +65,7 @@ PaperRun describe(const tasks::Task& task, const tasks::TaskResult& result,
 }
 
 void runPaper(const PaperArgs& args, Context& ctx) {
+  installInterruptHandlers();
   const std::string dir = problemsDir(args);
   // Every problem is loaded before anything is written, so a broken installation leaves no
   // half-made report folder.
@@ -91,7 +93,7 @@ void runPaper(const PaperArgs& args, Context& ctx) {
       group.jobs.push_back(static_cast<int>(jobs.size()));
       jobs.push_back(tasks::copyTask(group.task));
       jobs.back().spec = tasks::startSpec(group.task.spec, k);
-      options.push_back(jobs.back().spec.solverOptions);
+      options.push_back(progressOptions(jobs.back(), ctx.log, 0));
     }
   ctx.log.progress("paper: " + std::to_string(jobs.size()) + " solves (" +
                    std::to_string(kTasks.size()) + " tasks x " + std::to_string(kBackends.size()) +
@@ -126,6 +128,7 @@ void runPaper(const PaperArgs& args, Context& ctx) {
       result.starts.push_back(tasks::startRecord(jobs[static_cast<std::size_t>(group.jobs[k])].spec,
                                                  k, k == chosen ? result : mine[k]));
     result.bestStart = chosen;
+    markInterrupted(result);
     const auto outputs =
         writeSolveOutputs((fs::path(args.out) / group.folder).string(), task, result, ctx.log);
     findings.runs.push_back(describe(task, result, outputs, group.folder));

@@ -327,8 +327,13 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(urdf, ec);
   spec.urdf = ec ? urdf.string() : canonical.string();
-  if (ec || !fs::is_regular_file(spec.urdf, ec))
-    m["urdf"].fail("no such file: " + spec.urdf + (ec ? " (" + ec.message() + ")" : ""));
+  const auto status = fs::status(spec.urdf, ec);
+  if (status.type() == fs::file_type::not_found) m["urdf"].fail("no such file: " + spec.urdf);
+  if (ec) m["urdf"].fail("cannot read " + spec.urdf + " (" + ec.message() + ")");
+  if (status.type() == fs::file_type::directory)
+    m["urdf"].fail(spec.urdf + " is a folder, not a URDF file");
+  if (status.type() != fs::file_type::regular)
+    m["urdf"].fail(spec.urdf + " is not a regular file (a device, pipe or socket)");
   out.model = multibody::loadUrdf(spec.urdf, spec.load);
   const auto& model = out.model;
 

@@ -157,12 +157,16 @@ std::string yamlErrorText(const YAML::Exception& error) {
 YAML::Node loadYaml(const std::string& text, const std::string& file) {
   if (const std::string problem = utf8Problem(text); !problem.empty())
     throw InputError(file + ":" + problem);
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) +
                      ": not valid YAML: " + yamlErrorText(e));
   }
+  // yaml-cpp keeps the first of two equal keys; validation is strict, so both are named.
+  rejectDuplicateKeys(text, file);
+  return root;
 }
 
 void YamlView::fail(const std::string& what) const {

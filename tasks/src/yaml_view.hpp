@@ -59,8 +59,12 @@ inline constexpr double kMaxMagnitude = 1e9;
 bool parseNumberExpression(const std::string& text, double& value);
 
 /// @p text parsed as YAML; InputError naming `file:line` for text that is not UTF-8 (yaml-cpp
-/// passes any bytes through) or not YAML.
+/// passes any bytes through), not YAML, or holds a key twice in one mapping.
 YAML::Node loadYaml(const std::string& text, const std::string& file);
+
+/// Throws InputError "file:line: key.path: duplicate key (first at line N)" for the first
+/// key that a mapping of `text` (valid YAML) holds twice; yaml-cpp itself keeps the first.
+void rejectDuplicateKeys(const std::string& text, const std::string& file);
 
 /// What a yaml-cpp exception says, in words a user can act on.
 std::string yamlErrorText(const YAML::Exception& error);

@@ -36,3 +36,11 @@ add_dependencies(test_cli_animate pemo_cost_plugins)
 
 # The interpolants of `pemo verify`, from the tool's library.
 pemo_add_gtest(test_piecewise_motion SOURCES test_piecewise_motion.cpp LIBS pemo_app)
+
+# `pemo solve` under faults: failing writes, signals, concurrent runs, memory and time limits.
+pemo_add_cli_test(test_cli_result_faults SOURCES test_cli_result_faults.cpp
+                  LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_result_faults pemo_cost_plugins)
+if(PEMO_SANITIZED)
+  target_compile_definitions(test_cli_result_faults PRIVATE PEMO_SANITIZED)
+endif()
