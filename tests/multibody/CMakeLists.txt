@@ -19,6 +19,10 @@ pemo_add_gtest(test_mb_derivatives
   SOURCES test_mb_derivatives.cpp ${_mb_support}
   LIBS pemo::multibody)
 
+pemo_add_gtest(test_mb_second_derivatives
+  SOURCES test_mb_second_derivatives.cpp ${_mb_support}
+  LIBS pemo::multibody)
+
 pemo_add_gtest(test_mb_identities
   SOURCES test_mb_identities.cpp ${_mb_support}
   LIBS pemo::multibody)

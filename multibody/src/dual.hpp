@@ -1,0 +1,205 @@
+#pragma once
+// Forward-mode dual numbers carrying K directional derivatives at once, and the 3-vector and
+// spatial-vector algebra of the derivative pass written generically over the scalar, so that
+// one source runs on double (a constant), on Dual (a quantity that moves) and on a mix of the
+// two: a product of a double and a Dual costs half of a Dual times a Dual. K directions in one
+// sweep share the value arithmetic, and the compiler turns the tangent loops into SIMD.
+
+#include <type_traits>
+#include <utility>
+
+#include "sincos.hpp"
+
+namespace pemo::multibody::detail {
+
+template <int K>
+struct Dual {
+  double v;     ///< value
+  double d[K];  ///< derivative along each of the K directions
+};
+
+template <int K>
+Dual<K> operator+(const Dual<K>& x, const Dual<K>& y) {
+  Dual<K> r;
+  r.v = x.v + y.v;
+  for (int i = 0; i < K; ++i) r.d[i] = x.d[i] + y.d[i];
+  return r;
+}
+template <int K>
+Dual<K> operator-(const Dual<K>& x, const Dual<K>& y) {
+  Dual<K> r;
+  r.v = x.v - y.v;
+  for (int i = 0; i < K; ++i) r.d[i] = x.d[i] - y.d[i];
+  return r;
+}
+template <int K>
+Dual<K> operator-(const Dual<K>& x) {
+  Dual<K> r;
+  r.v = -x.v;
+  for (int i = 0; i < K; ++i) r.d[i] = -x.d[i];
+  return r;
+}
+template <int K>
+Dual<K> operator*(const Dual<K>& x, const Dual<K>& y) {
+  Dual<K> r;
+  r.v = x.v * y.v;
+  for (int i = 0; i < K; ++i) r.d[i] = x.v * y.d[i] + x.d[i] * y.v;
+  return r;
+}
+template <int K>
+Dual<K> operator*(double s, const Dual<K>& x) {
+  Dual<K> r;
+  r.v = s * x.v;
+  for (int i = 0; i < K; ++i) r.d[i] = s * x.d[i];
+  return r;
+}
+template <int K>
+Dual<K> operator*(const Dual<K>& x, double s) {
+  return s * x;
+}
+template <int K>
+Dual<K> operator+(const Dual<K>& x, double s) {
+  Dual<K> r = x;
+  r.v += s;
+  return r;
+}
+template <int K>
+Dual<K> operator+(double s, const Dual<K>& x) {
+  return x + s;
+}
+template <int K>
+Dual<K> operator-(double s, const Dual<K>& x) {
+  return -x + s;
+}
+template <int K>
+Dual<K> operator-(const Dual<K>& x, double s) {
+  return x + (-s);
+}
+
+/// A Dual that does not move (all derivatives zero).
+template <int K>
+Dual<K> constantDual(double x) {
+  Dual<K> r;
+  r.v = x;
+  for (int i = 0; i < K; ++i) r.d[i] = 0.0;
+  return r;
+}
+
+template <int K>
+void sinCos(const Dual<K>& x, Dual<K>* s, Dual<K>* c) {
+  double sv, cv;
+  sinCos(x.v, &sv, &cv);
+  s->v = sv;
+  c->v = cv;
+  for (int i = 0; i < K; ++i) {
+    s->d[i] = cv * x.d[i];
+    c->d[i] = -sv * x.d[i];
+  }
+}
+
+/// Constants of either scalar: Scalar<T>::constant(x).
+template <class T>
+struct Scalar {
+  static T constant(double x) { return x; }
+};
+template <int K>
+struct Scalar<Dual<K>> {
+  static Dual<K> constant(double x) { return constantDual<K>(x); }
+};
+
+template <class A, class B>
+using Sum = decltype(std::declval<const A&>() + std::declval<const B&>());
+template <class A, class B>
+using Prod = decltype(std::declval<const A&>() * std::declval<const B&>());
+
+template <class T>
+struct Vec3 {
+  T e[3];
+  const T& operator[](int i) const { return e[i]; }
+};
+
+/// A padded constant (x, y, z, 0) of Data's joint constants.
+inline Vec3<double> load(const double (&x)[4]) {
+  return {{x[0], x[1], x[2]}};
+}
+template <class T>
+Vec3<T> lift(const Vec3<double>& x) {
+  return {{Scalar<T>::constant(x[0]), Scalar<T>::constant(x[1]), Scalar<T>::constant(x[2])}};
+}
+template <class T>
+Vec3<T> zero3() {
+  return lift<T>({{0.0, 0.0, 0.0}});
+}
+template <class A, class B>
+Vec3<Sum<A, B>> operator+(const Vec3<A>& x, const Vec3<B>& y) {
+  return {{x[0] + y[0], x[1] + y[1], x[2] + y[2]}};
+}
+template <class A, class B>
+Vec3<Sum<A, B>> operator-(const Vec3<A>& x, const Vec3<B>& y) {
+  return {{x[0] - y[0], x[1] - y[1], x[2] - y[2]}};
+}
+template <class S, class A>
+Vec3<Prod<S, A>> operator*(const S& s, const Vec3<A>& x) {
+  return {{s * x[0], s * x[1], s * x[2]}};
+}
+template <class A, class B>
+Sum<Prod<A, B>, Prod<A, B>> dot(const Vec3<A>& x, const Vec3<B>& y) {
+  return x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+}
+template <class A, class B>
+Vec3<Sum<Prod<A, B>, Prod<A, B>>> cross(const Vec3<A>& x, const Vec3<B>& y) {
+  return {{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]}};
+}
+/// The matrix with columns c times x.
+template <class A, class B>
+auto times(const Vec3<A> (&c)[3], const Vec3<B>& x) {
+  return x[0] * c[0] + x[1] * c[1] + x[2] * c[2];
+}
+
+/// Rows of the matrix whose columns are c.
+template <class T>
+void transpose(const Vec3<T> (&c)[3], Vec3<T> (&r)[3]) {
+  for (int i = 0; i < 3; ++i) r[i] = {{c[0][i], c[1][i], c[2][i]}};
+}
+
+/// Spatial vector (linear, angular) at the root origin.
+template <class T>
+struct Six {
+  Vec3<T> l, a;
+};
+template <class T>
+Six<T> six(const Vec3<T>& l, const Vec3<T>& a) {
+  return {l, a};
+}
+template <class T>
+Six<T> zero6() {
+  return {zero3<T>(), zero3<T>()};
+}
+template <class A, class B>
+Six<Sum<A, B>> operator+(const Six<A>& x, const Six<B>& y) {
+  return {x.l + y.l, x.a + y.a};
+}
+template <class A, class B>
+Six<Sum<A, B>> operator-(const Six<A>& x, const Six<B>& y) {
+  return {x.l - y.l, x.a - y.a};
+}
+template <class S, class A>
+Six<Prod<S, A>> operator*(const S& s, const Six<A>& x) {
+  return {s * x.l, s * x.a};
+}
+template <class A, class B>
+auto dot(const Six<A>& x, const Six<B>& y) {
+  return dot(x.l, y.l) + dot(x.a, y.a);
+}
+/// Motion cross product x × y.
+template <class A, class B>
+auto crossMotion(const Six<A>& x, const Six<B>& y) {
+  return Six<Sum<Prod<A, B>, Prod<A, B>>>{cross(x.a, y.l) + cross(x.l, y.a), cross(x.a, y.a)};
+}
+/// Force cross product x ×* f = -(x×)^T f.
+template <class A, class B>
+auto crossForce(const Six<A>& x, const Six<B>& f) {
+  return Six<Sum<Prod<A, B>, Prod<A, B>>>{cross(x.a, f.l), cross(x.a, f.a) + cross(x.l, f.l)};
+}
+
+}  // namespace pemo::multibody::detail
