@@ -14,6 +14,7 @@
 
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/second_derivatives.hpp"
 #include "pemo/multibody/urdf.hpp"
 
 namespace {
@@ -97,6 +98,23 @@ void derivatives(benchmark::State& st, const Model* model) {
   }
 }
 
+// The Hessian of lambda . tau + mu . W_0 over (q, qd, qdd), the Lagrangian term of the same
+// outputs the first-derivative row above differentiates.
+void secondDerivatives(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  SecondDerivativesData second(*model);
+  const int n = model->nq();
+  const State s = randomState(n);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(n, 0.5, 1.5);
+  const Eigen::VectorXd mu = Eigen::VectorXd::LinSpaced(6, -1.0, 1.0);
+  const std::vector<int> first{0};
+  for (auto _ : st) {
+    computeInverseDynamicsSecondDerivatives(*model, data, second, s.q, s.qd, s.qdd, lambda, first,
+                                            mu);
+    benchmark::DoNotOptimize(second.hessian.data());
+  }
+}
+
 void kdlRne(benchmark::State& st, const Model* model) {
   const KDL::Chain chain = toKdlChain(*model);
   const Eigen::Vector3d g = model->gravity;
@@ -121,6 +139,9 @@ std::vector<Case> cases() {
   const std::string dir = PEMO_ROBOTS_DIR;
   if (!std::filesystem::is_directory(dir)) return out;
   out.push_back({"ur5_robot", loadUrdf(dir + "/ur5_robot.urdf")});
+  LoadOptions panda;  // its fingers mimic each other: lock them
+  panda.locked = {{"panda_finger_joint1", 0.0}, {"panda_finger_joint2", 0.0}};
+  out.push_back({"panda", loadUrdf(dir + "/panda.urdf", panda)});
   out.push_back({"talos_left_arm", loadUrdf(dir + "/talos_left_arm.urdf")});
   // The full romeo has arm links whose inertias break the triangle inequality; its trunk and
   // left arm (8 joints) are valid.
@@ -148,6 +169,8 @@ int main(int argc, char** argv) {
                                    torquesAndWrenches, m, KernelPath::Portable);
     }
     benchmark::RegisterBenchmark(("Derivatives_TauAndOneWrench" + tag).c_str(), derivatives, m);
+    benchmark::RegisterBenchmark(("SecondDerivatives_TauAndOneWrench" + tag).c_str(),
+                                 secondDerivatives, m);
     benchmark::RegisterBenchmark(("KDL_ChainIdSolver_RNE" + tag).c_str(), kdlRne, m);
   }
   benchmark::Initialize(&argc, argv);

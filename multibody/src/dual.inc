@@ -1,56 +1,42 @@
-#pragma once
-// Forward-mode dual numbers carrying K directional derivatives at once, and the 3-vector and
-// spatial-vector algebra of the derivative pass written generically over the scalar, so that
-// one source runs on double (a constant), on Dual (a quantity that moves) and on a mix of the
-// two: a product of a double and a Dual costs half of a Dual times a Dual. K directions in one
-// sweep share the value arithmetic, and the compiler turns the tangent loops into SIMD.
-
-#include <type_traits>
-#include <utility>
-
-#include "sincos.hpp"
-
-namespace pemo::multibody::detail {
-
-template <int K>
-struct Dual {
-  double v;     ///< value
-  double d[K];  ///< derivative along each of the K directions
-};
+// Arithmetic of the forward-mode dual numbers and of the 3-vectors and spatial vectors of
+// second_derivatives_state.hpp, written generically over the scalar: double (a constant), Dual
+// (a quantity that moves) or a mix, where a double times a Dual costs half a Dual times a Dual.
+// second_derivatives_kernel.inc includes it, so it is compiled once per kernel path (its
+// functions must not be shared between the paths); no include guard for that reason.
 
 template <int K>
 Dual<K> operator+(const Dual<K>& x, const Dual<K>& y) {
   Dual<K> r;
   r.v = x.v + y.v;
-  for (int i = 0; i < K; ++i) r.d[i] = x.d[i] + y.d[i];
+  r.d = x.d + y.d;
   return r;
 }
 template <int K>
 Dual<K> operator-(const Dual<K>& x, const Dual<K>& y) {
   Dual<K> r;
   r.v = x.v - y.v;
-  for (int i = 0; i < K; ++i) r.d[i] = x.d[i] - y.d[i];
+  r.d = x.d - y.d;
   return r;
 }
 template <int K>
 Dual<K> operator-(const Dual<K>& x) {
   Dual<K> r;
   r.v = -x.v;
-  for (int i = 0; i < K; ++i) r.d[i] = -x.d[i];
+  r.d = -x.d;
   return r;
 }
 template <int K>
 Dual<K> operator*(const Dual<K>& x, const Dual<K>& y) {
   Dual<K> r;
   r.v = x.v * y.v;
-  for (int i = 0; i < K; ++i) r.d[i] = x.v * y.d[i] + x.d[i] * y.v;
+  r.d = x.v * y.d + x.d * y.v;
   return r;
 }
 template <int K>
 Dual<K> operator*(double s, const Dual<K>& x) {
   Dual<K> r;
   r.v = s * x.v;
-  for (int i = 0; i < K; ++i) r.d[i] = s * x.d[i];
+  r.d = s * x.d;
   return r;
 }
 template <int K>
@@ -81,20 +67,21 @@ template <int K>
 Dual<K> constantDual(double x) {
   Dual<K> r;
   r.v = x;
-  for (int i = 0; i < K; ++i) r.d[i] = 0.0;
+  r.d = typename TangentOf<K>::type{};
   return r;
 }
 
+void sinCos(double x, double* s, double* c) {
+  detail::sinCos(x, s, c);
+}
 template <int K>
 void sinCos(const Dual<K>& x, Dual<K>* s, Dual<K>* c) {
   double sv, cv;
-  sinCos(x.v, &sv, &cv);
+  detail::sinCos(x.v, &sv, &cv);
   s->v = sv;
   c->v = cv;
-  for (int i = 0; i < K; ++i) {
-    s->d[i] = cv * x.d[i];
-    c->d[i] = -sv * x.d[i];
-  }
+  s->d = cv * x.d;
+  c->d = -sv * x.d;
 }
 
 /// Constants of either scalar: Scalar<T>::constant(x).
@@ -112,14 +99,8 @@ using Sum = decltype(std::declval<const A&>() + std::declval<const B&>());
 template <class A, class B>
 using Prod = decltype(std::declval<const A&>() * std::declval<const B&>());
 
-template <class T>
-struct Vec3 {
-  T e[3];
-  const T& operator[](int i) const { return e[i]; }
-};
-
 /// A padded constant (x, y, z, 0) of Data's joint constants.
-inline Vec3<double> load(const double (&x)[4]) {
+Vec3<double> load(const double (&x)[4]) {
   return {{x[0], x[1], x[2]}};
 }
 template <class T>
@@ -162,11 +143,6 @@ void transpose(const Vec3<T> (&c)[3], Vec3<T> (&r)[3]) {
   for (int i = 0; i < 3; ++i) r[i] = {{c[0][i], c[1][i], c[2][i]}};
 }
 
-/// Spatial vector (linear, angular) at the root origin.
-template <class T>
-struct Six {
-  Vec3<T> l, a;
-};
 template <class T>
 Six<T> six(const Vec3<T>& l, const Vec3<T>& a) {
   return {l, a};
@@ -201,5 +177,3 @@ template <class A, class B>
 auto crossForce(const Six<A>& x, const Six<B>& f) {
   return Six<Sum<Prod<A, B>, Prod<A, B>>>{cross(x.a, f.l), cross(x.a, f.a) + cross(x.l, f.l)};
 }
-
-}  // namespace pemo::multibody::detail

@@ -1,0 +1,245 @@
+// The second-derivative sweeps (second_derivatives.cpp says what they compute), compiled once
+// per kernel path through kernel_per_path.inc; no include guard for that reason.
+
+#include "dual.inc"
+
+template <class G, class X>
+auto times(const Inertia<G>& i, const Six<X>& x) {
+  return six(i.m * x.l - cross(i.h, x.a), cross(i.h, x.l) + times(i.theta, x.a));
+}
+template <class M, class X>
+auto times(const VelocityProduct<M>& b, const Six<X>& x) {
+  return six(cross(b.beta, x.a), cross(x.l, b.beta) + times(b.b22, x.a));
+}
+
+/// B = (v x*) I - I (v x) of an inertia moving with v = (u, w) (derivatives_kernel.inc).
+template <class G, class M>
+VelocityProduct<M> velocityProduct(const Inertia<G>& i, const Six<M>& v) {
+  const Vec3<M>& u = v.l;
+  const Vec3<M>& w = v.a;
+  const Vec3<M> thetaW[3] = {w[2] * i.theta[1] - w[1] * i.theta[2],
+                             w[0] * i.theta[2] - w[2] * i.theta[0],
+                             w[1] * i.theta[0] - w[0] * i.theta[1]};
+  const M hu2 = 2.0 * dot(i.h, u);
+  VelocityProduct<M> b;
+  b.beta = cross(i.h, w) - i.m * u;
+  for (int c = 0; c < 3; ++c) {
+    b.b22[c] = cross(w, i.theta[c]) - thetaW[c] - i.h[c] * u - u[c] * i.h;
+    b.b22[c].e[c] = b.b22[c].e[c] + hu2;
+  }
+  return b;
+}
+
+/// Adds a rotor of axial inertia J: J a a^T, J (u a^T + a u^T) and spin a (angular blocks).
+template <class G, class M>
+void addRotor(Inertia<G>& i, VelocityProduct<M>& b, Six<M>& h, const Node<G, M>& n, double J) {
+  for (int c = 0; c < 3; ++c) {
+    const G ac = J * n.axis[c];
+    i.theta[c] = i.theta[c] + ac * n.axis;
+    b.b22[c] = b.b22[c] + ac * n.u + (J * n.u[c]) * n.axis;
+  }
+  h.a = h.a + n.spin * n.axis;
+}
+
+/// Forward pass: poses, motion, body forces and rotors (derivatives_kernel.inc's).
+template <class G, class M>
+void forwardPass(const Model& model, const Data& data, Node<G, M>* nodes, const G* q, const M* qd,
+                 const double* qdd) {
+  const Six<M> rest = zero6<M>();
+  const Vec3<double> up{{-model.gravity[0], -model.gravity[1], -model.gravity[2]}};
+  const Six<M> rootAcc{lift<M>(up), zero3<M>()};  // gravity as an upward root acceleration
+  for (int j = 0; j < model.nq(); ++j) {
+    const Data::JointConstants& k = data.recursion[j];
+    Node<G, M>& n = nodes[j];
+    if (k.parent < 0) {
+      for (int i = 0; i < 3; ++i) n.frame[i] = lift<G>(load(k.lanes.originR[i]));
+      n.origin = lift<G>(load(k.lanes.originT));
+    } else {
+      const Node<G, M>& p = nodes[k.parent];
+      for (int i = 0; i < 3; ++i) n.frame[i] = times(p.R, load(k.lanes.originR[i]));
+      n.origin = times(p.R, load(k.lanes.originT)) + p.t;
+    }
+    const Vec3<double> e = load(k.lanes.axis);
+    n.axis = times(n.frame, e);
+    for (int i = 0; i < 3; ++i) n.R[i] = n.frame[i];
+    n.t = n.origin;
+    if (k.revolute) {
+      G s, c;
+      sinCos(q[j], &s, &c);
+      const G oneMinusC = 1.0 - c;
+      for (int i = 0; i < 3; ++i) {
+        n.R[i] = c * n.frame[i] + s * cross(n.axis, n.frame[i]) + (oneMinusC * e[i]) * n.axis;
+      }
+      n.S = six(cross(n.origin, n.axis), n.axis);
+    } else {
+      n.t = n.origin + q[j] * n.axis;
+      n.S = six(n.axis, zero3<G>());
+    }
+
+    // The body's inertia about the root origin: R I_c R^T + m (|c|^2 E - c c^T).
+    Vec3<G> ri[3], rows[3];
+    for (int i = 0; i < 3; ++i) ri[i] = times(n.R, load(k.lanes.inertiaCom[i]));
+    transpose(n.R, rows);
+    const Vec3<G> com = times(n.R, load(k.lanes.com)) + n.t;
+    n.I.m = k.mass;
+    n.I.h = k.mass * com;
+    const G mc2 = dot(n.I.h, com);
+    for (int i = 0; i < 3; ++i) {
+      n.I.theta[i] = times(ri, rows[i]) - com[i] * n.I.h;
+      n.I.theta[i].e[i] = n.I.theta[i].e[i] + mc2;
+    }
+
+    const Six<M>& vp = k.parent < 0 ? rest : nodes[k.parent].v;
+    const Six<M>& ap = k.parent < 0 ? rootAcc : nodes[k.parent].a;
+    n.cv = crossMotion(vp, n.S);
+    n.v = vp + qd[j] * n.S;
+    n.a = ap + qdd[j] * n.S + qd[j] * n.cv;
+    n.H = times(n.I, n.v);
+    n.ca = crossMotion(ap, n.S) - crossMotion(n.cv, vp);
+    n.F = times(n.I, n.a) + crossForce(n.v, n.H);
+    n.B = velocityProduct(n.I, n.v);
+    if (k.rotorInertia != 0.0) {
+      const double J = k.rotorInertia;
+      n.u = cross(vp.a, n.axis);
+      n.spin = J * (dot(n.axis, vp.a) + k.gear * qd[j]);
+      n.moment = (J * (dot(n.axis, ap.a) + k.gear * qdd[j])) * n.axis + n.spin * n.u;
+    }
+  }
+}
+
+/// Composites of every body subtree (a rotor hangs on its joint's parent), the projections
+/// Y, Z, Dq, Dv of derivatives_kernel.inc and, for requested wrenches, nu, Yw, Zw.
+template <class G, class M>
+void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
+                  Node<G, M>* nodes) {
+  const int nq = model.nq();
+  for (int j = nq - 1; j >= 0; --j) {
+    const Data::JointConstants& k = data.recursion[j];
+    if (k.parent < 0) continue;
+    Node<G, M>& p = nodes[k.parent];
+    const Node<G, M>& n = nodes[j];
+    p.I.m += n.I.m;
+    p.I.h = p.I.h + n.I.h;
+    p.B.beta = p.B.beta + n.B.beta;
+    for (int i = 0; i < 3; ++i) {
+      p.I.theta[i] = p.I.theta[i] + n.I.theta[i];
+      p.B.b22[i] = p.B.b22[i] + n.B.b22[i];
+    }
+    p.H = p.H + n.H;
+    p.F = p.F + n.F;
+    if (k.rotorInertia != 0.0) {
+      addRotor(p.I, p.B, p.H, n, k.rotorInertia);
+      p.F.a = p.F.a + n.moment;
+    }
+  }
+  for (int j = 0; j < nq; ++j) {
+    const Data::JointConstants& k = data.recursion[j];
+    Node<G, M>& n = nodes[j];
+    n.Y = times(n.I, n.S);
+    const Six<M> sh = crossForce(n.S, n.H);
+    n.Z = times(n.B, n.S) - sh;
+    n.Dq = times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
+    n.Dv = 2.0 * times(n.I, n.cv) + n.Z + 2.0 * sh;
+    if (k.rotorInertia != 0.0) {
+      const double gj = k.gear * k.rotorInertia;
+      n.Y.a = n.Y.a + gj * n.axis;
+      n.Z.a = n.Z.a + gj * n.u;
+      n.Dv.a = n.Dv.a + gj * n.u;
+    }
+    if (!w.requested[j]) continue;
+    // W_j resolves the subsystem's force (body subtree and j's rotor) in j's joint frame.
+    Inertia<G> I = n.I;
+    VelocityProduct<M> B = n.B;
+    Six<M> H = n.H;
+    if (k.rotorInertia != 0.0) addRotor(I, B, H, n, k.rotorInertia);
+    const Vector6d& mu = w.mu[j];
+    const Vec3<G> fl = times(n.frame, Vec3<double>{{mu[0], mu[1], mu[2]}});
+    const Vec3<G> fa = times(n.frame, Vec3<double>{{mu[3], mu[4], mu[5]}});
+    n.nu = six(fl + cross(n.origin, fa), fa);
+    n.Yw = times(I, n.nu);
+    n.Zw = times(B, n.nu) - crossForce(n.nu, H);
+  }
+}
+
+/// The gradient of phi (see the top of this file) into g (3N).
+template <class G, class M>
+void contractedGradient(const Model& model, const Data& data, const SecondOrderWorkspace& w,
+                        const double* lambda, Node<G, M>* nodes, M* g) {
+  const int nq = model.nq();
+  for (int j = 0; j < nq; ++j) {
+    nodes[j].Ybar = lambda[j] * nodes[j].Y;
+    nodes[j].Zbar = lambda[j] * nodes[j].Z;
+  }
+  for (int j = nq - 1; j >= 0; --j) {
+    const int p = data.recursion[j].parent;
+    if (p < 0) continue;
+    const Node<G, M>& n = nodes[j];
+    nodes[p].Ybar = nodes[p].Ybar + n.Ybar;
+    nodes[p].Zbar = nodes[p].Zbar + n.Zbar;
+    if (w.requested[j]) {
+      nodes[p].Ybar = nodes[p].Ybar + n.Yw;
+      nodes[p].Zbar = nodes[p].Zbar + n.Zw;
+    }
+  }
+  const M zero = Scalar<M>::constant(0.0);
+  for (int j = 0; j < nq; ++j) {
+    Node<G, M>& n = nodes[j];
+    const int p = data.recursion[j].parent;
+    const Six<G> above = p < 0 ? zero6<G>() : nodes[p].A;  // L_j without j's own wrench
+    n.A = above + lambda[j] * n.S;
+    Six<G> L = above;
+    if (w.requested[j]) {
+      n.A = n.A + n.nu;
+      L = L + n.nu;
+    }
+    g[j] = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar) + dot(n.Dq, L);
+    g[nq + j] = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar) + dot(n.Dv, L);
+    // Y_j carries i J a for the rotor's coupling to the joints above; M_jj has i^2 J instead
+    // of the i J a . S_j that S_j . Ybar_j counts. A constant: it leaves the Hessian alone.
+    const Data::JointConstants& k = data.recursion[j];
+    const double reflected =
+        lambda[j] * k.gear * k.rotorInertia * (k.gear - (k.revolute ? 1.0 : 0.0));
+    g[2 * nq + j] = (dot(n.S, n.Ybar) + dot(n.Y, L)) + (zero + reflected);
+  }
+}
+
+template <class G, class M>
+PEMO_FLATTEN void sweep(const Model& model, const Data& data, const SecondOrderWorkspace& w,
+                        Node<G, M>* nodes, const G* q, const M* qd, const double* qdd,
+                        const double* lambda, M* g) {
+  forwardPass(model, data, nodes, q, qd, qdd);
+  backwardPass(model, data, w, nodes);
+  contractedGradient(model, data, w, lambda, nodes, g);
+}
+
+/// Inputs as Duals, direction l of this sweep along coordinate first + l where seeded.
+void seed(std::vector<D>& x, const double* value, int first, bool seeded) {
+  for (int j = 0; j < static_cast<int>(x.size()); ++j) {
+    x[j] = constantDual<kDirections>(value[j]);
+    if (seeded && j >= first && j < first + kDirections) x[j].d[j - first] = 1.0;
+  }
+}
+
+/// Columns of the Hessian along q, then along qd, kDirections per sweep; the gradient is the
+/// value part of the last sweep.
+void secondDerivativesKernel(const Model& model, const Data& data, SecondOrderWorkspace& w,
+                             const double* q, const double* qd, const double* qdd,
+                             const double* lambda, Eigen::MatrixXd& h, Eigen::VectorXd& gradient) {
+  const int nq = model.nq();
+  for (int first = 0; first < nq; first += kDirections) {
+    seed(w.q, q, first, true);
+    seed(w.qd, qd, first, false);
+    sweep(model, data, w, w.qNodes.data(), w.q.data(), w.qd.data(), qdd, lambda, w.g.data());
+    for (int l = 0; l < kDirections && first + l < nq; ++l) {
+      for (int r = 0; r < 3 * nq; ++r) h(r, first + l) = w.g[r].d[l];
+    }
+  }
+  for (int first = 0; first < nq; first += kDirections) {
+    seed(w.qd, qd, first, true);
+    sweep(model, data, w, w.qdNodes.data(), q, w.qd.data(), qdd, lambda, w.g.data());
+    for (int l = 0; l < kDirections && first + l < nq; ++l) {
+      for (int r = 0; r < 3 * nq; ++r) h(r, nq + first + l) = w.g[r].d[l];
+    }
+  }
+  for (int r = 0; r < 3 * nq; ++r) gradient[r] = w.g[r].v;
+}

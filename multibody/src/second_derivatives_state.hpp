@@ -1,0 +1,75 @@
+#pragma once
+// State of the second-derivative sweeps (second_derivatives_kernel.inc): dual numbers carrying
+// K directional derivatives at once, 3-vectors and spatial vectors over any scalar, and the
+// per-joint nodes. Plain data, shared by both kernel paths; their arithmetic is in dual.inc.
+
+#include <vector>
+
+#include "pemo/multibody/data.hpp"
+
+namespace pemo::multibody::detail {
+
+/// Directions one sweep differentiates along.
+constexpr int kDirections = 4;
+
+/// K derivatives as one GCC/Clang vector, so that each operation on them is one SIMD
+/// instruction (or two) instead of K scalar ones the compiler does not always vectorize.
+template <int K>
+struct TangentOf;
+template <>
+struct TangentOf<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+
+// alignas: without AVX enabled GCC aligns a 32-byte vector to 16 only, and both kernel paths
+// must agree on the layout (the AVX2 one moves it with aligned instructions).
+template <int K>
+struct alignas(32) Dual {
+  double v;                       ///< value
+  typename TangentOf<K>::type d;  ///< derivative along each of the K directions
+};
+using D = Dual<kDirections>;
+
+template <class T>
+struct Vec3 {
+  T e[3];
+  const T& operator[](int i) const { return e[i]; }
+};
+
+/// Spatial vector (linear, angular) at the root origin.
+template <class T>
+struct Six {
+  Vec3<T> l, a;
+};
+
+template <class G>
+struct Inertia {
+  double m;
+  Vec3<G> h, theta[3];  // first moment, rotational inertia about the root origin (columns)
+};
+template <class M>
+struct VelocityProduct {
+  Vec3<M> beta, b22[3];  // [0 beta~; -beta~ B22], as in derivatives_kernel.inc
+};
+
+/// A node per joint: its body subtree and, in the projections, its own rotor.
+template <class G, class M>
+struct Node {
+  Vec3<G> R[3], t, frame[3], origin, axis;  // link pose, joint frame before motion, axis
+  Six<G> S, Y, nu, Yw, Ybar, A;
+  Inertia<G> I;  // of the body, then of the body subtree with its rotors
+  VelocityProduct<M> B;
+  Six<M> v, a, cv, ca, F, H, Z, Dq, Dv, Zw, Zbar;
+  Vec3<M> u, moment;  // rotor: w_parent x axis, its force (a pure moment)
+  M spin;             // rotor: axial angular momentum
+};
+
+struct SecondOrderWorkspace {
+  std::vector<Node<D, D>> qNodes;
+  std::vector<Node<double, D>> qdNodes;
+  std::vector<D> q, qd, g;      // seeded inputs, differentiated gradient
+  std::vector<Vector6d> mu;     // wrench weights per joint
+  std::vector<char> requested;  // joint has a weighted wrench
+};
+
+}  // namespace pemo::multibody::detail
