@@ -46,7 +46,7 @@ target_include_directories(test_mb_sincos PRIVATE ${PROJECT_SOURCE_DIR}/multibod
 
 # The dynamics recursion has a portable and an AVX2 path (docs/multibody.md); Data takes the
 # AVX2 one where the CPU has it. The reference suites run once more on the portable path.
-foreach(_suite test_mb_kdl test_mb_identities test_mb_allocation)
+foreach(_suite test_mb_kdl test_mb_identities test_mb_allocation test_mb_second_derivatives)
   if(TARGET ${_suite})
     gtest_discover_tests(${_suite} DISCOVERY_MODE PRE_TEST TEST_PREFIX "portable."
                          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}

@@ -7,6 +7,7 @@
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/kinematics.hpp"
+#include "pemo/multibody/second_derivatives.hpp"
 
 namespace pemo::multibody::test {
 namespace {
@@ -40,6 +41,25 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
   std::vector<int> pushed;
   pushed.push_back(1);
   EXPECT_GT(pemo::test::heapAllocations(), probe + 1);
+}
+
+TEST(MultibodyAllocation, SecondDerivativesDoNotAllocate) {
+  std::mt19937 rng(9);
+  RandomTreeOptions options;
+  options.joints = 7;
+  const Model model = randomModel(rng, options);
+  Data data(model);
+  SecondDerivativesData second(model);
+  const Eigen::VectorXd q = randomVector(rng, 7, 2), qd = randomVector(rng, 7, 2),
+                        qdd = randomVector(rng, 7, 2), lambda = randomVector(rng, 7, 1),
+                        mu = randomVector(rng, 12, 1);
+  const std::vector<int> wrenches{0, 3};
+  const long before = pemo::test::heapAllocations();
+  for (int i = 0; i < 3; ++i) {
+    computeInverseDynamicsSecondDerivatives(model, data, second, q, qd, qdd, lambda, wrenches, mu);
+  }
+  EXPECT_EQ(pemo::test::heapAllocations() - before, 0);
+  EXPECT_NE(second.hessian.norm(), 0.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "mb_random_model.hpp"
 #include "mb_test_util.hpp"
 #include "pemo/multibody/derivatives.hpp"
+#include "pemo/multibody/kernel_path.hpp"
 #include "pemo/multibody/second_derivatives.hpp"
 #include "pemo/multibody/urdf.hpp"
 
@@ -169,6 +170,31 @@ TEST(MultibodySecondDerivatives, ABrokenTermFailsTheComparison) {
   Model offRotors = model;
   for (Joint& joint : offRotors.joints) joint.actuator.rotorInertia *= 1.01;
   EXPECT_FALSE(checkHessianAgainst(model, x, w, secondDerivatives(offRotors, x, w).hessian));
+}
+
+// The sweeps are compiled per kernel path; both give the same numbers to rounding (the suite
+// itself also runs once more on the portable path, see CMakeLists.txt).
+TEST(MultibodySecondDerivatives, KernelPathsAgree) {
+  if (!kernelPathAvailable(KernelPath::Avx2)) {
+    GTEST_SKIP() << "this build or CPU has no AVX2 path; the portable path is the only one";
+  }
+  std::mt19937 rng(44);
+  RandomTreeOptions options;
+  options.joints = 7;
+  const Model model = randomModel(rng, options);
+  const int n = model.nq();
+  const Eigen::VectorXd q = randomVector(rng, n, 2.5), qd = randomVector(rng, n, 2.0),
+                        qdd = randomVector(rng, n, 4.0);
+  const Weights w = randomWeights(rng, n);
+  Data portable(model), avx2(model);
+  portable.kernel = KernelPath::Portable;
+  avx2.kernel = KernelPath::Avx2;
+  SecondDerivativesData a(model), b(model);
+  computeInverseDynamicsSecondDerivatives(model, portable, a, q, qd, qdd, w.tau, w.joints,
+                                          w.wrench);
+  computeInverseDynamicsSecondDerivatives(model, avx2, b, q, qd, qdd, w.tau, w.joints, w.wrench);
+  EXPECT_TRUE(nearRelative(b.hessian, a.hessian, 1e-12));
+  EXPECT_TRUE(nearRelative(b.gradient, a.gradient, 1e-12));
 }
 
 TEST(MultibodySecondDerivatives, AJointListedTwiceAddsItsWeights) {
