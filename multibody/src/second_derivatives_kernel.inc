@@ -41,9 +41,11 @@ void addRotor(Inertia<G>& i, VelocityProduct<M>& b, Six<M>& h, const Node<G, M>&
   h.a = h.a + n.spin * n.axis;
 }
 
-/// Forward pass: poses, motion, body forces and rotors (derivatives_kernel.inc's).
+/// Forward pass: poses, motion, body forces and rotors (derivatives_kernel.inc's), and the
+/// ancestor sums L of the gradient.
 template <class G, class M>
-void forwardPass(const Model& model, const Data& data, Node<G, M>* nodes, const G* q, const M* qd,
+void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
+                 const double* lambda, Node<G, M>* nodes, const G* q, const M* qd,
                  const double* qdd) {
   const Six<M> rest = zero6<M>();
   const Vec3<double> up{{-model.gravity[0], -model.gravity[1], -model.gravity[2]}};
@@ -51,28 +53,29 @@ void forwardPass(const Model& model, const Data& data, Node<G, M>* nodes, const 
   for (int j = 0; j < model.nq(); ++j) {
     const Data::JointConstants& k = data.recursion[j];
     Node<G, M>& n = nodes[j];
+    Vec3<G> frame[3], origin;  // joint frame before the motion
     if (k.parent < 0) {
-      for (int i = 0; i < 3; ++i) n.frame[i] = lift<G>(load(k.lanes.originR[i]));
-      n.origin = lift<G>(load(k.lanes.originT));
+      for (int i = 0; i < 3; ++i) frame[i] = lift<G>(load(k.lanes.originR[i]));
+      origin = lift<G>(load(k.lanes.originT));
     } else {
       const Node<G, M>& p = nodes[k.parent];
-      for (int i = 0; i < 3; ++i) n.frame[i] = times(p.R, load(k.lanes.originR[i]));
-      n.origin = times(p.R, load(k.lanes.originT)) + p.t;
+      for (int i = 0; i < 3; ++i) frame[i] = times(p.R, load(k.lanes.originR[i]));
+      origin = times(p.R, load(k.lanes.originT)) + p.t;
     }
     const Vec3<double> e = load(k.lanes.axis);
-    n.axis = times(n.frame, e);
-    for (int i = 0; i < 3; ++i) n.R[i] = n.frame[i];
-    n.t = n.origin;
+    n.axis = times(frame, e);
+    for (int i = 0; i < 3; ++i) n.R[i] = frame[i];
+    n.t = origin;
     if (k.revolute) {
       G s, c;
       sinCos(q[j], &s, &c);
       const G oneMinusC = 1.0 - c;
       for (int i = 0; i < 3; ++i) {
-        n.R[i] = c * n.frame[i] + s * cross(n.axis, n.frame[i]) + (oneMinusC * e[i]) * n.axis;
+        n.R[i] = c * frame[i] + s * cross(n.axis, frame[i]) + (oneMinusC * e[i]) * n.axis;
       }
-      n.S = six(cross(n.origin, n.axis), n.axis);
+      n.S = six(cross(origin, n.axis), n.axis);
     } else {
-      n.t = n.origin + q[j] * n.axis;
+      n.t = origin + q[j] * n.axis;
       n.S = six(n.axis, zero3<G>());
     }
 
@@ -104,20 +107,69 @@ void forwardPass(const Model& model, const Data& data, Node<G, M>* nodes, const 
       n.spin = J * (dot(n.axis, vp.a) + k.gear * qd[j]);
       n.moment = (J * (dot(n.axis, ap.a) + k.gear * qdd[j])) * n.axis + n.spin * n.u;
     }
+
+    n.A = (k.parent < 0 ? zero6<G>() : nodes[k.parent].A) + lambda[j] * n.S;
+    if (w.requested[j]) {
+      // nu . f = mu . (f resolved in the joint frame, about its origin).
+      const Vector6d& mu = w.mu[j];
+      const Vec3<G> fl = times(frame, Vec3<double>{{mu[0], mu[1], mu[2]}});
+      const Vec3<G> fa = times(frame, Vec3<double>{{mu[3], mu[4], mu[5]}});
+      n.nu = six(fl + cross(origin, fa), fa);
+      n.A = n.A + n.nu;
+    }
+    n.Ybar = zero6<G>();
+    n.Zbar = zero6<M>();
   }
 }
 
-/// Composites of every body subtree (a rotor hangs on its joint's parent), the projections
-/// Y, Z, Dq, Dv of derivatives_kernel.inc and, for requested wrenches, nu, Yw, Zw.
+/// Children first: when joint j is reached its composites (body subtree and rotors below) and
+/// its subtree sums are complete, so its projections Y, Z, Dq, Dv (derivatives_kernel.inc), its
+/// wrench's (Yw, Zw) and its three gradient entries (top of second_derivatives.cpp) follow at
+/// once, and j's part is then added to its parent.
 template <class G, class M>
 void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
-                  Node<G, M>* nodes) {
+                  const double* lambda, Node<G, M>* nodes, M* g) {
   const int nq = model.nq();
+  const M zero = Scalar<M>::constant(0.0);
   for (int j = nq - 1; j >= 0; --j) {
     const Data::JointConstants& k = data.recursion[j];
+    Node<G, M>& n = nodes[j];
+    Six<G> Y = times(n.I, n.S);
+    const Six<M> sh = crossForce(n.S, n.H);
+    Six<M> Z = times(n.B, n.S) - sh;
+    const Six<M> Dq =
+        times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
+    Six<M> Dv = 2.0 * times(n.I, n.cv) + Z + 2.0 * sh;
+    if (k.rotorInertia != 0.0) {
+      const double gj = k.gear * k.rotorInertia;
+      Y.a = Y.a + gj * n.axis;
+      Z.a = Z.a + gj * n.u;
+      Dv.a = Dv.a + gj * n.u;
+    }
+    n.Ybar = n.Ybar + lambda[j] * Y;
+    n.Zbar = n.Zbar + lambda[j] * Z;
+    const Six<G> L = n.A - lambda[j] * n.S;
+    g[j] = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar) + dot(Dq, L);
+    g[nq + j] = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar) + dot(Dv, L);
+    // Y carries i J a for the rotor's coupling to the joints above; M_jj has i^2 J instead
+    // of the i J a . S_j that S_j . Ybar_j counts. A constant: it leaves the Hessian alone.
+    const double reflected =
+        lambda[j] * k.gear * k.rotorInertia * (k.gear - (k.revolute ? 1.0 : 0.0));
+    g[2 * nq + j] = (dot(n.S, n.Ybar) + dot(Y, L)) + (zero + reflected);
     if (k.parent < 0) continue;
+
     Node<G, M>& p = nodes[k.parent];
-    const Node<G, M>& n = nodes[j];
+    p.Ybar = p.Ybar + n.Ybar;
+    p.Zbar = p.Zbar + n.Zbar;
+    if (w.requested[j]) {
+      // W_j resolves the subsystem's force (body subtree and j's rotor) in j's joint frame.
+      Inertia<G> I = n.I;
+      VelocityProduct<M> B = n.B;
+      Six<M> H = n.H;
+      if (k.rotorInertia != 0.0) addRotor(I, B, H, n, k.rotorInertia);
+      p.Ybar = p.Ybar + times(I, n.nu);
+      p.Zbar = p.Zbar + (times(B, n.nu) - crossForce(n.nu, H));
+    }
     p.I.m += n.I.m;
     p.I.h = p.I.h + n.I.h;
     p.B.beta = p.B.beta + n.B.beta;
@@ -132,84 +184,14 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
       p.F.a = p.F.a + n.moment;
     }
   }
-  for (int j = 0; j < nq; ++j) {
-    const Data::JointConstants& k = data.recursion[j];
-    Node<G, M>& n = nodes[j];
-    n.Y = times(n.I, n.S);
-    const Six<M> sh = crossForce(n.S, n.H);
-    n.Z = times(n.B, n.S) - sh;
-    n.Dq = times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
-    n.Dv = 2.0 * times(n.I, n.cv) + n.Z + 2.0 * sh;
-    if (k.rotorInertia != 0.0) {
-      const double gj = k.gear * k.rotorInertia;
-      n.Y.a = n.Y.a + gj * n.axis;
-      n.Z.a = n.Z.a + gj * n.u;
-      n.Dv.a = n.Dv.a + gj * n.u;
-    }
-    if (!w.requested[j]) continue;
-    // W_j resolves the subsystem's force (body subtree and j's rotor) in j's joint frame.
-    Inertia<G> I = n.I;
-    VelocityProduct<M> B = n.B;
-    Six<M> H = n.H;
-    if (k.rotorInertia != 0.0) addRotor(I, B, H, n, k.rotorInertia);
-    const Vector6d& mu = w.mu[j];
-    const Vec3<G> fl = times(n.frame, Vec3<double>{{mu[0], mu[1], mu[2]}});
-    const Vec3<G> fa = times(n.frame, Vec3<double>{{mu[3], mu[4], mu[5]}});
-    n.nu = six(fl + cross(n.origin, fa), fa);
-    n.Yw = times(I, n.nu);
-    n.Zw = times(B, n.nu) - crossForce(n.nu, H);
-  }
-}
-
-/// The gradient of phi (see the top of this file) into g (3N).
-template <class G, class M>
-void contractedGradient(const Model& model, const Data& data, const SecondOrderWorkspace& w,
-                        const double* lambda, Node<G, M>* nodes, M* g) {
-  const int nq = model.nq();
-  for (int j = 0; j < nq; ++j) {
-    nodes[j].Ybar = lambda[j] * nodes[j].Y;
-    nodes[j].Zbar = lambda[j] * nodes[j].Z;
-  }
-  for (int j = nq - 1; j >= 0; --j) {
-    const int p = data.recursion[j].parent;
-    if (p < 0) continue;
-    const Node<G, M>& n = nodes[j];
-    nodes[p].Ybar = nodes[p].Ybar + n.Ybar;
-    nodes[p].Zbar = nodes[p].Zbar + n.Zbar;
-    if (w.requested[j]) {
-      nodes[p].Ybar = nodes[p].Ybar + n.Yw;
-      nodes[p].Zbar = nodes[p].Zbar + n.Zw;
-    }
-  }
-  const M zero = Scalar<M>::constant(0.0);
-  for (int j = 0; j < nq; ++j) {
-    Node<G, M>& n = nodes[j];
-    const int p = data.recursion[j].parent;
-    const Six<G> above = p < 0 ? zero6<G>() : nodes[p].A;  // L_j without j's own wrench
-    n.A = above + lambda[j] * n.S;
-    Six<G> L = above;
-    if (w.requested[j]) {
-      n.A = n.A + n.nu;
-      L = L + n.nu;
-    }
-    g[j] = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar) + dot(n.Dq, L);
-    g[nq + j] = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar) + dot(n.Dv, L);
-    // Y_j carries i J a for the rotor's coupling to the joints above; M_jj has i^2 J instead
-    // of the i J a . S_j that S_j . Ybar_j counts. A constant: it leaves the Hessian alone.
-    const Data::JointConstants& k = data.recursion[j];
-    const double reflected =
-        lambda[j] * k.gear * k.rotorInertia * (k.gear - (k.revolute ? 1.0 : 0.0));
-    g[2 * nq + j] = (dot(n.S, n.Ybar) + dot(n.Y, L)) + (zero + reflected);
-  }
 }
 
 template <class G, class M>
 PEMO_FLATTEN void sweep(const Model& model, const Data& data, const SecondOrderWorkspace& w,
                         Node<G, M>* nodes, const G* q, const M* qd, const double* qdd,
                         const double* lambda, M* g) {
-  forwardPass(model, data, nodes, q, qd, qdd);
-  backwardPass(model, data, w, nodes);
-  contractedGradient(model, data, w, lambda, nodes, g);
+  forwardPass(model, data, w, lambda, nodes, q, qd, qdd);
+  backwardPass(model, data, w, lambda, nodes, g);
 }
 
 /// Inputs as Duals, direction l of this sweep along coordinate first + l where seeded.

@@ -55,11 +55,11 @@ struct VelocityProduct {
 /// A node per joint: its body subtree and, in the projections, its own rotor.
 template <class G, class M>
 struct Node {
-  Vec3<G> R[3], t, frame[3], origin, axis;  // link pose, joint frame before motion, axis
-  Six<G> S, Y, nu, Yw, Ybar, A;
-  Inertia<G> I;  // of the body, then of the body subtree with its rotors
+  Vec3<G> R[3], t, axis;  // link pose (rotation columns, origin), joint axis
+  Six<G> S, nu, A, Ybar;  // A: sum of lambda_a S_a + nu_a over a at or above this joint
+  Inertia<G> I;           // of the body, then of the body subtree with its rotors
   VelocityProduct<M> B;
-  Six<M> v, a, cv, ca, F, H, Z, Dq, Dv, Zw, Zbar;
+  Six<M> v, a, cv, ca, F, H, Zbar;
   Vec3<M> u, moment;  // rotor: w_parent x axis, its force (a pure moment)
   M spin;             // rotor: axial angular momentum
 };
