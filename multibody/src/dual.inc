@@ -57,10 +57,6 @@ template <int K>
 Dual<K> operator-(double s, const Dual<K>& x) {
   return -x + s;
 }
-template <int K>
-Dual<K> operator-(const Dual<K>& x, double s) {
-  return x + (-s);
-}
 
 /// A Dual that does not move (all derivatives zero).
 template <int K>

@@ -22,6 +22,7 @@
 #include <pemo/core/error.hpp>
 
 #include <string>
+#include <utility>  // std::declval in dual.inc
 
 #include "check.hpp"
 #include "flatten.hpp"
