@@ -14,8 +14,10 @@
 // (Yw_k, Zw_k) = (Ic nu_k, Bc nu_k - nu_k x* Hc) of k's subsystem, by the symmetry of Ic, Bc.
 // That gradient is written once over two scalar types: G for what depends on q only (poses,
 // motion subspaces, inertias) and M for what also depends on qd. A sweep with G = M = Dual
-// differentiates it along K directions of q at once, a sweep with G = double along K
-// directions of qd, so a qd sweep skips the derivative arithmetic of the geometry.
+// differentiates it along K directions of q at once: K full columns of the Hessian. By symmetry
+// only the qd-qd block is missing then, so a sweep along K directions of qd has G = double
+// (no derivative arithmetic for the geometry) and computes the qd entries alone (no
+// accelerations or forces).
 
 #include "pemo/multibody/second_derivatives.hpp"
 
@@ -105,7 +107,9 @@ void computeInverseDynamicsSecondDerivatives(
     detail::portable::secondDerivativesKernel(model, data, w, q.data(), qd.data(), qdd.data(),
                                               tauWeights.data(), h, second.gradient);
   }
-  // tau and W are linear in qdd: its columns are its rows, its own block stays zero.
+  // The q-qd block from the qd-q one; tau and W are linear in qdd, so the qdd columns are its
+  // rows, and its own block and the qdd-qd one stay zero from the construction.
+  h.block(0, nq, nq, nq) = h.block(nq, 0, nq, nq).transpose();
   h.topRightCorner(2 * nq, nq) = h.bottomLeftCorner(nq, 2 * nq).transpose();
 }
 

@@ -42,8 +42,9 @@ void addRotor(Inertia<G>& i, VelocityProduct<M>& b, Six<M>& h, const Node<G, M>&
 }
 
 /// Forward pass: poses, motion, body forces and rotors (derivatives_kernel.inc's), and the
-/// ancestor sums L of the gradient.
-template <class G, class M>
+/// ancestor sums L of the gradient. Without kQRows only what the qd and qdd entries of the
+/// gradient need: no accelerations, no forces.
+template <bool kQRows, class G, class M>
 void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
                  const double* lambda, Node<G, M>* nodes, const G* q, const M* qd,
                  const double* qdd) {
@@ -93,19 +94,22 @@ void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspac
     }
 
     const Six<M>& vp = k.parent < 0 ? rest : nodes[k.parent].v;
-    const Six<M>& ap = k.parent < 0 ? rootAcc : nodes[k.parent].a;
     n.cv = crossMotion(vp, n.S);
     n.v = vp + qd[j] * n.S;
-    n.a = ap + qdd[j] * n.S + qd[j] * n.cv;
     n.H = times(n.I, n.v);
-    n.ca = crossMotion(ap, n.S) - crossMotion(n.cv, vp);
-    n.F = times(n.I, n.a) + crossForce(n.v, n.H);
     n.B = velocityProduct(n.I, n.v);
     if (k.rotorInertia != 0.0) {
-      const double J = k.rotorInertia;
       n.u = cross(vp.a, n.axis);
-      n.spin = J * (dot(n.axis, vp.a) + k.gear * qd[j]);
-      n.moment = (J * (dot(n.axis, ap.a) + k.gear * qdd[j])) * n.axis + n.spin * n.u;
+      n.spin = k.rotorInertia * (dot(n.axis, vp.a) + k.gear * qd[j]);
+    }
+    if constexpr (kQRows) {
+      const Six<M>& ap = k.parent < 0 ? rootAcc : nodes[k.parent].a;
+      n.a = ap + qdd[j] * n.S + qd[j] * n.cv;
+      n.ca = crossMotion(ap, n.S) - crossMotion(n.cv, vp);
+      n.F = times(n.I, n.a) + crossForce(n.v, n.H);
+      if (k.rotorInertia != 0.0) {
+        n.moment = (k.rotorInertia * (dot(n.axis, ap.a) + k.gear * qdd[j])) * n.axis + n.spin * n.u;
+      }
     }
 
     n.A = (k.parent < 0 ? zero6<G>() : nodes[k.parent].A) + lambda[j] * n.S;
@@ -125,8 +129,8 @@ void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspac
 /// Children first: when joint j is reached its composites (body subtree and rotors below) and
 /// its subtree sums are complete, so its projections Y, Z, Dq, Dv (derivatives_kernel.inc), its
 /// wrench's (Yw, Zw) and its three gradient entries (top of second_derivatives.cpp) follow at
-/// once, and j's part is then added to its parent.
-template <class G, class M>
+/// once, and j's part is then added to its parent. Without kQRows only the qd entries.
+template <bool kQRows, class G, class M>
 void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
                   const double* lambda, Node<G, M>* nodes, M* g) {
   const int nq = model.nq();
@@ -137,8 +141,6 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
     Six<G> Y = times(n.I, n.S);
     const Six<M> sh = crossForce(n.S, n.H);
     Six<M> Z = times(n.B, n.S) - sh;
-    const Six<M> Dq =
-        times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
     Six<M> Dv = 2.0 * times(n.I, n.cv) + Z + 2.0 * sh;
     if (k.rotorInertia != 0.0) {
       const double gj = k.gear * k.rotorInertia;
@@ -149,13 +151,17 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
     n.Ybar = n.Ybar + lambda[j] * Y;
     n.Zbar = n.Zbar + lambda[j] * Z;
     const Six<G> L = n.A - lambda[j] * n.S;
-    g[j] = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar) + dot(Dq, L);
     g[nq + j] = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar) + dot(Dv, L);
-    // Y carries i J a for the rotor's coupling to the joints above; M_jj has i^2 J instead
-    // of the i J a . S_j that S_j . Ybar_j counts. A constant: it leaves the Hessian alone.
-    const double reflected =
-        lambda[j] * k.gear * k.rotorInertia * (k.gear - (k.revolute ? 1.0 : 0.0));
-    g[2 * nq + j] = (dot(n.S, n.Ybar) + dot(Y, L)) + (zero + reflected);
+    if constexpr (kQRows) {
+      const Six<M> Dq =
+          times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
+      g[j] = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar) + dot(Dq, L);
+      // Y carries i J a for the rotor's coupling to the joints above; M_jj has i^2 J instead
+      // of the i J a . S_j that S_j . Ybar_j counts. A constant: it leaves the Hessian alone.
+      const double reflected =
+          lambda[j] * k.gear * k.rotorInertia * (k.gear - (k.revolute ? 1.0 : 0.0));
+      g[2 * nq + j] = (dot(n.S, n.Ybar) + dot(Y, L)) + (zero + reflected);
+    }
     if (k.parent < 0) continue;
 
     Node<G, M>& p = nodes[k.parent];
@@ -178,20 +184,20 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
       p.B.b22[i] = p.B.b22[i] + n.B.b22[i];
     }
     p.H = p.H + n.H;
-    p.F = p.F + n.F;
-    if (k.rotorInertia != 0.0) {
-      addRotor(p.I, p.B, p.H, n, k.rotorInertia);
-      p.F.a = p.F.a + n.moment;
+    if (k.rotorInertia != 0.0) addRotor(p.I, p.B, p.H, n, k.rotorInertia);
+    if constexpr (kQRows) {
+      p.F = p.F + n.F;
+      if (k.rotorInertia != 0.0) p.F.a = p.F.a + n.moment;
     }
   }
 }
 
-template <class G, class M>
+template <bool kQRows, class G, class M>
 PEMO_FLATTEN void sweep(const Model& model, const Data& data, const SecondOrderWorkspace& w,
                         Node<G, M>* nodes, const G* q, const M* qd, const double* qdd,
                         const double* lambda, M* g) {
-  forwardPass(model, data, w, lambda, nodes, q, qd, qdd);
-  backwardPass(model, data, w, lambda, nodes, g);
+  forwardPass<kQRows>(model, data, w, lambda, nodes, q, qd, qdd);
+  backwardPass<kQRows>(model, data, w, lambda, nodes, g);
 }
 
 /// Inputs as Duals, direction l of this sweep along coordinate first + l where seeded.
@@ -202,8 +208,9 @@ void seed(std::vector<D>& x, const double* value, int first, bool seeded) {
   }
 }
 
-/// Columns of the Hessian along q, then along qd, kDirections per sweep; the gradient is the
-/// value part of the last sweep.
+/// The Hessian's q columns, kDirections per sweep, and the gradient (their value part); then
+/// the qd rows of its qd columns. The rest of the qd columns is the caller's to mirror: the q
+/// rows from the q columns' qd rows, and the qdd rows are zero (dphi/dqdd depends on q only).
 void secondDerivativesKernel(const Model& model, const Data& data, SecondOrderWorkspace& w,
                              const double* q, const double* qd, const double* qdd,
                              const double* lambda, Eigen::MatrixXd& h, Eigen::VectorXd& gradient) {
@@ -211,17 +218,17 @@ void secondDerivativesKernel(const Model& model, const Data& data, SecondOrderWo
   for (int first = 0; first < nq; first += kDirections) {
     seed(w.q, q, first, true);
     seed(w.qd, qd, first, false);
-    sweep(model, data, w, w.qNodes.data(), w.q.data(), w.qd.data(), qdd, lambda, w.g.data());
+    sweep<true>(model, data, w, w.qNodes.data(), w.q.data(), w.qd.data(), qdd, lambda, w.g.data());
     for (int l = 0; l < kDirections && first + l < nq; ++l) {
       for (int r = 0; r < 3 * nq; ++r) h(r, first + l) = w.g[r].d[l];
     }
   }
+  for (int r = 0; r < 3 * nq; ++r) gradient[r] = w.g[r].v;
   for (int first = 0; first < nq; first += kDirections) {
     seed(w.qd, qd, first, true);
-    sweep(model, data, w, w.qdNodes.data(), q, w.qd.data(), qdd, lambda, w.g.data());
+    sweep<false>(model, data, w, w.qdNodes.data(), q, w.qd.data(), qdd, lambda, w.g.data());
     for (int l = 0; l < kDirections && first + l < nq; ++l) {
-      for (int r = 0; r < 3 * nq; ++r) h(r, nq + first + l) = w.g[r].d[l];
+      for (int r = nq; r < 2 * nq; ++r) h(r, nq + first + l) = w.g[r].d[l];
     }
   }
-  for (int r = 0; r < 3 * nq; ++r) gradient[r] = w.g[r].v;
 }

@@ -29,9 +29,10 @@ struct SecondDerivativesData {
   /// d phi / dx (3N): rows 0..N-1 q, N..2N-1 qd, 2N..3N-1 qdd; equal to the weighted sum of
   /// the rows of computeInverseDynamicsDerivatives() (dtau_dq | dtau_dqd | dtau_dqdd, dW...).
   Eigen::VectorXd gradient;
-  /// d^2 phi / dx^2 (3N x 3N), blocks in the order of x. The q and qd columns are computed
-  /// (symmetric to rounding); the qdd columns are the qdd rows mirrored, and the qdd-qdd
-  /// block is exactly zero (tau and W are linear in qdd).
+  /// d^2 phi / dx^2 (3N x 3N), blocks in the order of x. The q-q and qd-qd blocks are
+  /// computed whole (symmetric to rounding); the q-qd block is the qd-q block transposed, the
+  /// qdd columns are the qdd rows mirrored, and the qdd-qd and qdd-qdd blocks are exactly zero
+  /// (tau and W are linear in qdd, quadratic in qd).
   Eigen::MatrixXd hessian;
 
   std::unique_ptr<detail::SecondOrderWorkspace> work;  ///< implementation detail
