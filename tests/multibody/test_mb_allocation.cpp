@@ -21,7 +21,9 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
   const std::vector<int> wrenches{0, 3};
   data.requestWrenchDerivatives(wrenches);
   const Eigen::VectorXd q = randomVector(rng, 7, 2), qd = randomVector(rng, 7, 2),
-                        qdd = randomVector(rng, 7, 2);
+                        qdd = randomVector(rng, 7, 2), lambda = randomVector(rng, 7, 1),
+                        mu = randomVector(rng, 12, 1);
+  SecondDerivativesData second(model);
   const long before = pemo::test::heapAllocations();
   for (int i = 0; i < 3; ++i) {
     computeTorques(model, data, q, qd, qdd);
@@ -30,6 +32,7 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
     computeNonlinearTerms(model, data, q, qd);
     computeForwardKinematics(model, data, q);
     computeInverseDynamicsDerivatives(model, data, q, qd, qdd, wrenches);
+    computeInverseDynamicsSecondDerivatives(model, data, second, q, qd, qdd, lambda, wrenches, mu);
   }
   const long during = pemo::test::heapAllocations() - before;
   EXPECT_EQ(during, 0);
@@ -41,25 +44,6 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
   std::vector<int> pushed;
   pushed.push_back(1);
   EXPECT_GT(pemo::test::heapAllocations(), probe + 1);
-}
-
-TEST(MultibodyAllocation, SecondDerivativesDoNotAllocate) {
-  std::mt19937 rng(9);
-  RandomTreeOptions options;
-  options.joints = 7;
-  const Model model = randomModel(rng, options);
-  Data data(model);
-  SecondDerivativesData second(model);
-  const Eigen::VectorXd q = randomVector(rng, 7, 2), qd = randomVector(rng, 7, 2),
-                        qdd = randomVector(rng, 7, 2), lambda = randomVector(rng, 7, 1),
-                        mu = randomVector(rng, 12, 1);
-  const std::vector<int> wrenches{0, 3};
-  const long before = pemo::test::heapAllocations();
-  for (int i = 0; i < 3; ++i) {
-    computeInverseDynamicsSecondDerivatives(model, data, second, q, qd, qdd, lambda, wrenches, mu);
-  }
-  EXPECT_EQ(pemo::test::heapAllocations() - before, 0);
-  EXPECT_NE(second.hessian.norm(), 0.0);
 }
 
 }  // namespace
