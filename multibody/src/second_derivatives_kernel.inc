@@ -42,7 +42,7 @@ void addRotor(Inertia<G>& i, VelocityProduct<M>& b, Six<M>& h, const Node<G, M>&
 }
 
 /// Forward pass: poses, motion, body forces and rotors (derivatives_kernel.inc's), and the
-/// ancestor sums L of the gradient. Without kQRows only what the qd and qdd entries of the
+/// ancestor sums L of the gradient. Without kQRows only what the qd entries of the
 /// gradient need: no accelerations, no forces.
 template <bool kQRows, class G, class M>
 void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
