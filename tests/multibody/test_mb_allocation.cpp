@@ -7,6 +7,7 @@
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/kinematics.hpp"
+#include "pemo/multibody/second_derivatives.hpp"
 
 namespace pemo::multibody::test {
 namespace {
@@ -20,7 +21,9 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
   const std::vector<int> wrenches{0, 3};
   data.requestWrenchDerivatives(wrenches);
   const Eigen::VectorXd q = randomVector(rng, 7, 2), qd = randomVector(rng, 7, 2),
-                        qdd = randomVector(rng, 7, 2);
+                        qdd = randomVector(rng, 7, 2), lambda = randomVector(rng, 7, 1),
+                        mu = randomVector(rng, 12, 1);
+  SecondDerivativesData second(model);
   const long before = pemo::test::heapAllocations();
   for (int i = 0; i < 3; ++i) {
     computeTorques(model, data, q, qd, qdd);
@@ -29,6 +32,7 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
     computeNonlinearTerms(model, data, q, qd);
     computeForwardKinematics(model, data, q);
     computeInverseDynamicsDerivatives(model, data, q, qd, qdd, wrenches);
+    computeInverseDynamicsSecondDerivatives(model, data, second, q, qd, qdd, lambda, wrenches, mu);
   }
   const long during = pemo::test::heapAllocations() - before;
   EXPECT_EQ(during, 0);
