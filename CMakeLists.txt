@@ -58,6 +58,7 @@ endforeach()
 
 pemo_add_umbrella()
 pemo_install_package()
+add_subdirectory(python)
 
 if(PEMO_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,51 @@
+"""A cost written in Python reaches the optimum of the compiled plugin of the same cost."""
+
+import numpy as np
+
+import pemo
+from conftest import ARM
+from costs import FinalTime, JointLoad
+
+
+def test_python_joint_load_matches_the_plugin():
+    problem = pemo.Problem.from_file(ARM / "joint_load.yaml")
+    compiled = pemo.solve(problem)
+    cost = JointLoad("shoulder_flexion", index=0)
+    python = pemo.solve(problem, cost=cost)
+    assert compiled.success and python.success, python.message
+    assert python.summary["cost"]["name"] == "python"
+    assert cost.calls > 0
+    assert python.objective == np.float64(compiled.objective) or \
+        abs(python.objective / compiled.objective - 1) < 1e-9
+    np.testing.assert_allclose(python.trajectory.coefficients, compiled.trajectory.coefficients,
+                               rtol=0, atol=1e-6)
+
+
+def test_python_cost_in_a_problem_dict():
+    problem = pemo.Problem.from_dict({
+        "model": {"urdf": str(ARM / "humanoid_arm.urdf")},
+        "trajectory": {"final_time": 2.0, "samples": 40},
+        "start": {"shoulder_flexion": "-pi/4", "shoulder_abduction": 0, "elbow": 0},
+        "goal": {"shoulder_flexion": "pi/4", "shoulder_abduction": 0, "elbow": "pi/4"},
+        "cost": {"plugin": JointLoad("shoulder_flexion", index=0)},
+    })
+    assert problem.cost == "python"
+    python = pemo.solve(problem)
+    plugin = pemo.solve(pemo.Problem.from_dict({
+        "model": {"urdf": str(ARM / "humanoid_arm.urdf")},
+        "trajectory": {"final_time": 2.0, "samples": 40},
+        "start": {"shoulder_flexion": "-pi/4", "shoulder_abduction": 0, "elbow": 0},
+        "goal": {"shoulder_flexion": "pi/4", "shoulder_abduction": 0, "elbow": "pi/4"},
+        "cost": {"plugin": "joint_load", "parameters": {"joint": "shoulder_flexion"}},
+    }))
+    assert python.success and plugin.success
+    assert abs(python.objective / plugin.objective - 1) < 1e-9
+
+
+def test_terminal_cost_final_time_matches_time_optimal():
+    problem = pemo.Problem.from_file(ARM / "time_optimal.yaml")
+    compiled = pemo.solve(problem)
+    python = pemo.solve(problem, cost=FinalTime())
+    assert compiled.success and python.success, python.message
+    assert abs(python.final_time / compiled.final_time - 1) < 1e-6
+    assert abs(python.objective - python.final_time) < 1e-12
