@@ -58,9 +58,11 @@ endforeach()
 
 pemo_add_umbrella()
 pemo_install_package()
-add_subdirectory(python)
 
 if(PEMO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# After enable_testing(), so its pytest suite is a ctest test.
+add_subdirectory(python)

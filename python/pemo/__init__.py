@@ -26,6 +26,11 @@ from ._pemo import (  # noqa: F401  (re-exported)
 
 __version__ = _pemo.__version__
 
+# Tracebacks and reprs say pemo.InputError, not pemo._pemo.InputError.
+for _cls in (CostSample, Error, InputError, Model, ModelError, PluginError, Result, SolverError,
+             Trajectory):
+    _cls.__module__ = __name__
+
 #: Options every backend takes in solve(options=...) (problem-file key solver.options).
 COMMON_OPTIONS = ("tolerance", "constraint_tolerance", "max_iterations", "max_wall_time",
                   "print_level")

@@ -47,24 +47,26 @@ void copyWrenchBlocks(const std::vector<multibody::Matrix6Xd>& blocks, int n, do
         blocks[static_cast<std::size_t>(k)];
 }
 
-/// Output arrays of the dynamics, for @p m states (m < 0: one state, no leading axis).
+/// Output arrays of the dynamics, for @p m states (m < 0: one state, no leading axis), with
+/// or without the mass matrix.
 struct DynamicsOut {
   Array tau, wrench, mass;
-  DynamicsOut(py::ssize_t m, int n) {
+  bool withMass;
+  DynamicsOut(py::ssize_t m, int n, bool withMassMatrix) : withMass(withMassMatrix) {
     tau = m < 0 ? newArray({n}) : newArray({m, n});
     wrench = m < 0 ? newArray({n, 6}) : newArray({m, n, 6});
-    mass = m < 0 ? newArray({n, n}) : newArray({m, n, n});
+    if (withMass) mass = m < 0 ? newArray({n, n}) : newArray({m, n, n});
   }
   void write(const Data& d, int n, py::ssize_t i) {
     std::copy(d.tau.data(), d.tau.data() + n, tau.mutable_data() + i * n);
     copyWrenches(d, n, wrench.mutable_data() + i * 6 * n);
-    copyMatrix(d.massMatrix, mass.mutable_data() + i * n * n);
+    if (withMass) copyMatrix(d.massMatrix, mass.mutable_data() + i * n * n);
   }
   py::dict dict() const {
     py::dict out;
     out["tau"] = tau;
     out["wrench"] = wrench;
-    out["mass_matrix"] = mass;
+    if (withMass) out["mass_matrix"] = mass;
     return out;
   }
 };
@@ -104,9 +106,9 @@ struct DerivativesOut {
 };
 
 /// Runs @p evaluate on every row of the (M x N) state arrays with the GIL released, on one
-/// workspace of its own, writing into @p out.
-template <class Out, class Evaluate>
-py::dict batch(const Robot& r, const Array& q, const Array& qd, const Array& qdd,
+/// workspace of its own, writing into the outputs makeOut(M) returns.
+template <class MakeOut, class Evaluate>
+py::dict batch(const Robot& r, const Array& q, const Array& qd, const Array& qdd, MakeOut makeOut,
                Evaluate evaluate) {
   const int n = r.nq();
   checkMatrixArgument(q, n, "q");
@@ -117,7 +119,7 @@ py::dict batch(const Robot& r, const Array& q, const Array& qd, const Array& qdd
     throw InputError("q, qd, qdd: expected the same number of states (rows), got " +
                      std::to_string(m) + ", " + std::to_string(qd.shape(0)) + ", " +
                      std::to_string(qdd.shape(0)));
-  Out out(m, n);
+  auto out = makeOut(m);
   {
     py::gil_scoped_release release;
     Data data(*r.model);
@@ -164,9 +166,9 @@ py::dict limits(const Model& model) {
 
 void evalDynamics(const Model& model, Data& d, const Eigen::Ref<const Eigen::VectorXd>& q,
                   const Eigen::Ref<const Eigen::VectorXd>& qd,
-                  const Eigen::Ref<const Eigen::VectorXd>& qdd) {
+                  const Eigen::Ref<const Eigen::VectorXd>& qdd, bool withMass) {
   multibody::computeInverseDynamics(model, d, q, qd, qdd);
-  multibody::computeMassMatrix(model, d, q);
+  if (withMass) multibody::computeMassMatrix(model, d, q);
 }
 
 }  // namespace
@@ -239,16 +241,18 @@ joint, as optimizing does. Raises pemo.InputError / pemo.ModelError with the loa
           py::arg("q"), "Joint-space mass matrix M(q) (N, N), rotors included.")
       .def(
           "dynamics",
-          [](Robot& r, const Array& q, const Array& qd, const Array& qdd) {
+          [](Robot& r, const Array& q, const Array& qd, const Array& qdd, bool withMass) {
             const State s(r, q, qd, qdd);
-            evalDynamics(*r.model, *r.data, s.q, s.qd, s.qdd);
-            DynamicsOut out(-1, r.nq());
+            evalDynamics(*r.model, *r.data, s.q, s.qd, s.qdd, withMass);
+            DynamicsOut out(-1, r.nq(), withMass);
             out.write(*r.data, r.nq(), 0);
             return out.dict();
           },
-          py::arg("q"), py::arg("qd"), py::arg("qdd"), R"doc(
+          py::arg("q"), py::arg("qd"), py::arg("qdd"), py::kw_only(), py::arg("mass_matrix") = true,
+          R"doc(
 Inverse dynamics at one state (arrays of shape (N,)), what `pemo dynamics` prints:
-{"tau": (N,) [N m | N], "wrench": (N, 6) row j = W of joint j, "mass_matrix": (N, N)}.)doc")
+{"tau": (N,) [N m | N], "wrench": (N, 6) row j = W of joint j, "mass_matrix": (N, N)}
+(left out when mass_matrix=False).)doc")
       .def(
           "derivatives",
           [](Robot& r, const Array& q, const Array& qd, const Array& qdd) {
@@ -265,13 +269,16 @@ Exact first derivatives at one state: "tau" (N,), "wrench" (N, 6), "dtau_dq", "d
 "dwrench_dqdd" (N, 6, N; [j, r, c] = d W_j[r] / d x_c).)doc")
       .def(
           "dynamics_batch",
-          [](const Robot& r, const Array& q, const Array& qd, const Array& qdd) {
+          [](const Robot& r, const Array& q, const Array& qd, const Array& qdd, bool withMass) {
             const Model& model = *r.model;
-            return batch<DynamicsOut>(r, q, qd, qdd, [&](Data& d, auto q_, auto qd_, auto qdd_) {
-              evalDynamics(model, d, q_, qd_, qdd_);
-            });
+            return batch(
+                r, q, qd, qdd, [&](py::ssize_t m) { return DynamicsOut(m, r.nq(), withMass); },
+                [&](Data& d, auto q_, auto qd_, auto qdd_) {
+                  evalDynamics(model, d, q_, qd_, qdd_, withMass);
+                });
           },
-          py::arg("q"), py::arg("qd"), py::arg("qdd"), R"doc(
+          py::arg("q"), py::arg("qd"), py::arg("qdd"), py::kw_only(), py::arg("mass_matrix") = true,
+          R"doc(
 dynamics() over M states: q, qd, qdd of shape (M, N); results with a leading axis M
 ("tau" (M, N), "wrench" (M, N, 6), "mass_matrix" (M, N, N)). Runs without the GIL.)doc")
       .def(
@@ -279,9 +286,11 @@ dynamics() over M states: q, qd, qdd of shape (M, N); results with a leading axi
           [](const Robot& r, const Array& q, const Array& qd, const Array& qdd) {
             const Model& model = *r.model;
             const auto& joints = r.allJoints;
-            return batch<DerivativesOut>(r, q, qd, qdd, [&](Data& d, auto q_, auto qd_, auto qdd_) {
-              multibody::computeInverseDynamicsDerivatives(model, d, q_, qd_, qdd_, joints);
-            });
+            return batch(
+                r, q, qd, qdd, [&](py::ssize_t m) { return DerivativesOut(m, r.nq()); },
+                [&](Data& d, auto q_, auto qd_, auto qdd_) {
+                  multibody::computeInverseDynamicsDerivatives(model, d, q_, qd_, qdd_, joints);
+                });
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"),
           "derivatives() over M states (arrays (M, N)); every result gains a leading axis M. "
