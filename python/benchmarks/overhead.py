@@ -8,6 +8,7 @@ tables of docs/benchmarks.md and docs/python.md. Run pinned to one core, Release
 import pathlib
 import statistics
 import sys
+import time
 import timeit
 
 import numpy as np
@@ -20,8 +21,17 @@ from costs import JointLoad  # noqa: E402
 
 
 def per_call(stmt, number, repeat=7):
-    """Median over `repeat` runs of the time per call [s]."""
-    return statistics.median(t / number for t in timeit.repeat(stmt, number=number, repeat=repeat))
+    """Median over `repeat` runs of the CPU time per call [s] (CPU time, as Google Benchmark's
+    column: on a shared machine wall time mostly measures the other processes)."""
+    times = timeit.repeat(stmt, number=number, repeat=repeat, timer=time.process_time)
+    return statistics.median(t / number for t in times)
+
+
+def solve_cpu(problem, **kwargs):
+    """A solve and the process CPU time it took [s]."""
+    start = time.process_time()
+    result = pemo.solve(problem, **kwargs)
+    return result, time.process_time() - start
 
 
 def dynamics_table():
@@ -53,22 +63,20 @@ def cost_table(repeat=3):
     problem = pemo.Problem.from_file(ROOT / "examples" / "humanoid_arm" / "joint_load.yaml")
     compiled, python, calls = [], [], 0
     for _ in range(repeat):
-        compiled.append(pemo.solve(problem))
+        compiled.append(solve_cpu(problem))
         cost = JointLoad("shoulder_flexion", index=0)
-        python.append(pemo.solve(problem, cost=cost))
+        python.append(solve_cpu(problem, cost=cost))
         calls = cost.calls
-    c_eval = statistics.median(r.evaluation_time for r in compiled)
-    p_eval = statistics.median(r.evaluation_time for r in python)
-    c_solve = statistics.median(r.solve_time for r in compiled)
-    p_solve = statistics.median(r.solve_time for r in python)
-    print("| joint_load.yaml, slsqp | solve | of which evaluations | J |")
+    c_cpu = statistics.median(t for _, t in compiled)
+    p_cpu = statistics.median(t for _, t in python)
+    print("| joint_load.yaml, slsqp | solve, CPU time | J | iterations |")
     print("|---|---|---|---|")
-    print(f"| compiled plugins/joint_load | {c_solve:.3f} s | {c_eval:.3f} s | "
-          f"{compiled[0].objective:.10g} |")
-    print(f"| Python JointLoad (python/tests/costs.py) | {p_solve:.3f} s | {p_eval:.3f} s | "
-          f"{python[0].objective:.10g} |")
-    print(f"\n{calls} calls of running() per solve, {compiled[0].iterations} iterations: "
-          f"{(p_eval - c_eval) / calls * 1e6:.1f} µs more per call than the compiled plugin.")
+    for label, runs, cpu in (("compiled plugins/joint_load", compiled, c_cpu),
+                             ("Python JointLoad (python/tests/costs.py)", python, p_cpu)):
+        print(f"| {label} | {cpu:.3f} s | {runs[0][0].objective:.10g} | "
+              f"{runs[0][0].iterations} |")
+    print(f"\n{calls} calls of running() per solve: {(p_cpu - c_cpu) / calls * 1e6:.1f} µs "
+          f"more per call than the compiled plugin; the solve takes {p_cpu / c_cpu:.1f}x as long.")
 
 
 if __name__ == "__main__":

@@ -15,6 +15,7 @@
 #include "bindings.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/tasks/cost_abi.h"
+#include "pemo/tasks/cost_sdk.hpp"
 
 namespace pemo::python {
 namespace {
@@ -66,14 +67,6 @@ struct Instance {
   bool hasTerminal = false;
 };
 
-void writeError(char* err, std::size_t len, const std::string& message) {
-  if (!err || len == 0) return;
-  std::size_t n = 0;
-  for (; n < message.size() && n + 1 < len; ++n)
-    err[n] = message[n] == '\n' || message[n] == '\r' ? ' ' : message[n];
-  err[n] = '\0';
-}
-
 /// Runs @p f with the GIL held; a Python or C++ exception becomes the error text.
 template <class F>
 int guarded(char* err, std::size_t len, F&& f) noexcept {
@@ -81,12 +74,10 @@ int guarded(char* err, std::size_t len, F&& f) noexcept {
   try {
     f();
     return PEMO_COST_OK;
-  } catch (py::error_already_set& e) {
-    writeError(err, len, e.what());
-  } catch (const std::exception& e) {
-    writeError(err, len, e.what());
+  } catch (const std::exception& e) {  // py::error_already_set too: its text is the Python one
+    sdk::detail::writeError(err, len, e.what());
   } catch (...) {
-    writeError(err, len, "unknown exception");
+    sdk::detail::writeError(err, len, "unknown exception");
   }
   return PEMO_COST_ERROR;
 }
