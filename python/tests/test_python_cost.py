@@ -15,10 +15,11 @@ def test_python_joint_load_matches_the_plugin():
     assert compiled.success and python.success, python.message
     assert python.summary["cost"]["name"] == "python"
     assert cost.calls > 0
-    assert python.objective == np.float64(compiled.objective) or \
-        abs(python.objective / compiled.objective - 1) < 1e-9
+    # The same arithmetic as the plugin, so the same iterates: agreement to rounding.
+    assert python.iterations == compiled.iterations
+    assert abs(python.objective / compiled.objective - 1) < 1e-12
     np.testing.assert_allclose(python.trajectory.coefficients, compiled.trajectory.coefficients,
-                               rtol=0, atol=1e-6)
+                               rtol=0, atol=1e-12)
 
 
 def test_python_cost_in_a_problem_dict():
@@ -47,5 +48,5 @@ def test_terminal_cost_final_time_matches_time_optimal():
     compiled = pemo.solve(problem)
     python = pemo.solve(problem, cost=FinalTime())
     assert compiled.success and python.success, python.message
-    assert abs(python.final_time / compiled.final_time - 1) < 1e-6
+    assert abs(python.final_time / compiled.final_time - 1) < 1e-9
     assert abs(python.objective - python.final_time) < 1e-12
