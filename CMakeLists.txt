@@ -63,3 +63,6 @@ if(PEMO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# After enable_testing(), so its pytest suite is a ctest test.
+add_subdirectory(python)

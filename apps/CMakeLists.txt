@@ -1,7 +1,14 @@
 # Everything of the tool but main() is an internal static library, so that the tests of its
 # output writers (tests/apps) link the same objects instead of compiling them again.
+# summary.json's builder is also the Python bindings' result summary: one piece of code for both.
+add_library(pemo_summary_json STATIC src/summary_json.cpp)
+target_include_directories(pemo_summary_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pemo_summary_json PUBLIC pemo::pemo nlohmann_json::nlohmann_json)
+pemo_set_warnings(pemo_summary_json)
+
 file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-list(REMOVE_ITEM app_sources "${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp")
+list(REMOVE_ITEM app_sources "${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/src/summary_json.cpp")
 # animation.html inlines three.js r111 and its OrbitControls from Debian's libjs-three, compiled
 # into the binary so that a page opens with no network and pemo needs no data files at run time.
 find_file(PEMO_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
@@ -30,7 +37,8 @@ add_custom_command(
 set_source_files_properties(${pemo_assets_cpp} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 add_library(pemo_app STATIC ${app_sources} ${pemo_assets_cpp})
 target_include_directories(pemo_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pemo_app PUBLIC pemo::pemo CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+target_link_libraries(pemo_app PUBLIC pemo::pemo pemo_summary_json CLI11::CLI11
+                                       nlohmann_json::nlohmann_json yaml-cpp)
 target_compile_definitions(pemo_app PRIVATE
   PEMO_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 pemo_set_warnings(pemo_app)
