@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/model.hpp"
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/model.hpp"
 
 namespace pemo::multibody {

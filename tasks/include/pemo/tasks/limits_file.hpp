@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/model.hpp"
 #include "pemo/tasks/task_spec.hpp"
 
