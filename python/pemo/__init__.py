@@ -105,7 +105,7 @@ class Problem(_pemo.Problem):
         return cls(name, text, extra + _overrides(overrides), handles)
 
 
-def solve(problem, backend=None, options=None, cost=None):
+def solve(problem, backend=None, options=None, cost=None, starts=None):
     """Solves `problem` (a pemo.Problem, a dict or a problem file path) and verifies the
     result on the dense grid; returns a pemo.Result. The GIL is released while it runs, so
     solves in several threads run in parallel (Ipopt serializes itself).
@@ -113,7 +113,10 @@ def solve(problem, backend=None, options=None, cost=None):
     backend: "slsqp", "ipopt", ... (pemo.backends()), default the problem's solver.backend;
     options: {name: value} added to the problem's solver.options, common ones
     (pemo.COMMON_OPTIONS) and backend ones ("ipopt.mu_strategy", "nlopt.<name>"), checked as in
-    a problem file; cost: a Python cost object replacing the problem's cost for this solve.
+    a problem file; cost: a Python cost object replacing the problem's cost for this solve;
+    starts: solve from this many starts (the guess and starts - 1 perturbed ones, in parallel;
+    solver.starts of the problem file) and keep the best certified optimum, every start listed
+    in result.summary["starts"].
     Invalid input raises pemo.InputError (or ModelError, PluginError); a solve that fails is
     a result whose status says why, not an exception."""
     if isinstance(problem, dict):
@@ -127,6 +130,8 @@ def solve(problem, backend=None, options=None, cost=None):
         if not isinstance(options, dict):
             raise InputError("options: expected a dict {name: value}")
         extra += [f"solver.options.{k}={_yaml_value(v)}" for k, v in options.items()]
+    if starts is not None:
+        extra.append(f"solver.starts={_yaml_value(starts)}")
     handle = None
     if cost is not None:
         handle = _pemo._CostHandle(cost)

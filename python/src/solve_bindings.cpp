@@ -12,6 +12,7 @@
 #include "pemo/core/log.hpp"
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/tasks/cost_plugin_model.hpp"
+#include "pemo/tasks/multi_start.hpp"
 #include "pemo/tasks/problem_file.hpp"
 #include "pemo/tasks/task.hpp"
 #include "robot.hpp"
@@ -146,7 +147,7 @@ Result solve(const Problem& p, const std::vector<std::string>& extra) {
   {
     py::gil_scoped_release release;
     Log quiet(Verbosity::Quiet);
-    r.emplace(tasks::solveTask(task, task.spec.solverOptions, quiet));
+    r.emplace(tasks::solveTaskFromStarts(task, task.spec.solverOptions, quiet));
   }
   const double tolerance = task.spec.verify.tolerance;
   Result out;

@@ -24,10 +24,23 @@ def test_same_optimum_as_pemo_solve(tmp_path, name, backend):
     for joint, coefficients in ref["spline"]["coefficients"].items():
         np.testing.assert_allclose(result.summary["spline"]["coefficients"][joint], coefficients,
                                    rtol=1e-12, atol=1e-12)
-    # The summary is summary.json's builder: the same keys, the same problem data.
-    assert list(result.summary) == list(ref)
+    # The summary is summary.json's builder: the same keys, the same problem data, less what
+    # only a written result has (its run id, the CSV's size, the figures).
+    written = ("run_id", "trajectory_csv", "figures")
+    assert list(result.summary) == [key for key in ref if key not in written]
     for key in ("problem", "solver", "joints", "limits", "start", "goal", "cost", "urdf"):
         assert result.summary[key] == ref[key]
+
+
+def test_starts_keep_the_best_certified_start():
+    one = pemo.solve(ARM / "vertical_torque.yaml", backend="ipopt")
+    many = pemo.solve(ARM / "vertical_torque.yaml", backend="ipopt", starts=3)
+    starts = many.summary["starts"]
+    assert [s["index"] for s in starts] == [0, 1, 2]
+    assert starts[0]["objective"] == one.objective
+    assert many.success
+    assert many.objective == min(s["objective"] for s in starts if s["success"])
+    assert many.summary["best_start"] == [s["objective"] for s in starts].index(many.objective)
 
 
 def arm_time_optimal():
