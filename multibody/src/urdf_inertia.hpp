@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
 
 #include "pemo/multibody/model.hpp"
@@ -17,6 +18,10 @@ class RigidBodySum {
   /// both resolved in this sum's frame.
   void add(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertiaAboutCom);
   double mass() const { return mass_; }
+  /// |trace| of the inertia about the frame origin [kg m^2]: the size of the terms that
+  /// body() subtracts, so the scale of its rounding (a point mass off the origin comes out
+  /// with principal moments of ~1e-19 instead of 0).
+  double roundingScale() const { return std::abs(inertiaAboutOrigin_.trace()); }
   /// Combined body: total mass, common COM, inertia about that COM (parallel-axis theorem).
   /// A massless sum keeps its COM at the origin.
   Body body() const;
@@ -33,10 +38,17 @@ struct InertiaCheck {
   std::string text;
 };
 
-/// Whether @p inertia [kg m^2] (about the COM) can be the inertia of a real mass distribution.
-/// Semi-definite inertias (massless helper links, point masses) pass unless
-/// @p requireDefinite. The triangle inequality on principal moments uses a tolerance relative
-/// to the trace, because exported URDFs round their values.
-InertiaCheck checkInertia(const Eigen::Matrix3d& inertia, bool requireDefinite);
+/// Whether @p inertia [kg m^2] (about the COM) can be the inertia of a real mass distribution:
+/// positive semi-definite (a point mass has none) with principal moments satisfying the
+/// triangle inequality, both with a tolerance relative to the trace, because exported URDFs
+/// round their values; @p scale [kg m^2], if larger than the trace, sets that tolerance instead
+/// (RigidBodySum::roundingScale() for a merged body).
+InertiaCheck checkInertia(const Eigen::Matrix3d& inertia, double scale = 0.0);
+
+/// Throws ModelError naming a joint when the joint-space mass matrix of @p model (rotors
+/// included) is singular at a generic configuration within the limits: nothing with mass or
+/// inertia moves about that joint's axis (point masses on it, no rotor), so no torque
+/// determines its acceleration.
+void checkMassMatrix(const Model& model);
 
 }  // namespace pemo::multibody::detail

@@ -119,6 +119,7 @@ class ModelBuilder {
     if (options_.gravity) model.gravity = *options_.gravity;
     traverse(model);
     finishBodies(model);
+    if (!model.joints.empty()) detail::checkMassMatrix(model);
     for (const auto& [name, role] : roles_) {
       if (!role.active) model.locked[name] = role.lockedAt;
     }
@@ -219,7 +220,6 @@ class ModelBuilder {
       } else {
         role.lockedAt = std::clamp(0.0, limits.lower, limits.upper);
       }
-      if (role.active) checkActive(*joint, limits);
       if (const auto drive = drives_.find(name); drive != drives_.end()) {
         if (drive->second.gearRatio) role.actuator.gearRatio = *drive->second.gearRatio;
         if (drive->second.rotorInertia) role.actuator.rotorInertia = *drive->second.rotorInertia;
@@ -229,14 +229,34 @@ class ModelBuilder {
       }
       roles_[name] = role;
     }
+    checkNoActiveMimic();
+    for (const auto& [name, joint] : movable_)
+      if (roles_.at(name).active) checkActive(*joint, limitsOf(*joint));
+  }
+
+  // Every active mimic joint in one message, with the caller's way of locking them.
+  void checkNoActiveMimic() const {
+    std::string joints, lockText;
+    int count = 0;
+    for (const auto& [name, joint] : movable_) {
+      if (!joint->mimic || !roles_.at(name).active) continue;
+      ++count;
+      joints += (joints.empty() ? "" : ", ") + inQuotes(name) + " (mimics " +
+                inQuotes(joint->mimic->joint_name) + ")";
+      const bool cli = options_.lockSyntax == LockSyntax::CommandLine;
+      lockText += (lockText.empty() ? "" : cli ? "," : ", ") + name + (cli ? "=0" : ": 0");
+    }
+    if (count == 0) return;
+    const std::string how =
+        options_.lockSyntax == LockSyntax::CommandLine
+            ? "--lock " + lockText
+            : "the problem file's key model.locked, e.g. model.locked: {" + lockText + "}";
+    throw ModelError(source_ + ": " + (count > 1 ? "joints " : "joint ") + joints +
+                     "; pemo has no coupled joints, so " + (count > 1 ? "they" : "it") +
+                     " must be locked (" + how + ")");
   }
 
   void checkActive(const urdf::Joint& joint, const JointLimits& limits) const {
-    if (joint.mimic) {
-      throw ModelError(
-          where("joint", joint.name) + " mimics joint " + inQuotes(joint.mimic->joint_name) +
-          "; pemo has no coupled joints, so it must be locked (e.g. --lock " + joint.name + "=0)");
-    }
     if (!options_.requireLimits) return;
     if (!(limits.effort > 0.0)) {
       throw ModelError(where("joint", joint.name) + ": effort limit " + number(limits.effort) +
@@ -333,7 +353,7 @@ class ModelBuilder {
     // Validity is judged on the merged body (rounding in a small attached part can be harmless);
     // a link's own problem is kept only to point at the culprit if the body fails.
     if (linkProblem_[index].empty()) {
-      const detail::InertiaCheck check = detail::checkInertia(inertia, false);
+      const detail::InertiaCheck check = detail::checkInertia(inertia);
       if (!check.text.empty())
         linkProblem_[index] = "link " + inQuotes(link.name) + ": " + check.text;
     }
@@ -354,7 +374,8 @@ class ModelBuilder {
       if (!(joint.body.mass > 0.0)) {
         throw ModelError(who + " has no mass; give its links <inertial> with <mass> > 0");
       }
-      const detail::InertiaCheck check = detail::checkInertia(joint.body.inertia, true);
+      const detail::InertiaCheck check =
+          detail::checkInertia(joint.body.inertia, sums_[i].roundingScale());
       using Verdict = detail::InertiaCheck::Verdict;
       if (check.verdict == Verdict::NotPositive ||
           (check.verdict == Verdict::BreaksTriangle && options_.requirePhysicalInertia)) {

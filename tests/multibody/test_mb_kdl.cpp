@@ -4,6 +4,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -133,6 +135,38 @@ TEST(MultibodyKdl, SharedRobotsMatchKdl) {
       const State s = randomState(rng, model.nq());
       compareWithKdl(model, s, [&](int k) { return KdlReference(*urdf, model, k); });
     }
+  }
+}
+
+TEST(MultibodyKdl, PointMassLinksLoadAndMatchKdl) {
+  // Links with zero (or semi-definite) rotational inertia are physical; the arm loads and its
+  // torques, wrenches and mass matrix agree with KDL's, which takes such links as given.
+  const std::string path =
+      std::string(PEMO_SOURCE_DIR) + "/tests/multibody/urdf/point_mass_arm.urdf";
+  const std::string xml = readFile(path);
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  ASSERT_TRUE(urdf);
+  const Model model = loadUrdf(path);
+  ASSERT_EQ(model.nq(), 3);
+  EXPECT_LT(model.joints[2].body.inertia.norm(), 1e-15) << "the forearm is a point mass";
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 5; ++trial) {
+    const State s = randomState(rng, model.nq());
+    compareWithKdl(model, s, [&](int k) { return KdlReference(*urdf, model, k); });
+    // M(q) from the torques' columns (qd = 0, no gravity term difference) is M of the algorithm.
+    Data data(model);
+    computeMassMatrix(model, data, s.q);
+    Data columns(model);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nq());
+    computeInverseDynamics(model, columns, s.q, zero, zero);
+    const Eigen::VectorXd gravityTau = columns.tau;
+    for (int j = 0; j < model.nq(); ++j) {
+      computeInverseDynamics(model, columns, s.q, zero, Eigen::VectorXd::Unit(model.nq(), j));
+      EXPECT_TRUE(nearRelative(Eigen::VectorXd(columns.tau - gravityTau),
+                               Eigen::VectorXd(data.massMatrix.col(j)), kRel));
+    }
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(data.massMatrix).eigenvalues()[0],
+              1e-6);
   }
 }
 

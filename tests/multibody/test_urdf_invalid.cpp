@@ -206,11 +206,50 @@ TEST(UrdfInvalid, InertiaBreaksTriangleInequality) {
       ErrorCategory::Model, {"link 'l1'", "triangle"});
 }
 
-TEST(UrdfInvalid, MovingBodyWithoutRotationalInertia) {
-  // A point mass is a valid link, but as a whole moving body its inertia must be definite.
-  expectRejected(
-      withLink(urdfLink("l1", "1", R"(ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0")")),
-      ErrorCategory::Model, {"joint 'j1'", "definite"});
+TEST(UrdfInvalid, PointMassOnTheAxisMakesTheMassMatrixSingular) {
+  // A point mass is a valid body, but one on its own joint's axis gives that joint nothing to
+  // move: M is singular, and that is the error.
+  const std::string pointMass = R"(ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0")";
+  expectRejected(withLink(urdfLink("l1", "1", pointMass)), ErrorCategory::Model,
+                 {"joint 'j1'", "mass matrix is singular", "rotor"});
+  // Off the axis, or with a rotor, the same point mass loads.
+  EXPECT_EQ(
+      loadUrdfString(withLink(urdfLink("l1", "1", pointMass, R"(xyz="0 0.2 0")")), kSource).nq(),
+      1);
+  LoadOptions rotor;
+  rotor.actuators["j1"] = pemo::multibody::Actuator{1e-4, 50.0};
+  EXPECT_EQ(loadUrdfString(withLink(urdfLink("l1", "1", pointMass)), kSource, rotor).nq(), 1);
+}
+
+TEST(UrdfInvalid, SingularMassMatrixNamesTheJointDeepInAChain) {
+  // j2's child is a point mass at j2's origin, on its axis; j1 moves it, j2 moves nothing.
+  const std::string pointMass = R"(ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0")";
+  expectRejected(urdfRobot(urdfFrame("base") + urdfLink("l1") + urdfLink("l2", "1", pointMass) +
+                           urdfJoint("j1", "revolute", "base", "l1", R"(<axis xyz="0 0 1"/>)") +
+                           urdfJoint("j2", "revolute", "l1", "l2",
+                                     R"(<origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>)")),
+                 ErrorCategory::Model, {"joint 'j2'", "singular"});
+}
+
+TEST(UrdfInvalid, EveryActiveMimicJointInOneMessage) {
+  const std::string xml =
+      urdfRobot(urdfFrame("base") + urdfLink("l1") + urdfLink("l2") + urdfLink("l3") +
+                urdfJoint("j1", "revolute", "base", "l1", R"(<axis xyz="0 0 1"/>)") +
+                urdfJoint("j2", "revolute", "l1", "l2",
+                          R"(<origin xyz="0.5 0 0"/><axis xyz="0 0 1"/><mimic joint="j1"/>)") +
+                urdfJoint("j3", "revolute", "l2", "l3",
+                          R"(<origin xyz="0.5 0 0"/><axis xyz="0 0 1"/><mimic joint="j1"/>)"));
+  expectRejected(xml, ErrorCategory::Model,
+                 {"joints 'j2' (mimics 'j1'), 'j3'", "--lock j2=0,j3=0"});
+  LoadOptions file;
+  file.lockSyntax = pemo::multibody::LockSyntax::ProblemFile;
+  try {
+    loadUrdfString(xml, kSource, file);
+    FAIL() << "active mimic joints were accepted";
+  } catch (const pemo::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.locked: {j2: 0, j3: 0}"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(UrdfInvalid, BadInertiaOfAStaticLinkIsIgnored) {

@@ -15,6 +15,12 @@
 
 namespace pemo::multibody {
 
+/// How the caller's user locks a joint, for the error that asks for it.
+enum class LockSyntax {
+  CommandLine,  ///< `--lock joint=value,...` (pemo dynamics, pemo inspect)
+  ProblemFile,  ///< the problem file's `model.locked: {joint: value}` (pemo solve)
+};
+
 /// Options of loadUrdf(). Every joint name given here must be a movable joint of the file.
 struct LoadOptions {
   /// Joints that stay movable, in any order (the model keeps URDF tree order). Empty = every
@@ -38,6 +44,8 @@ struct LoadOptions {
   /// Receives warnings about data the loader ignores (transmissions of joints the file does
   /// not have, e.g. in a cut-out arm, or of fixed joints; coupled transmissions). May be null.
   Log* log = nullptr;
+  /// Named in the error about unlocked mimic joints.
+  LockSyntax lockSyntax = LockSyntax::CommandLine;
 };
 
 }  // namespace pemo::multibody
