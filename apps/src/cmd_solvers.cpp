@@ -49,6 +49,8 @@ std::vector<CommonOption> commonOptions() {
       {solvers::options::kMaxWallTime, "number", "inf", "wall-clock limit [s]"},
       {solvers::options::kPrintLevel, "integer", std::to_string(defaults.printLevel),
        "0 silent; backend's own output when > 0"},
+      {solvers::options::kRestarts, "integer", std::to_string(defaults.restarts),
+       "restarts from a feasible point not certified optimal, tolerance x 1e-4 each"},
   };
 }
 

@@ -89,7 +89,7 @@ std::string solveSummaryText(const tasks::Task& task, const tasks::TaskResult& r
   std::ostringstream s;
   s << task.spec.name << " with " << task.spec.solver << ": "
     << solvers::toString(result.solve.status)
-    << (result.success(tolerance) ? " (verified)" : " (NOT a solution)") << "\n"
+    << (result.success(tolerance) ? " (verified and certified)" : " (NOT a solution)") << "\n"
     << "  t_f " << printf1("%.6g", result.trajectory.finalTime()) << " s, objective "
     << printf1("%.10g", result.cost) << ", " << result.iterations << " iterations, "
     << result.evaluations << " evaluations, " << printf1("%.3f", result.solveTime) << " s ("
@@ -98,7 +98,9 @@ std::string solveSummaryText(const tasks::Task& task, const tasks::TaskResult& r
   s << "\n  worst normalized violation " << printf1("%.2e", v.worst()) << " on " << v.gridPoints
     << " grid points (position " << printf1("%.2e", v.position.value) << ", velocity "
     << printf1("%.2e", v.velocity.value) << ", torque " << printf1("%.2e", v.torque.value)
-    << "; tolerance " << printf1("%.0e", tolerance) << ")\n";
+    << "; tolerance " << printf1("%.0e", tolerance) << ")\n"
+    << "  optimality: " << result.solve.optimality.describe()
+    << (result.solve.optimality.certified ? ", certified" : ", NOT certified") << "\n";
   if (!result.solve.message.empty()) s << "  " << result.solve.message << "\n";
   s << "  wrote " << outputs.dir << "/{summary.json, trajectory.csv}, " << outputs.figures.size()
     << " figures in " << outputs.dir << "/figures";

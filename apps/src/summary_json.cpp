@@ -22,6 +22,36 @@ Json violationJson(const tasks::Violation& v, const std::vector<std::string>& jo
           {"joint", known ? Json(joints[static_cast<std::size_t>(v.joint)]) : Json(nullptr)}};
 }
 
+Json optimalityJson(const solvers::Optimality& o) {
+  const auto& t = o.tolerances;
+  return {{"certified", o.certified},
+          {"multipliers", solvers::toString(o.multipliers)},
+          {"stationarity", jsonNumber(o.stationarity)},
+          {"complementarity", jsonNumber(o.complementarity)},
+          {"sign", jsonNumber(o.sign)},
+          {"stationarity_scale", jsonNumber(o.scale)},
+          {"active_rows", o.activeRows},
+          {"active_bounds", o.activeBounds},
+          {"tolerances",
+           {{"stationarity", jsonNumber(t.stationarity)},
+            {"complementarity", jsonNumber(t.complementarity)},
+            {"sign", jsonNumber(t.sign)},
+            {"active", jsonNumber(t.active)}}},
+          {"failure", o.failure()}};
+}
+
+Json continuationsJson(const std::vector<tasks::Continuation>& continuations) {
+  Json list = Json::array();
+  for (const auto& c : continuations)
+    list.push_back({{"round", c.round},
+                    {"tolerance", jsonNumber(c.restart.tolerance)},
+                    {"before", c.restart.before},
+                    {"status", c.restart.status},
+                    {"after", c.restart.after},
+                    {"iterations", c.restart.iterations}});
+  return list;
+}
+
 }  // namespace
 
 Json jsonNumber(double value) {
@@ -89,6 +119,8 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
         {"worst", jsonNumber(result.verification.worst())},
         {"grid_points", result.verification.gridPoints},
         {"tolerance", jsonNumber(spec.verify.tolerance)}}},
+      {"optimality", optimalityJson(solve.optimality)},
+      {"continuations", continuationsJson(result.continuations)},
       {"cost", cost},
       {"urdf", spec.urdf},
       {"locked", locked},

@@ -232,4 +232,27 @@ void Evaluator::finalValues(const Eigen::VectorXd& x, double& f, double& violati
   if (!std::isfinite(f_) || !c_.allFinite()) violation = std::numeric_limits<double>::infinity();
 }
 
+bool Evaluator::finalPoint(const Eigen::VectorXd& x, KktPoint& point) {
+  double violation = 0.0;
+  finalValues(x, point.f, violation);
+  if (!valuesValid_) return false;
+  if (!(derivativesValid_ && samePoint(xDerivatives_, x.data()))) {
+    xDerivatives_ = x;
+    ++counts_.derivativeCalls;
+    problem_.evalDerivatives(xDerivatives_, grad_, jac_);
+    derivativesValid_ = grad_.allFinite() && jac_.allFinite();
+    if (!derivativesValid_) return false;
+  }
+  point.x = x;
+  point.xLower = xLower_;
+  point.xUpper = xUpper_;
+  point.c = c_;
+  point.cLower = cLower_;
+  point.cUpper = cUpper_;
+  point.gradient = grad_;
+  point.entries = jacobian_;
+  point.jacobian = jac_;
+  return true;
+}
+
 }  // namespace pemo::solvers

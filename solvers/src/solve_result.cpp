@@ -8,6 +8,8 @@ const char* toString(SolveStatus status) {
       return "solved";
     case SolveStatus::Acceptable:
       return "acceptable";
+    case SolveStatus::NotOptimal:
+      return "not_optimal";
     case SolveStatus::IterationLimit:
       return "iteration_limit";
     case SolveStatus::TimeLimit:

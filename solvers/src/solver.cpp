@@ -1,5 +1,6 @@
 #include "pemo/solvers/solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -71,6 +72,30 @@ void settle(const Evaluator& evaluator, const SolverOptions& options, SolveResul
   }
 }
 
+// pemo's KKT check at the final point. A backend's success that it does not certify becomes
+// NotOptimal, saying which condition fails and by how much.
+void certify(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) {
+  KktPoint point;
+  try {
+    if (!evaluator.finalPoint(result.x, point)) return;
+  } catch (const Error& e) {
+    result.status = SolveStatus::EvaluationError;
+    result.message =
+        std::string("evaluating the final point for the optimality check: ") + e.what();
+    return;
+  }
+  OptimalityTolerances tolerances;
+  tolerances.active = options.constraintTolerance;
+  result.optimality =
+      certifyOptimality(point, result.constraintMultipliers, result.boundMultipliers, tolerances);
+  if (result.success() && !result.optimality.certified) {
+    result.status = SolveStatus::NotOptimal;
+    result.message = "backend reported '" + result.backendMessage +
+                     "' at a feasible point that pemo does not certify as optimal: " +
+                     result.optimality.failure();
+  }
+}
+
 // Empty when `dual` is empty or fits the problem; otherwise one line saying what is wrong.
 std::string findDualDefect(const DualStart& dual, int n, int m) {
   if (dual.empty()) return {};
@@ -95,6 +120,7 @@ void Solver::checkOptions(const SolverOptions& options) const {
   require(options.maxWallTime > 0, options::kMaxWallTime, "must be positive (seconds)");
   require(options.printLevel >= 0 && options.printLevel <= 12, options::kPrintLevel,
           "must be in 0..12");
+  require(options.restarts >= 0 && options.restarts <= 5, options::kRestarts, "must be in 0..5");
   for (const auto& [key, value] : options.backendOptions) {
     if (startsWith(key, doOptionPrefix())) {
       doCheckBackendOption(key.substr(std::strlen(doOptionPrefix())), value);
@@ -134,6 +160,43 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,
     }
   }
 
+  run(evaluator, options, dual, result);
+  SolverOptions tighter = options;
+  for (int restart = 0; restart < options.restarts && result.status == SolveStatus::NotOptimal;
+       ++restart) {
+    // NLopt's stopping tests watch the change of f and x, not stationarity: from the stop, a
+    // fresh quasi-Newton matrix and a tighter tolerance let the backend run on.
+    tighter.tolerance = std::max(kMinRestartTolerance, kRestartFactor * tighter.tolerance);
+    Restart record;
+    record.tolerance = tighter.tolerance;
+    record.before = result.optimality.failure();
+    evaluator.restartFrom(result.x);
+    const DualStart again{result.constraintMultipliers, result.boundMultipliers};
+    SolveResult next;
+    next.solver = name_;
+    next.x = result.x;
+    run(evaluator, tighter, again, next);
+    record.status = toString(next.status);
+    record.after = next.optimality.describe();
+    record.iterations = next.iterations;
+    const bool usable = next.success() || next.status == SolveStatus::NotOptimal;
+    if (usable) {
+      next.iterations += result.iterations;
+      next.restarts = std::move(result.restarts);
+      result = std::move(next);
+    } else {
+      result.iterations += next.iterations;
+      result.evaluations = next.evaluations;
+      result.wallTime = next.wallTime;
+    }
+    result.restarts.push_back(std::move(record));
+    if (!usable) break;
+  }
+  return result;
+}
+
+void Solver::run(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
+                 SolveResult& result) {
   doSolve(evaluator, options, dual, result);
   const StopReason stop = evaluator.stopReason();
   if (stop == StopReason::Exception && !isPemoError(evaluator.exception()))
@@ -159,9 +222,9 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,
     evaluator.finalValues(result.x, result.objective, result.maxViolation);
   }
   settle(evaluator, options, result);
+  if (!failed) certify(evaluator, options, result);
   result.evaluations = evaluator.counts();
   result.wallTime = evaluator.elapsed();
-  return result;
 }
 
 }  // namespace pemo::solvers

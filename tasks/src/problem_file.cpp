@@ -82,6 +82,7 @@ multibody::LoadOptions modelOptions(const YamlView& m) {
   m.expectMap({"urdf", "active", "locked", "gravity", "actuators"});
   multibody::LoadOptions load;
   load.requireLimits = true;
+  load.lockSyntax = multibody::LockSyntax::ProblemFile;
   if (m.has("active")) {
     const auto a = m["active"];
     if (!a.isSequence()) a.fail("expected a list of joint names");
@@ -317,12 +318,14 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
       o.maxWallTime = v.positive();
     else if (key == k::kPrintLevel)
       o.printLevel = v.integer();
+    else if (key == k::kRestarts)
+      o.restarts = v.integer();
     else if (key.rfind(k::kIpoptPrefix, 0) == 0 || key.rfind(k::kNloptPrefix, 0) == 0)
       o.backendOptions[key] = v.string();
     else
       v.fail(std::string("unknown solver option (known: ") + k::kTolerance + ", " +
              k::kConstraintTolerance + ", " + k::kMaxIterations + ", " + k::kMaxWallTime + ", " +
-             k::kPrintLevel + ", ipopt.<name>, nlopt.<name>)");
+             k::kPrintLevel + ", " + k::kRestarts + ", ipopt.<name>, nlopt.<name>)");
   }
   try {
     solvers::makeSolver(spec.solver)->checkOptions(o);

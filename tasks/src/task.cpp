@@ -69,6 +69,12 @@ std::vector<RefinementRow> refinementRows(const std::vector<GridViolation>& viol
   return added;
 }
 
+std::string shortNumber(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 }  // namespace
 
 bool TaskResult::success(double tolerance) const {
@@ -94,7 +100,8 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
                     0,
                     0,
                     0.0,
-                    0.0};
+                    0.0,
+                    {}};
   Eigen::VectorXd x = first.initialGuess();
   // The previous round's problem, kept to carry its multipliers over to the next round's rows.
   std::unique_ptr<PointToPointProblem> previous;
@@ -112,6 +119,13 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
       dual.boundMultipliers = result.solve.boundMultipliers;
     }
     result.solve = solver->solve(problem, options, dual);
+    for (const auto& restart : result.solve.restarts) {
+      log.info("continue: round " + std::to_string(round + 1) + " stopped at a point not shown " +
+               "optimal (" + restart.before + "); restarted " + spec.solver + " from it with " +
+               "tolerance " + shortNumber(restart.tolerance) + ": " + restart.status + " after " +
+               std::to_string(restart.iterations) + " iterations, " + restart.after);
+      result.continuations.push_back({round + 1, restart});
+    }
     result.rounds = round + 1;
     result.constraintSamples = static_cast<int>(problem.sampleTaus().size());
     result.iterations += result.solve.iterations;

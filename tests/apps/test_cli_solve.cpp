@@ -114,6 +114,8 @@ TEST_P(CliSolve, WritesAVerifiedSolutionThatMatchesTheDynamics) {
   EXPECT_EQ(r.err.find("error:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("iter "), std::string::npos) << "no progress lines:\n" << r.err;
   EXPECT_NE(r.err.find("worst normalized violation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("optimality: stationarity"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(", certified"), std::string::npos) << r.err;
 
   // summary.json: every key of the contract.
   const json s = json::parse(pemo::readTextFile((out / "summary.json").string()));
@@ -127,6 +129,13 @@ TEST_P(CliSolve, WritesAVerifiedSolutionThatMatchesTheDynamics) {
   EXPECT_EQ(s["solver"], GetParam().backend);
   EXPECT_EQ(s["kernel_path"], pemo::multibody::toString(pemo::multibody::defaultKernelPath()));
   EXPECT_TRUE(s["success"].get<bool>());
+  // The certificate, with its tolerances, as measured numbers.
+  const json& o = s["optimality"];
+  EXPECT_TRUE(o["certified"].get<bool>()) << o.dump();
+  EXPECT_LE(o["stationarity"].get<double>(), o["tolerances"]["stationarity"].get<double>());
+  EXPECT_LE(o["complementarity"].get<double>(), o["tolerances"]["complementarity"].get<double>());
+  EXPECT_EQ(o["multipliers"], GetParam().backend == "ipopt" ? "backend" : "least_squares")
+      << o.dump();
   EXPECT_EQ(s["cost"]["name"], GetParam().problem);  // the shipped plugins are named so
   EXPECT_TRUE(fs::path(s["urdf"].get<std::string>()).is_absolute());
   for (const char* kind : {"position", "velocity", "torque"}) {
@@ -257,6 +266,32 @@ INSTANTIATE_TEST_SUITE_P(PaperProblems, CliSolve,
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return info.param.problem + "_" + info.param.backend;
                          });
+
+// A backend told to stop on a 10 % change of f leaves time_optimal far from its optimum, with
+// no torque limit active: feasible, not optimal, exit 1, and the line and summary say which
+// condition failed and by how much.
+TEST(CliSolveOptimality, AnEarlyStopIsNotOptimalAndExitsOne) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pemo_cli_not_optimal_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const auto problem =
+      fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm" / "time_optimal.yaml";
+  const auto r =
+      runPemo({"solve", problem.string(), "--solver", "slsqp", "--out", (dir / "out").string(),
+               "--set", "solver.options.tolerance=0.1", "--set", "solver.options.restarts=0"});
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  EXPECT_NE(r.err.find("not_optimal (NOT a solution)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not certify as optimal: stationarity"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("NOT certified"), std::string::npos) << r.err;
+  const json s = json::parse(pemo::readTextFile((dir / "out" / "summary.json").string()));
+  EXPECT_EQ(s["status"], "not_optimal");
+  EXPECT_FALSE(s["success"].get<bool>());
+  EXPECT_LE(s["max_violation"]["worst"].get<double>(), 1e-6) << "the early stop is feasible";
+  EXPECT_FALSE(s["optimality"]["certified"].get<bool>());
+  EXPECT_GT(s["optimality"]["stationarity"].get<double>(), 1e-3);
+  EXPECT_TRUE(s["continuations"].empty());
+  if (!HasFailure()) fs::remove_all(dir);
+}
 
 // The kernel path pemo ran on is in summary.json, and on joint_load (a smooth problem with one
 // optimum here) both paths reach the same solution; on the non-convex vertical_torque they

@@ -59,6 +59,9 @@ TEST_P(SolversShared, ReachesKnownOptimum) {
                                 << result.message;
   EXPECT_EQ(result.solver, solverName);
   EXPECT_LE(result.maxViolation, options.constraintTolerance);
+  // Success means certified: pemo's KKT check holds at the backend's point.
+  EXPECT_TRUE(result.optimality.certified) << result.optimality.describe();
+  EXPECT_NE(result.optimality.multipliers, MultiplierSource::None);
   EXPECT_NEAR(result.objective, known.fStar, 1e-6 * std::max(1.0, std::abs(known.fStar)));
   ASSERT_EQ(result.x.size(), known.spec.n);
   for (Eigen::Index i = 0; i < known.xStar.size(); ++i) {

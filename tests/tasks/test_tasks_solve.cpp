@@ -32,6 +32,8 @@ TEST_P(TasksSolve, ExampleSolvesAndSatisfiesLimitsOnTheDenseGrid) {
       << "position " << result.verification.position.value << " velocity "
       << result.verification.velocity.value << " torque " << result.verification.torque.value;
   EXPECT_GE(result.verification.gridPoints, 10 * (task.spec.trajectory.samples - 1) + 1);
+  // Solved means certified, on the last round's problem.
+  EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
   // Boundary conditions (8)-(11) hold exactly through the spline map.
   const auto& traj = result.trajectory;
   const double tf = traj.finalTime();
@@ -69,6 +71,63 @@ TEST(TasksSolvePartitionedSr1, IpoptSolvesEveryExampleAndAgreesWithSlsqpOnJointL
   const auto reference = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
   ASSERT_TRUE(reference.solve.success());
   EXPECT_NEAR(jointLoad, reference.cost, 1e-5 * std::abs(reference.cost));
+}
+
+// Stopped early on time_optimal (a loose tolerance), each backend ends at a feasible point
+// whose final time could still shrink: no torque limit is active there, so no multipliers can
+// balance ∂f/∂t_f. pemo reports it as not optimal, never as solved.
+TEST(TasksSolveOptimality, AnEarlyStopOnTimeOptimalIsNotOptimal) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  auto optimal =
+      pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.backend=ipopt"});
+  const auto best = pemo::tasks::solveTask(optimal, optimal.spec.solverOptions, log);
+  ASSERT_TRUE(best.success(optimal.spec.verify.tolerance)) << best.solve.message;
+  const double reference = best.trajectory.finalTime();
+  for (const char* backend : {"slsqp", "ipopt"}) {
+    SCOPED_TRACE(backend);
+    auto task =
+        pemo::test::exampleTask("humanoid_arm/time_optimal.yaml",
+                                {std::string("solver.backend=") + backend,
+                                 "solver.options.tolerance=0.1", "solver.options.restarts=0"});
+    const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+    EXPECT_EQ(result.solve.status, pemo::solvers::SolveStatus::NotOptimal)
+        << pemo::solvers::toString(result.solve.status) << ": " << result.solve.message;
+    EXPECT_FALSE(result.success(task.spec.verify.tolerance));
+    EXPECT_LE(result.verification.worst(), task.spec.verify.tolerance) << "feasible";
+    EXPECT_FALSE(result.solve.optimality.certified);
+    EXPECT_GT(result.solve.optimality.stationarity, 1e-3) << result.solve.optimality.describe();
+    EXPECT_GT(result.trajectory.finalTime(), 1.2 * reference) << "the optimum is shorter";
+    EXPECT_TRUE(result.continuations.empty());
+  }
+}
+
+// The same early stop with one restart: pemo restarts the backend from that point with the
+// tolerance tightened by 1e-4, says so, and the restart gets closer to stationarity.
+TEST(TasksSolveOptimality, AContinuationRestartsFromAnEarlyStop) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Normal, sink);
+  auto stopped = pemo::test::exampleTask(
+      "humanoid_arm/time_optimal.yaml",
+      {"solver.backend=slsqp", "solver.options.tolerance=0.1", "solver.options.restarts=0"});
+  const auto early = pemo::tasks::solveTask(stopped, stopped.spec.solverOptions, log);
+  ASSERT_EQ(early.solve.status, pemo::solvers::SolveStatus::NotOptimal);
+  auto task = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml",
+                                      {"solver.backend=slsqp", "solver.options.tolerance=0.1",
+                                       "solver.options.restarts=1", "verify.refine=false"});
+  const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+  ASSERT_EQ(result.continuations.size(), 1u);
+  const auto& c = result.continuations.front();
+  EXPECT_EQ(c.round, 1);
+  EXPECT_DOUBLE_EQ(c.restart.tolerance, 1e-5);
+  EXPECT_NE(c.restart.before.find("stationarity"), std::string::npos) << c.restart.before;
+  EXPECT_GT(c.restart.iterations, 0);
+  EXPECT_GT(result.iterations, early.iterations) << "the restart's work is counted";
+  EXPECT_LT(result.solve.optimality.stationarity, early.solve.optimality.stationarity);
+  EXPECT_LT(result.trajectory.finalTime(), early.trajectory.finalTime());
+  EXPECT_NE(sink.str().find("continue: round 1 stopped at a point not shown optimal"),
+            std::string::npos)
+      << sink.str();
 }
 
 // SLSQP's row screening (docs/solvers.md) may change the path, but not the answer, on the two

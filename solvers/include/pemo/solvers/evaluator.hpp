@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "pemo/solvers/nlp_problem.hpp"
+#include "pemo/solvers/optimality.hpp"
 #include "pemo/solvers/solve_result.hpp"
 #include "pemo/solvers/solver_options.hpp"
 
@@ -43,6 +44,9 @@ class Evaluator {
   const Eigen::VectorXd& constraintLower() const { return cLower_; }
   const Eigen::VectorXd& constraintUpper() const { return cUpper_; }
   const Eigen::VectorXd& initialGuess() const { return x0_; }
+  /// Makes x (size n) the initial guess of the next backend run, for a restart; counts, caches
+  /// and the clock carry on.
+  void restartFrom(const Eigen::VectorXd& x) { x0_ = x; }
   const std::vector<SparseEntry>& jacobianStructure() const { return jacobian_; }
   const std::vector<SparseEntry>& hessianStructure() const { return hessian_; }
 
@@ -79,6 +83,11 @@ class Evaluator {
   /// f, c and their max violation at x evaluated after the backend returned, ignoring the stop
   /// latch (the values may be non-finite). Exceptions from the hook propagate.
   void finalValues(const Eigen::VectorXd& x, double& f, double& violation);
+
+  /// f, c, ∇f and the Jacobian at x (after finalValues(x)) for the optimality certificate,
+  /// ignoring the stop latch and served from the caches when they hold x. False when a value is
+  /// not finite. Exceptions from the hooks propagate.
+  bool finalPoint(const Eigen::VectorXd& x, KktPoint& point);
 
   const EvaluationCounts& counts() const { return counts_; }
 

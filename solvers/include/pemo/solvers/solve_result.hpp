@@ -1,15 +1,21 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "pemo/solvers/optimality.hpp"
 
 namespace pemo::solvers {
 
 /// Why a solve ended, the same vocabulary for every backend (see docs/solvers.md for the map).
 enum class SolveStatus {
-  Solved,           ///< converged to the tolerances, and pemo confirmed feasibility
-  Acceptable,       ///< converged to looser tolerances, feasible by pemo's check
+  Solved,      ///< converged; pemo confirmed feasibility and certified first-order optimality
+  Acceptable,  ///< converged to looser tolerances; feasible and certified by pemo's checks
+  /// The backend reported success at a feasible point that pemo's KKT check does not certify
+  /// (e.g. SLSQP stopping on a small change of f away from a stationary point).
+  NotOptimal,
   IterationLimit,   ///< maxIterations reached
   TimeLimit,        ///< maxWallTime reached
   Infeasible,       ///< no feasible point found (or the backend's "solved" point is infeasible)
@@ -19,8 +25,8 @@ enum class SolveStatus {
   InvalidProblem,   ///< the problem was rejected before or by the backend
 };
 
-/// "solved", "acceptable", "iteration_limit", "time_limit", "infeasible", "numerical_error",
-/// "evaluation_error", "user_stop", "invalid_problem".
+/// "solved", "acceptable", "not_optimal", "iteration_limit", "time_limit", "infeasible",
+/// "numerical_error", "evaluation_error", "user_stop", "invalid_problem".
 const char* toString(SolveStatus status);
 
 /// How often the backend asked for each quantity, and how often the problem's hooks actually
@@ -33,6 +39,15 @@ struct EvaluationCounts {
   int hessian = 0;          ///< calls of evalHessian
   int valueCalls = 0;       ///< calls of NlpProblem::evalValues
   int derivativeCalls = 0;  ///< calls of NlpProblem::evalDerivatives
+};
+
+/// One restart of a backend from a feasible point it stopped at without a certificate.
+struct Restart {
+  double tolerance = 0.0;  ///< the restart's SolverOptions::tolerance
+  std::string before;      ///< Optimality::failure() at the stop it started from
+  std::string status;      ///< toString() of the restart's status
+  std::string after;       ///< Optimality::describe() at its end
+  int iterations = 0;      ///< of the restart alone
 };
 
 /// Outcome of Solver::solve().
@@ -61,6 +76,13 @@ struct SolveResult {
   int iterations = 0;                     ///< backend iterations (NLopt: objective evaluations)
   EvaluationCounts evaluations;
   double wallTime = 0.0;  ///< [s]
+  /// pemo's KKT check at x (Solver::solve runs it whenever x was evaluated without a failure;
+  /// multipliers None otherwise). A success requires optimality.certified.
+  Optimality optimality;
+  /// Restarts made after early stops (SolverOptions::restarts), in order. The result is the
+  /// last restart's unless that one ended worse than NotOptimal; iterations, evaluations and
+  /// wallTime include all of them.
+  std::vector<Restart> restarts;
 
   /// Solved or Acceptable.
   bool success() const {

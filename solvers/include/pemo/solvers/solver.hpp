@@ -53,6 +53,10 @@ class Solver {
   /// were finite. Backends that are not thread-safe (Ipopt) serialize themselves.
   SolveResult solve(NlpProblem& problem, const SolverOptions& options, const DualStart& dual = {});
 
+  /// A restart's tolerance is the previous one times this, at least kMinRestartTolerance.
+  static constexpr double kRestartFactor = 1e-4;
+  static constexpr double kMinRestartTolerance = 1e-14;
+
  protected:
   explicit Solver(std::string name) : name_(std::move(name)) {}
 
@@ -74,6 +78,11 @@ class Solver {
   /// as it can.
   virtual void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
                        SolveResult& result) = 0;
+
+  /// doSolve() and pemo's own account of its end: hook exceptions, the final point's values
+  /// (or the last finite ones), the status, the certificate, counts and time.
+  void run(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
+           SolveResult& result);
 
   std::string name_;
 };

@@ -14,6 +14,7 @@ inline constexpr const char* kConstraintTolerance = "constraint_tolerance";
 inline constexpr const char* kMaxIterations = "max_iterations";
 inline constexpr const char* kMaxWallTime = "max_wall_time";
 inline constexpr const char* kPrintLevel = "print_level";
+inline constexpr const char* kRestarts = "restarts";
 /// Prefixes of backend pass-through keys in SolverOptions::backendOptions.
 inline constexpr const char* kIpoptPrefix = "ipopt.";
 inline constexpr const char* kNloptPrefix = "nlopt.";
@@ -40,6 +41,10 @@ struct SolverOptions {
   double maxWallTime = std::numeric_limits<double>::infinity();
   /// 0 = silent; Ipopt takes it as its print_level (0..12), NLopt MMA/CCSAQ as verbosity.
   int printLevel = 0;
+  /// Restarts (0..5) of the backend from a feasible point pemo's optimality certificate refuses
+  /// (status NotOptimal, e.g. SLSQP stopping on a small change of f), each from the previous
+  /// stop (and its multipliers) with the tolerance tightened by Solver::kRestartFactor.
+  int restarts = 1;
   /// Keys "ipopt.<option>" or "nlopt.<option>" with values as text, checked against what the
   /// chosen backend accepts before it runs; an unknown key or a bad value is a pemo::InputError.
   /// Keys with the other backend's prefix are ignored, so one map can serve every backend.

@@ -35,6 +35,12 @@ struct Task {
 Task loadTask(const std::string& path, const std::vector<std::string>& overrides = {},
               PluginSearchPaths plugins = {});
 
+/// A restart of a round's backend after an early stop (SolverOptions::restarts).
+struct Continuation {
+  int round = 0;  ///< 1-based refinement round
+  solvers::Restart restart;
+};
+
 /// Outcome of solveTask(): the last round's solve, the trajectory and its verification.
 struct TaskResult {
   solvers::SolveResult solve;          ///< last round (status, x, counts of that round)
@@ -48,7 +54,9 @@ struct TaskResult {
   int evaluations = 0;          ///< problem evaluations (value + derivative calls), summed
   double solveTime = 0.0;       ///< wall time of all rounds [s]
   double evaluationTime = 0.0;  ///< of which inside pemo's evaluations [s]
-  /// The solver succeeded and the dense grid shows no violation above the tolerance.
+  std::vector<Continuation> continuations;  ///< restarts after early stops, every round
+  /// The solver succeeded (its point certified optimal by pemo's KKT check) and the dense grid
+  /// shows no violation above the tolerance.
   bool success(double tolerance) const;
 };
 
