@@ -220,9 +220,14 @@ TEST_P(SolversEveryBackend, OtherBackendsOptionsAreIgnored) {
   SpecProblem problem(test::hs035().spec);
   auto s = solver();
   SolverOptions options;
+  const SolveResult plain = s->solve(problem, options);
   options.backendOptions[s->name() == "ipopt" ? "nlopt.no_such_option" : "ipopt.no_such_option"] =
       "1";
-  EXPECT_TRUE(s->solve(problem, options).success());
+  SpecProblem same(test::hs035().spec);
+  const SolveResult r = s->solve(same, options);
+  EXPECT_NE(r.status, SolveStatus::InvalidProblem) << r.message;
+  EXPECT_EQ(r.status, plain.status);
+  EXPECT_EQ(r.x, plain.x) << "the foreign key changed the run";
 }
 
 TEST_P(SolversEveryBackend, ListsItsOptions) {

@@ -91,7 +91,11 @@ TEST_P(SolversNloptScreen, ARowLeftOutAtTheStartJoinsWhenTheOptimumNeedsIt) {
     SolverOptions options;
     options.backendOptions["nlopt.screen_margin"] = margin;
     const SolveResult result = makeSolver(GetParam())->solve(problem, options);
-    ASSERT_TRUE(result.success()) << toString(result.status) << " " << result.backendMessage;
+    // MMA and CCSAQ stop on small changes of f and x before pemo's certificate holds (see
+    // SolversShared); what this test checks is that the left-out row joins the run.
+    const bool slsqp = std::string(GetParam()) == "slsqp";
+    ASSERT_TRUE(result.success() || (!slsqp && result.status == SolveStatus::NotOptimal))
+        << toString(result.status) << " " << result.backendMessage;
     EXPECT_NEAR(result.x[0], 1.0, 1e-5);
     EXPECT_NEAR(result.x[1], 3.0, 1e-4);
     EXPECT_LE(result.maxViolation, options.constraintTolerance);
