@@ -35,7 +35,8 @@ endif()
 message(STATUS "min_effort built and installed: ${plugin}")
 
 # The newcomer's last step (docs/plugins.md): solve a problem with the new cost, by path, with the
-# installed pemo and the installed example arm.
+# installed pemo and the installed example arm. With Ipopt: SLSQP stalls at stationarity 1e-6
+# on this problem (not_optimal after its restarts), a finding of pemo's optimality check.
 set(arm "${PREFIX}/share/pemo/examples/humanoid_arm/humanoid_arm.urdf")
 if(EXISTS "${PREFIX}/bin/pemo" AND EXISTS "${arm}")
   file(WRITE "${BINARY}/min_effort.yaml" "model: {urdf: ${arm}}
@@ -43,6 +44,7 @@ trajectory: {samples: 40, final_time: 2.0}
 start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
 goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
 cost: {plugin: ${plugin}}
+solver: {backend: ipopt}
 ")
   execute_process(COMMAND ${PREFIX}/bin/pemo --quiet solve ${BINARY}/min_effort.yaml
                           --out ${BINARY}/min_effort-solution
