@@ -71,6 +71,12 @@ std::vector<RefinementRow> refinementRows(const std::vector<GridViolation>& viol
   return added;
 }
 
+std::string shortNumber(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
 }  // namespace
 
 Task copyTask(const Task& task) {
@@ -96,7 +102,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
   std::vector<RefinementRow> extra;
   PointToPointProblem first(task.model, spec, *task.cost, extra);
   const auto guess = first.trajectory(first.initialGuess());
-  TaskResult result{{}, guess, guess, {}, 0.0, 0, 0, 0, 0, 0.0, 0.0, {}, 0};
+  TaskResult result{{}, guess, guess, {}, 0.0, 0, 0, 0, 0, 0.0, 0.0, {}, 0, {}};
   Eigen::VectorXd x = first.initialGuess();
   // The previous round's problem, kept to carry its multipliers over to the next round's rows.
   std::unique_ptr<PointToPointProblem> previous;
@@ -118,6 +124,13 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     if (std::isfinite(options.maxWallTime))
       roundOptions.maxWallTime = std::max(1e-3, options.maxWallTime - elapsed());
     result.solve = solver->solve(problem, roundOptions, dual);
+    for (const auto& restart : result.solve.restarts) {
+      log.info("continue: round " + std::to_string(round + 1) + " stopped at a point not shown " +
+               "optimal (" + restart.before + "); restarted " + spec.solver + " from it with " +
+               "tolerance " + shortNumber(restart.tolerance) + ": " + restart.status + " after " +
+               std::to_string(restart.iterations) + " iterations, " + restart.after);
+      result.continuations.push_back({round + 1, restart});
+    }
     result.rounds = round + 1;
     result.constraintSamples = static_cast<int>(problem.sampleTaus().size());
     result.iterations += result.solve.iterations;

@@ -52,6 +52,12 @@ struct StartRecord {
   double solveTime = 0.0;  ///< [s]
 };
 
+/// A restart of a round's backend after an early stop (SolverOptions::restarts).
+struct Continuation {
+  int round = 0;  ///< 1-based refinement round
+  solvers::Restart restart;
+};
+
 /// Outcome of solveTask(): the last round's solve, the trajectory and its verification.
 struct TaskResult {
   solvers::SolveResult solve;          ///< last round (status, x, counts of that round)
@@ -69,7 +75,9 @@ struct TaskResult {
   /// this result is the one of starts[bestStart].
   std::vector<StartRecord> starts;
   int bestStart = 0;
-  /// The solver succeeded and the dense grid shows no violation above the tolerance.
+  std::vector<Continuation> continuations;  ///< restarts after early stops, every round
+  /// The solver succeeded (its point certified optimal by pemo's KKT check) and the dense grid
+  /// shows no violation above the tolerance.
   bool success(double tolerance) const;
 };
 
