@@ -11,6 +11,7 @@
 
 #include "nlp/constraint_sets.hpp"
 #include "nlp/cost_term.hpp"
+#include "nlp/exact_hessian.hpp"
 #include "nlp/partitioned_sr1.hpp"
 #include "nlp/sample_state.hpp"
 #include "nlp/spline_variables.hpp"
@@ -39,9 +40,13 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   placeRows();
   // The elements learn from exact gradients; a finite-difference run (kept to show what exact
   // derivatives buy) must not get them through the back door.
-  if (spec.hessian == HessianApproximation::PartitionedSr1 && !spec.finiteDifferences) {
+  if (spec.hessian == HessianApproximation::PartitionedSr1 && !spec.finiteDifferences)
     hessian_ = std::make_unique<detail::PartitionedSr1>(*variables_, *state_, *cost_, sets_,
                                                         hessianUpdates_);
+  if (spec.hessian == HessianApproximation::Exact && !spec.finiteDifferences)
+    hessian_ = std::make_unique<detail::ExactHessian>(model, *variables_, *dynamics_, *state_,
+                                                      *cost_, sets_);
+  if (hessian_) {
     hessianGrad_.resize(numVariables());
     hessianJac_.resize(static_cast<Eigen::Index>(structure_.size()));
   }

@@ -296,10 +296,14 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
   }
   if (s.has("hessian")) {
     const std::string h = s["hessian"].string();
-    if (h != "limited_memory" && h != "partitioned_sr1")
-      s["hessian"].fail("expected 'limited_memory' or 'partitioned_sr1'");
-    spec.hessian = h == "partitioned_sr1" ? HessianApproximation::PartitionedSr1
-                                          : HessianApproximation::LimitedMemory;
+    if (h == "exact")
+      spec.hessian = HessianApproximation::Exact;
+    else if (h == "partitioned_sr1")
+      spec.hessian = HessianApproximation::PartitionedSr1;
+    else if (h == "limited_memory")
+      spec.hessian = HessianApproximation::LimitedMemory;
+    else
+      s["hessian"].fail("expected 'exact', 'partitioned_sr1' or 'limited_memory'");
   }
   if (s.has("starts")) {
     spec.starts.count = s["starts"].integer();

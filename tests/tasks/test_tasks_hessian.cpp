@@ -78,16 +78,21 @@ TEST(TasksHessian, StructureIsTheLowerTriangleWithoutDuplicates) {
   }
 }
 
-TEST(TasksHessian, LimitedMemoryByDefaultLeavesTheHessianToTheBackend) {
+TEST(TasksHessian, ExactByDefaultLimitedMemoryLeavesTheHessianToTheBackend) {
   auto task = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml");
-  PointToPointProblem problem(task.model, task.spec, *task.cost);
-  EXPECT_FALSE(problem.hasHessian());
-  EXPECT_THROW(pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=exact"}),
+  EXPECT_EQ(task.spec.hessian, pemo::tasks::HessianApproximation::Exact);
+  EXPECT_TRUE(PointToPointProblem(task.model, task.spec, *task.cost).hasHessian());
+  auto lbfgs =
+      pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=limited_memory"});
+  EXPECT_FALSE(PointToPointProblem(lbfgs.model, lbfgs.spec, *lbfgs.cost).hasHessian());
+  EXPECT_THROW(pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=newton"}),
                pemo::InputError);
   // Finite-difference runs get no Hessian built from exact gradients.
-  auto fd = pemo::test::exampleTask("humanoid_arm/joint_load.yaml",
-                                    {kSr1, "solver.derivatives=finite_difference"});
-  EXPECT_FALSE(PointToPointProblem(fd.model, fd.spec, *fd.cost).hasHessian());
+  for (const char* hessian : {kSr1, "solver.hessian=exact"}) {
+    auto fd = pemo::test::exampleTask("humanoid_arm/joint_load.yaml",
+                                      {hessian, "solver.derivatives=finite_difference"});
+    EXPECT_FALSE(PointToPointProblem(fd.model, fd.spec, *fd.cost).hasHessian()) << hessian;
+  }
 }
 
 // With only velocity hull rows (linear but for 1 / t_f) the first call, which has no curvature

@@ -86,6 +86,16 @@ class ConstraintSet {
     (void)state;
     (void)g;
   }
+  /// For the exact Hessian: a row of an element is c = aᵀ (q, q̇, q̈) + bᵀ τ at its sample, with
+  /// constant a and b; adds λ_r a_r to column k of `sWeights` (3J x samples) and λ_r b_r to
+  /// column k of `tauWeights` (J x samples). `lambda` has one entry per local row.
+  virtual void addElementWeights(const Eigen::VectorXd& lambda,
+                                 Eigen::Ref<Eigen::MatrixXd> sWeights,
+                                 Eigen::Ref<Eigen::MatrixXd> tauWeights) const {
+    (void)lambda;
+    (void)sWeights;
+    (void)tauWeights;
+  }
   /// Lower-triangle entries (row >= col, of x) that addSecondDerivatives() writes.
   const std::vector<Entry>& hessianEntries() const { return hessianEntries_; }
   /// Adds Σ λ_r ∂²c_r/∂x² of the rows without an element, values[e] for hessianEntries()[e].

@@ -35,7 +35,7 @@ double CostTerm::end() {
   return value_ * scale_;
 }
 
-void CostTerm::fillSample(int k, const SampleState& state, const multibody::Data& data) {
+const CostSample& CostTerm::sampleAt(int k, const SampleState& state, const multibody::Data& data) {
   sample_.t = variables_.samples().taus[k] * state.tf;
   sample_.q = state.q.col(k);
   sample_.qd = state.qd.col(k);
@@ -44,12 +44,13 @@ void CostTerm::fillSample(int k, const SampleState& state, const multibody::Data
   const auto& indices = cost_.wrenchJointIndices();
   for (std::size_t w = 0; w < indices.size(); ++w)
     sample_.wrench.col(static_cast<Eigen::Index>(w)) = data.wrench[indices[w]];
+  return sample_;
 }
 
 void CostTerm::add(int k, const SampleState& state, const multibody::Data& data) {
-  const bool terminal = k == variables_.numSamples() - 1 && cost_.hasTerminal();
+  const bool terminal = terminalAt(k);
   if (weights_[k] == 0.0 && !terminal) return;
-  fillSample(k, state, data);
+  sampleAt(k, state, data);
   if (differentiate_) {
     addGradient(k, state, data);
     return;
@@ -64,7 +65,7 @@ void CostTerm::addGradient(int k, const SampleState& state, const multibody::Dat
   const int p = variables_.basis().degree();
   const int tfIndex = variables_.finalTimeIndex();
   const double tf = state.tf;
-  const bool terminal = k == variables_.numSamples() - 1 && cost_.hasTerminal();
+  const bool terminal = terminalAt(k);
   auto& grad = grad_;
   // The running term carries the quadrature factor t_f w_k; the terminal term factor 1.
   for (int term = 0; term < 2; ++term) {

@@ -35,8 +35,15 @@ class CostTerm {
   /// u_k = (q, t_f q̇, t_f² q̈ [, t_f]), at the last gradient pass.
   const Eigen::MatrixXd& elementGradients() const { return elementGradients_; }
 
+  /// The plugin's cost and sample k's quadrature weight w_k (0: no running term there).
+  CostInstance& cost() const { return cost_; }
+  double weight(int k) const { return weights_[k]; }
+  /// True when sample k carries the terminal term.
+  bool terminalAt(int k) const { return k == variables_.numSamples() - 1 && cost_.hasTerminal(); }
+  /// The plugin's sample k (t, q, q̇, q̈, τ, wrenches), while `data` holds sample k.
+  const CostSample& sampleAt(int k, const SampleState& state, const multibody::Data& data);
+
  private:
-  void fillSample(int k, const SampleState& state, const multibody::Data& data);
   void addGradient(int k, const SampleState& state, const multibody::Data& data);
 
   const SplineVariables& variables_;

@@ -91,4 +91,20 @@ bool SampledLimitRows::constrains(double tau, LimitKind kind, int joint) const {
          });
 }
 
+void SampledLimitRows::addElementWeights(const Eigen::VectorXd& lambda,
+                                         Eigen::Ref<Eigen::MatrixXd> sWeights,
+                                         Eigen::Ref<Eigen::MatrixXd> tauWeights) const {
+  const int J = variables_.numJoints();
+  const bool torque = limit_.quantity == &SampleState::tau;
+  const int offset = limit_.quantity == &SampleState::q ? 0 : J;  // the others bound q̇ or τ
+  for (int row = 0; row < numRows(); ++row) {
+    const Row& w = rows_[static_cast<std::size_t>(row)];
+    const double weight = lambda[row] / limit_.normalization[w.joint];
+    if (torque)
+      tauWeights(w.joint, w.sample) += weight;
+    else
+      sWeights(offset + w.joint, w.sample) += weight;
+  }
+}
+
 }  // namespace pemo::tasks::detail

@@ -42,6 +42,8 @@ class SampledLimitRows : public ConstraintSet {
   Key key(int row) const override;
   bool samplesLimit(LimitKind kind, int joint) const override;
   bool constrains(double tau, LimitKind kind, int joint) const override;
+  void addElementWeights(const Eigen::VectorXd& lambda, Eigen::Ref<Eigen::MatrixXd> sWeights,
+                         Eigen::Ref<Eigen::MatrixXd> tauWeights) const final;
 
  protected:
   struct Row {

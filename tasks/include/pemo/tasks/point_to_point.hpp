@@ -58,8 +58,11 @@ class PointToPointProblem final : public solvers::NlpProblem {
   void evalDerivatives(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad,
                        Eigen::Ref<Eigen::VectorXd> jacValues) override;
 
-  /// Lagrangian Hessian for backends that take one (Ipopt), when spec.hessian is
-  /// PartitionedSr1: a partitioned quasi-Newton approximation. Every sample k is one element, a
+  /// Lagrangian Hessian for backends that take one (Ipopt). spec.hessian Exact (the default):
+  /// the exact objFactor ∇²f + Σ λ_j ∇²c_j, per sample from the cost's second derivatives in its
+  /// sample quantities, the dynamics' second derivatives and the spline map with its t_f
+  /// scalings (nlp/exact_hessian.hpp), same structure as below. PartitionedSr1:
+  /// a partitioned quasi-Newton approximation. Every sample k is one element, a
   /// function of its spline coordinates u_k = (q, t_f q̇, t_f² q̈ [, t_f]), which are linear in x;
   /// its element gathers the running cost and the torque and velocity rows of that sample. An
   /// element matrix B_k (3J or 3J + 1 square, SR1) learns from the change of the element's

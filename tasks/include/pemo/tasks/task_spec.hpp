@@ -82,6 +82,7 @@ struct VerifySpec {
 enum class HessianApproximation {
   LimitedMemory,   ///< the backend's own limited-memory quasi-Newton (Ipopt's L-BFGS)
   PartitionedSr1,  ///< one SR1 matrix per sample, from pemo (see PointToPointProblem)
+  Exact,           ///< the exact Lagrangian Hessian, from pemo (see PointToPointProblem)
 };
 
 /// Solving from several starts (problem file `solver.starts`, `solver.start_perturbation`):
@@ -110,7 +111,7 @@ struct TaskSpec {
   /// Central finite differences instead of the exact derivatives; kept only so `pemo bench`
   /// can show what exact derivatives buy.
   bool finiteDifferences = false;
-  HessianApproximation hessian = HessianApproximation::LimitedMemory;
+  HessianApproximation hessian = HessianApproximation::Exact;
   StartsSpec starts;
   VerifySpec verify;
 };

@@ -1,0 +1,83 @@
+#include "nlp/cost_curvature.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pemo::tasks::detail {
+
+namespace {
+// Central differences of an exact gradient: the error is O(h²) times ℓ's third derivative
+// (zero for costs at most quadratic in z) plus rounding of eps |∇ℓ| / h.
+constexpr double kRelativeStep = 1e-5;
+}  // namespace
+
+CostCurvature::CostCurvature(CostInstance& cost)
+    : cost_(cost),
+      nq_(cost.nq()),
+      size_(1 + 4 * cost.nq() + 6 * static_cast<int>(cost.wrenchJointIndices().size())),
+      shifted_(cost.makeSample()),
+      gradient_(cost.makeGradient()),
+      plus_(size_),
+      minus_(size_) {}
+
+double& CostCurvature::entry(CostSample& sample, int m, int nq) {
+  if (m == 0) return sample.t;
+  --m;
+  if (m < nq) return sample.q[m];
+  if (m < 2 * nq) return sample.qd[m - nq];
+  if (m < 3 * nq) return sample.qdd[m - 2 * nq];
+  if (m < 4 * nq) return sample.tau[m - 3 * nq];
+  return sample.wrench.data()[m - 4 * nq];
+}
+
+double CostCurvature::entry(const CostGradient& gradient, int m, int nq) {
+  if (m == 0) return gradient.t;
+  --m;
+  if (m < nq) return gradient.q[m];
+  if (m < 2 * nq) return gradient.qd[m - nq];
+  if (m < 3 * nq) return gradient.qdd[m - 2 * nq];
+  if (m < 4 * nq) return gradient.tau[m - 3 * nq];
+  return gradient.wrench.data()[m - 4 * nq];
+}
+
+void CostCurvature::read(const CostGradient& gradient, Eigen::Ref<Eigen::VectorXd> out) const {
+  for (int m = 0; m < size_; ++m) out[m] = entry(gradient, m, nq_);
+}
+
+void CostCurvature::call(bool running, const CostSample& sample) {
+  if (running)
+    cost_.running(sample, gradient_);
+  else
+    cost_.terminal(sample, gradient_);
+}
+
+void CostCurvature::evaluate(bool running, const CostSample& sample, Eigen::VectorXd& gradient,
+                             Eigen::MatrixXd& hessian) {
+  call(running, sample);
+  read(gradient_, gradient);
+  shifted_.t = sample.t;
+  shifted_.q = sample.q;
+  shifted_.qd = sample.qd;
+  shifted_.qdd = sample.qdd;
+  shifted_.tau = sample.tau;
+  shifted_.wrench = sample.wrench;
+  for (int m = 0; m < size_; ++m) {
+    double& z = entry(shifted_, m, nq_);
+    const double z0 = z;
+    const double h = kRelativeStep * std::max(1.0, std::abs(z0));
+    z = z0 + h;
+    call(running, shifted_);
+    read(gradient_, plus_);
+    z = z0 - h;
+    call(running, shifted_);
+    read(gradient_, minus_);
+    z = z0;
+    hessian.col(m) = (plus_ - minus_) / (2.0 * h);
+  }
+  // The differences are symmetric only to rounding; the Lagrangian Hessian is symmetric.
+  for (int a = 0; a < size_; ++a)
+    for (int b = 0; b < a; ++b)
+      hessian(a, b) = hessian(b, a) = 0.5 * (hessian(a, b) + hessian(b, a));
+}
+
+}  // namespace pemo::tasks::detail

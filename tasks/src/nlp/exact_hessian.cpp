@@ -1,0 +1,150 @@
+#include "nlp/exact_hessian.hpp"
+
+namespace pemo::tasks::detail {
+
+ExactHessian::ExactHessian(const multibody::Model& model, const SplineVariables& variables,
+                           SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
+                           const std::vector<PlacedSet>& sets)
+    : model_(model),
+      variables_(variables),
+      dynamics_(dynamics),
+      state_(state),
+      cost_(cost),
+      sets_(sets),
+      elements_(variables, sets),
+      curvature_(cost.cost()),
+      second_(model) {
+  const int J = variables.numJoints();
+  const int S = variables.numSamples();
+  const int Y = 3 * J + 1;
+  const int E = elements_.size();
+  const int Z = curvature_.size();
+  for (const auto& placed : sets) setLambda_.emplace_back(placed.set->numRows());
+  sWeights_.resize(3 * J, S);
+  tauWeights_.resize(J, S);
+  tauWeight_.resize(J);
+  wrenchWeight_.resize(6 * static_cast<Eigen::Index>(cost.cost().wrenchJointIndices().size()));
+  gz_.resize(Z);
+  gl_.resize(Y);
+  gy_.resize(3 * J);
+  hz_.resize(Z, Z);
+  pz_ = Eigen::MatrixXd::Zero(Z, Y);
+  hl_.resize(Y, Y);
+  hy_.resize(Y, Y);
+  hm_.resize(Z, Y);
+  m_ = Eigen::MatrixXd::Zero(Y, E);
+  ym_.resize(Y, E);
+  b_.resize(E, E);
+}
+
+void ExactHessian::evaluate(const Eigen::VectorXd& x, double objFactor,
+                            const Eigen::VectorXd& lambda, Eigen::Ref<Eigen::VectorXd> values) {
+  (void)x;  // the shared state holds the derivative pass at x
+  values.setZero();
+  sWeights_.setZero();
+  tauWeights_.setZero();
+  for (std::size_t s = 0; s < sets_.size(); ++s) {
+    const auto& placed = sets_[s];
+    auto& local = setLambda_[s];
+    for (int row = 0; row < placed.set->numRows(); ++row)
+      local[row] = lambda[placed.rows[static_cast<std::size_t>(row)]];
+    placed.set->addElementWeights(local, sWeights_, tauWeights_);
+    placed.set->addSecondDerivatives(state_, local, {values, elements_.setPositions(s)});
+  }
+  for (int k = 0; k < variables_.numSamples(); ++k) {
+    sampleHessian(k, objFactor);
+    toSplineCoordinates(k);
+    elements_.add(k, b_, values);
+  }
+}
+
+void ExactHessian::sampleHessian(int k, double objFactor) {
+  const int J = variables_.numJoints();
+  hy_.setZero();
+  gy_ = sWeights_.col(k);
+  tauWeight_ = tauWeights_.col(k);
+  wrenchWeight_.setZero();
+  // Sample k's wrenches and their first derivatives (the state keeps only τ's).
+  const multibody::Data& data = dynamics_.evaluate(k, true, state_);
+  const double c = objFactor * cost_.scale();
+  if (c != 0.0) {
+    if (cost_.weight(k) != 0.0) addCostTerm(k, true, c, data);
+    if (cost_.terminalAt(k)) addCostTerm(k, false, c, data);
+  }
+  if (tauWeight_.isZero(0.0) && wrenchWeight_.isZero(0.0)) return;
+  multibody::computeInverseDynamicsSecondDerivatives(
+      model_, data, second_, state_.q.col(k), state_.qd.col(k), state_.qdd.col(k), tauWeight_,
+      cost_.cost().wrenchJointIndices(), wrenchWeight_);
+  hy_.topLeftCorner(3 * J, 3 * J) += second_.hessian;
+  gy_ += second_.gradient;
+}
+
+void ExactHessian::addCostTerm(int k, bool running, double c, const multibody::Data& data) {
+  const int J = variables_.numJoints();
+  const int T = 3 * J;  // index of t_f in y
+  const CostSample& sample = cost_.sampleAt(k, state_, data);
+  curvature_.evaluate(running, sample, gz_, hz_);
+  // z(y): t = τ_k t_f, (q, q̇, q̈) = y's, τ(y), W(y); its Jacobian P (the t_f column only at t).
+  pz_(0, T) = variables_.samples().taus[k];
+  pz_.block(curvature_.offsetQ(), 0, 3 * J, 3 * J).setIdentity();
+  pz_.block(curvature_.offsetTau(), 0, J, 3 * J) = state_.dtau[static_cast<std::size_t>(k)];
+  const auto wrenches = static_cast<int>(cost_.cost().wrenchJointIndices().size());
+  for (int w = 0; w < wrenches; ++w) {
+    const auto row = curvature_.offsetWrench() + 6 * w;
+    const auto index = static_cast<std::size_t>(w);
+    pz_.block(row, 0, 6, J) = data.dwrench_dq[index];
+    pz_.block(row, J, 6, J) = data.dwrench_dqd[index];
+    pz_.block(row, 2 * J, 6, J) = data.dwrench_dqdd[index];
+  }
+  gl_.noalias() = pz_.transpose() * gz_;
+  hm_.noalias() = hz_ * pz_;
+  hl_.noalias() = pz_.transpose() * hm_;
+  // The running term is c t_f w_k L, the terminal one c Φ.
+  const double f = running ? cost_.weight(k) * state_.tf : 1.0;
+  hy_.noalias() += (c * f) * hl_;
+  if (running) {
+    const double df = c * cost_.weight(k);
+    hy_.row(T) += df * gl_.transpose();
+    hy_.col(T) += df * gl_;
+  }
+  // The parts through τ and W: their weights in the multibody second derivatives.
+  gy_ += (c * f) * gz_.segment(curvature_.offsetQ(), 3 * J);
+  tauWeight_ += (c * f) * gz_.segment(curvature_.offsetTau(), J);
+  wrenchWeight_ += (c * f) * gz_.tail(wrenchWeight_.size());
+}
+
+void ExactHessian::toSplineCoordinates(int k) {
+  const int J = variables_.numJoints();
+  const int T = 3 * J;
+  const double tf = state_.tf;
+  const bool freeTime = elements_.size() > T;
+  // y = (q, v / t_f, a / t_f², t_f) of u = (q, v, a [, t_f]).
+  for (int i = 0; i < J; ++i) {
+    m_(i, i) = 1.0;
+    m_(J + i, J + i) = 1.0 / tf;
+    m_(2 * J + i, 2 * J + i) = 1.0 / (tf * tf);
+    if (freeTime) {
+      m_(J + i, T) = -state_.qd(i, k) / tf;
+      m_(2 * J + i, T) = -2.0 * state_.qdd(i, k) / tf;
+    }
+  }
+  if (freeTime) m_(T, T) = 1.0;
+  ym_.noalias() = hy_ * m_;
+  b_.noalias() = m_.transpose() * ym_;
+  if (!freeTime) return;
+  // The map's own curvature: ∂²q̇/∂v∂t_f = -1/t_f², ∂²q̇/∂t_f² = 2 q̇/t_f², ∂²q̈/∂a∂t_f =
+  // -2/t_f³, ∂²q̈/∂t_f² = 6 q̈/t_f².
+  const auto gqd = gy_.segment(J, J);
+  const auto gqdd = gy_.segment(2 * J, J);
+  for (int i = 0; i < J; ++i) {
+    const double va = -gqd[i] / (tf * tf);
+    const double aa = -2.0 * gqdd[i] / (tf * tf * tf);
+    b_(J + i, T) += va;
+    b_(T, J + i) += va;
+    b_(2 * J + i, T) += aa;
+    b_(T, 2 * J + i) += aa;
+  }
+  b_(T, T) += (2.0 * gqd.dot(state_.qd.col(k)) + 6.0 * gqdd.dot(state_.qdd.col(k))) / (tf * tf);
+}
+
+}  // namespace pemo::tasks::detail

@@ -1,0 +1,183 @@
+// The exact Lagrangian Hessian of the point-to-point problem against central differences of the
+// exact Lagrangian gradient (∇f + Jᵀλ from evalDerivatives), at random x and random λ: the
+// paper's tasks with fixed and free t_f, every robot of tests/data/robots (examples/robots/),
+// refinement rows, and a random tree with prismatic joints and rotors.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mb_random_model.hpp"
+#include "pemo/tasks/point_to_point.hpp"
+#include "task_fixtures.hpp"
+
+namespace {
+
+using pemo::tasks::LimitKind;
+using pemo::tasks::PointToPointProblem;
+
+Eigen::MatrixXd denseHessian(PointToPointProblem& problem, const Eigen::VectorXd& x,
+                             double objFactor, const Eigen::VectorXd& lambda) {
+  const auto structure = problem.hessianStructure();
+  Eigen::VectorXd values(static_cast<Eigen::Index>(structure.size()));
+  problem.evalHessian(x, objFactor, lambda, values);
+  const int n = problem.numVariables();
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t e = 0; e < structure.size(); ++e) {
+    H(structure[e].row, structure[e].col) += values[static_cast<Eigen::Index>(e)];
+    if (structure[e].row != structure[e].col)
+      H(structure[e].col, structure[e].row) += values[static_cast<Eigen::Index>(e)];
+  }
+  return H;
+}
+
+Eigen::VectorXd lagrangianGradient(PointToPointProblem& problem, const Eigen::VectorXd& x,
+                                   double objFactor, const Eigen::VectorXd& lambda) {
+  const auto structure = problem.jacobianStructure();
+  Eigen::VectorXd grad(problem.numVariables()), jac(static_cast<Eigen::Index>(structure.size()));
+  problem.evalDerivatives(x, grad, jac);
+  grad *= objFactor;
+  for (std::size_t e = 0; e < structure.size(); ++e)
+    grad[structure[e].col] += lambda[structure[e].row] * jac[static_cast<Eigen::Index>(e)];
+  return grad;
+}
+
+Eigen::MatrixXd differencedHessian(PointToPointProblem& problem, const Eigen::VectorXd& x,
+                                   double objFactor, const Eigen::VectorXd& lambda) {
+  const int n = problem.numVariables();
+  Eigen::MatrixXd fd(n, n);
+  for (int v = 0; v < n; ++v) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[v] += h;
+    xm[v] -= h;
+    fd.col(v) = (lagrangianGradient(problem, xp, objFactor, lambda) -
+                 lagrangianGradient(problem, xm, objFactor, lambda)) /
+                (2 * h);
+  }
+  return fd;
+}
+
+/// Largest entry of |H - reference| relative to the largest of |reference|.
+double relativeError(const Eigen::MatrixXd& H, const Eigen::MatrixXd& reference) {
+  return (H - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
+}
+
+struct Point {
+  Eigen::VectorXd x, lambda;
+  double objFactor;
+};
+
+Point randomPoint(const PointToPointProblem& problem, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::uniform_real_distribution<double> multiplier(-1.0, 1.0);
+  Point p;
+  p.x = problem.initialGuess();
+  for (int v = 0; v < p.x.size(); ++v) p.x[v] += noise(rng);
+  p.lambda.resize(problem.numConstraints());
+  for (int r = 0; r < p.lambda.size(); ++r) p.lambda[r] = multiplier(rng);
+  p.objFactor = 0.5 + 0.5 * multiplier(rng);
+  return p;
+}
+
+constexpr double kTolerance = 1e-6;
+constexpr const char* kFreeTime = "trajectory.final_time={free: true, initial: 0.9}";
+const std::vector<pemo::tasks::RefinementRow> kRefinement = {{0.123, LimitKind::Torque, 0},
+                                                             {0.456, LimitKind::Velocity, 1},
+                                                             {0.789, LimitKind::Position, 0}};
+
+struct Case {
+  std::string file;  ///< under examples/
+  std::vector<std::string> overrides;
+  bool refinement;
+  std::string label;
+};
+
+class TasksExactHessian : public ::testing::TestWithParam<Case> {};
+
+TEST_P(TasksExactHessian, MatchesDifferencesOfTheExactLagrangianGradient) {
+  const auto& c = GetParam();
+  auto overrides = c.overrides;
+  overrides.push_back("solver.hessian=exact");
+  auto task = pemo::test::exampleTask(c.file, overrides);
+  PointToPointProblem problem(
+      task.model, task.spec, *task.cost,
+      c.refinement ? kRefinement : std::vector<pemo::tasks::RefinementRow>{});
+  ASSERT_TRUE(problem.hasHessian());
+  std::mt19937 rng(7);
+  const Point p = randomPoint(problem, rng);
+  const Eigen::MatrixXd H = denseHessian(problem, p.x, p.objFactor, p.lambda);
+  const Eigen::MatrixXd fd = differencedHessian(problem, p.x, p.objFactor, p.lambda);
+  EXPECT_LE(relativeError(H, fd), kTolerance) << c.label;
+  // The cost's part alone (λ = 0): the rows must not hide an error in it.
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(problem.numConstraints());
+  const Eigen::MatrixXd Hf = denseHessian(problem, p.x, 1.0, none);
+  const Eigen::MatrixXd fdf = differencedHessian(problem, p.x, 1.0, none);
+  // time_optimal's cost t_f is linear: its part is zero, compared on the Lagrangian's scale.
+  const double scale = std::max(fdf.cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff());
+  EXPECT_LE((Hf - fdf).cwiseAbs().maxCoeff(), kTolerance * scale) << c.label;
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> all;
+  for (const std::string task : {"time_optimal", "joint_load", "vertical_torque"}) {
+    const std::string file = "humanoid_arm/" + task + ".yaml";
+    all.push_back({file, {}, false, task});
+    all.push_back({file, {kFreeTime}, false, task + "_free"});
+    all.push_back({file,
+                   {kFreeTime, "constraints.velocity_hull=true", "constraints.velocity=true"},
+                   true,
+                   task + "_free_refined_hull"});
+    all.push_back({file, {"trajectory.final_time=1.5"}, true, task + "_fixed_refined"});
+  }
+  for (const std::string robot : {"ur5", "panda", "talos_arm", "romeo_arm"}) {
+    all.push_back({"robots/" + robot + "_time_optimal.yaml", {}, false, robot + "_time_optimal"});
+    all.push_back({"robots/" + robot + "_joint_load.yaml", {}, false, robot + "_joint_load"});
+    all.push_back({"robots/" + robot + "_joint_load.yaml",
+                   {kFreeTime},
+                   true,
+                   robot + "_joint_load_free_refined"});
+  }
+  return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(Problems, TasksExactHessian, ::testing::ValuesIn(cases()),
+                         [](const auto& info) { return info.param.label; });
+
+// The same problem on a random tree (prismatic joints, rotors) in place of the paper's arm:
+// the spec's limits and the cost's wrench joint (model index) fit any 3-joint model.
+TEST(TasksExactHessianRandomTree, MatchesDifferencesOfTheExactLagrangianGradient) {
+  for (const char* file : {"humanoid_arm/joint_load.yaml", "humanoid_arm/vertical_torque.yaml"}) {
+    auto task = pemo::test::exampleTask(file, {"solver.hessian=exact", kFreeTime});
+    std::mt19937 rng(19);
+    for (int trial = 0; trial < 3; ++trial) {
+      pemo::multibody::test::RandomTreeOptions options;
+      options.joints = 3;
+      const auto model = pemo::multibody::test::randomModel(rng, options);
+      PointToPointProblem problem(model, task.spec, *task.cost, kRefinement);
+      const Point p = randomPoint(problem, rng);
+      const Eigen::MatrixXd H = denseHessian(problem, p.x, p.objFactor, p.lambda);
+      const Eigen::MatrixXd fd = differencedHessian(problem, p.x, p.objFactor, p.lambda);
+      EXPECT_LE(relativeError(H, fd), kTolerance) << file << " trial " << trial;
+    }
+  }
+}
+
+// The check can fail: one term of the Hessian off by 1 % (the cost's part, or the torque rows'
+// part) is caught at this tolerance.
+TEST(TasksExactHessianCheck, OneBrokenTermFails) {
+  auto task =
+      pemo::test::exampleTask("humanoid_arm/joint_load.yaml", {"solver.hessian=exact", kFreeTime});
+  PointToPointProblem problem(task.model, task.spec, *task.cost);
+  std::mt19937 rng(23);
+  const Point p = randomPoint(problem, rng);
+  const Eigen::MatrixXd fd = differencedHessian(problem, p.x, p.objFactor, p.lambda);
+  const Eigen::MatrixXd H = denseHessian(problem, p.x, p.objFactor, p.lambda);
+  ASSERT_LE(relativeError(H, fd), kTolerance);
+  const Eigen::MatrixXd rows = denseHessian(problem, p.x, 0.0, p.lambda);
+  const Eigen::MatrixXd costPart = H - rows;
+  EXPECT_GT(relativeError(rows + 1.01 * costPart, fd), kTolerance);
+  EXPECT_GT(relativeError(1.01 * rows + costPart, fd), kTolerance);
+}
+
+}  // namespace
