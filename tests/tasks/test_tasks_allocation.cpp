@@ -12,28 +12,31 @@
 namespace {
 
 TEST(TasksAllocation, EvaluationsDoNotAllocate) {
-  for (const char* problem : {"humanoid_arm/joint_load.yaml", "humanoid_arm/time_optimal.yaml"}) {
-    SCOPED_TRACE(problem);
-    auto task = pemo::test::exampleTask(problem, {"solver.hessian=partitioned_sr1"});
-    pemo::tasks::PointToPointProblem nlp(task.model, task.spec, *task.cost);
-    const Eigen::VectorXd x = nlp.initialGuess();
-    double f = 0.0;
-    Eigen::VectorXd c(nlp.numConstraints()), grad(nlp.numVariables());
-    Eigen::VectorXd jac(static_cast<Eigen::Index>(nlp.jacobianStructure().size()));
-    Eigen::VectorXd hess(static_cast<Eigen::Index>(nlp.hessianStructure().size()));
-    const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(nlp.numConstraints(), 0.5);
-    // Distinct points, so that the element matrices are updated too.
-    std::vector<Eigen::VectorXd> points;
-    for (int i = 0; i < 3; ++i) points.push_back(x + Eigen::VectorXd::Constant(x.size(), 1e-3 * i));
-    nlp.evalDerivatives(x, grad, jac);  // first call may size what the cost asked for
-    const long before = pemo::test::heapAllocations();
-    for (int i = 0; i < 3; ++i) {
-      nlp.evalValues(x, f, c);
-      nlp.evalDerivatives(x, grad, jac);
-      nlp.evalHessian(points[static_cast<std::size_t>(i)], 1.0, lambda, hess);
+  for (const char* hessian : {"solver.hessian=partitioned_sr1", "solver.hessian=exact"})
+    for (const char* problem : {"humanoid_arm/joint_load.yaml", "humanoid_arm/time_optimal.yaml",
+                                "robots/panda_joint_load.yaml"}) {
+      SCOPED_TRACE(std::string(problem) + " " + hessian);
+      auto task = pemo::test::exampleTask(problem, {hessian});
+      pemo::tasks::PointToPointProblem nlp(task.model, task.spec, *task.cost);
+      const Eigen::VectorXd x = nlp.initialGuess();
+      double f = 0.0;
+      Eigen::VectorXd c(nlp.numConstraints()), grad(nlp.numVariables());
+      Eigen::VectorXd jac(static_cast<Eigen::Index>(nlp.jacobianStructure().size()));
+      Eigen::VectorXd hess(static_cast<Eigen::Index>(nlp.hessianStructure().size()));
+      const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(nlp.numConstraints(), 0.5);
+      // Distinct points, so that the element matrices are updated too.
+      std::vector<Eigen::VectorXd> points;
+      for (int i = 0; i < 3; ++i)
+        points.push_back(x + Eigen::VectorXd::Constant(x.size(), 1e-3 * i));
+      nlp.evalDerivatives(x, grad, jac);  // first call may size what the cost asked for
+      const long before = pemo::test::heapAllocations();
+      for (int i = 0; i < 3; ++i) {
+        nlp.evalValues(x, f, c);
+        nlp.evalDerivatives(x, grad, jac);
+        nlp.evalHessian(points[static_cast<std::size_t>(i)], 1.0, lambda, hess);
+      }
+      EXPECT_EQ(pemo::test::heapAllocations() - before, 0);
     }
-    EXPECT_EQ(pemo::test::heapAllocations() - before, 0);
-  }
 }
 
 }  // namespace
