@@ -41,6 +41,13 @@ class JointLoad : public pemo::sdk::Cost {
     return (w6 * wrench.array().square()).sum() + weights_[6] * tau * tau;
   }
 
+  // Diagonal: 2 W on the wrench and on the joint's own force.
+  bool runningHessian(const pemo::sdk::Sample&, pemo::sdk::Hessian& h) const override {
+    for (int c = 0; c < 6; ++c) h.matrix(h.wrench(0, c), h.wrench(0, c)) = 2.0 * weights_[c];
+    h.matrix(h.tau(index_), h.tau(index_)) = 2.0 * weights_[6];
+    return true;
+  }
+
  private:
   std::string joint_;
   int index_ = 0;

@@ -10,6 +10,9 @@ class TimeOptimal : public pemo::sdk::Cost {
   }
 
   double running(const pemo::sdk::Sample&, pemo::sdk::Gradient&) const override { return 1.0; }
+  bool runningHessian(const pemo::sdk::Sample&, pemo::sdk::Hessian&) const override {
+    return true;  // L = 1: all zero, as pemo hands it over
+  }
 };
 
 }  // namespace

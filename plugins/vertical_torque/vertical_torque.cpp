@@ -43,6 +43,12 @@ class VerticalTorque : public pemo::sdk::Cost {
     return -vertical * vertical;
   }
 
+  // The moment's block is -2 up upᵀ, everything else zero.
+  bool runningHessian(const pemo::sdk::Sample&, pemo::sdk::Hessian& h) const override {
+    h.matrix.block<3, 3>(h.wrench(0, 3), h.wrench(0, 3)) = -2.0 * up_ * up_.transpose();
+    return true;
+  }
+
  private:
   std::string joint_;
   Eigen::Vector3d up_;

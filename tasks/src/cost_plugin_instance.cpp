@@ -136,16 +136,16 @@ void CostInstance::resetGradient(CostGradient& grad) const {
   grad.wrench.setZero();
 }
 
-double CostInstance::evaluate(Function function, const char* what, const CostSample& sample,
-                              CostGradient& grad) {
-  const Eigen::Index nw = static_cast<Eigen::Index>(wrenchJoints_.size());
+void CostInstance::checkSample(const CostSample& sample) const {
   checkSize("q", sample.q.size(), nq_);
   checkSize("qd", sample.qd.size(), nq_);
   checkSize("qdd", sample.qdd.size(), nq_);
   checkSize("tau", sample.tau.size(), nq_);
-  checkSize("wrench columns", sample.wrench.cols(), nw);
-  resetGradient(grad);
+  checkSize("wrench columns", sample.wrench.cols(),
+            static_cast<Eigen::Index>(wrenchJoints_.size()));
+}
 
+pemo_cost_sample CostInstance::view(const CostSample& sample) const {
   pemo_cost_sample s{};
   s.t = sample.t;
   s.nq = static_cast<uint32_t>(nq_);
@@ -153,8 +153,41 @@ double CostInstance::evaluate(Function function, const char* what, const CostSam
   s.qd = sample.qd.data();
   s.qdd = sample.qdd.data();
   s.tau = sample.tau.data();
-  s.n_wrench = static_cast<uint32_t>(nw);
+  s.n_wrench = static_cast<uint32_t>(wrenchJoints_.size());
   s.wrench = sample.wrench.data();
+  return s;
+}
+
+bool CostInstance::secondDerivatives(bool running, const CostSample& sample,
+                                     Eigen::MatrixXd& hess) {
+  const auto function = running ? library_->runningHessian() : library_->terminalHessian();
+  if (!function || (!running && !hasTerminal_)) return false;
+  const Eigen::Index nz = 1 + 4 * nq_ + 6 * static_cast<Eigen::Index>(wrenchJoints_.size());
+  checkSample(sample);
+  checkSize("hessian rows", hess.rows(), nz);
+  checkSize("hessian columns", hess.cols(), nz);
+  hess.setZero();
+  const pemo_cost_sample s = view(sample);
+  int32_t supplied = 0;
+  const char* what = running ? "running_hessian" : "terminal_hessian";
+  error_[0] = '\0';
+  if (function(object_, &s, hess.data(), &supplied, error_.data(), error_.size()) != PEMO_COST_OK)
+    throw PluginError(library_->label() + ": " + what + " failed at t = " + formatTime(sample.t) +
+                      " s: " + error_.data());
+  if (supplied == 0) return false;
+  const Eigen::Index bad = firstNonFinite(hess.data(), hess.size());
+  if (bad >= 0)
+    throw PluginError(library_->label() + ": " + what + " returned a non-finite entry " +
+                      std::to_string(bad) + " at t = " + formatTime(sample.t) + " s");
+  return true;
+}
+
+double CostInstance::evaluate(Function function, const char* what, const CostSample& sample,
+                              CostGradient& grad) {
+  checkSample(sample);
+  resetGradient(grad);
+
+  const pemo_cost_sample s = view(sample);
 
   pemo_cost_sample_grad g{};
   g.q = grad.q.data();

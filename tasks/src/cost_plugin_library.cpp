@@ -24,9 +24,12 @@ void checkDescriptor(const std::string& path, const pemo_cost_descriptor* d) {
   if (head->abi_version != PEMO_COST_ABI_VERSION)
     fail("cost plugin ABI version " + std::to_string(head->abi_version) + ", pemo uses " +
          std::to_string(PEMO_COST_ABI_VERSION) + " (rebuild the plugin against this pemo)");
-  if (head->struct_size != sizeof(pemo_cost_descriptor))
+  if (head->struct_size != sizeof(pemo_cost_descriptor) &&
+      head->struct_size != PEMO_COST_DESCRIPTOR_V1_SIZE)
     fail("cost plugin descriptor is " + std::to_string(head->struct_size) + " bytes, pemo's is " +
-         std::to_string(sizeof(pemo_cost_descriptor)) + " (built against a different cost_abi.h)");
+         std::to_string(sizeof(pemo_cost_descriptor)) + " (or " +
+         std::to_string(PEMO_COST_DESCRIPTOR_V1_SIZE) +
+         " without second derivatives; built against a different cost_abi.h)");
   if (!d->name || d->name[0] == '\0') fail("cost plugin descriptor has no name");
   if (!d->version) fail("cost plugin descriptor has no version");
   if (!d->create || !d->destroy || !d->wrench_joints || !d->running || !d->has_terminal ||
@@ -60,7 +63,13 @@ CostLibrary::CostLibrary(std::unique_ptr<SharedLibrary> library,
       descriptor_(descriptor),
       name_(descriptor->name),
       version_(descriptor->version),
-      fingerprint_(descriptor->build_fingerprint ? descriptor->build_fingerprint : "") {}
+      fingerprint_(descriptor->build_fingerprint ? descriptor->build_fingerprint : "") {
+  // A descriptor of the first layout ends before these: not a byte past its struct_size is read.
+  if (descriptor->struct_size == sizeof(pemo_cost_descriptor)) {
+    runningHessian_ = descriptor->running_hessian;
+    terminalHessian_ = descriptor->terminal_hessian;
+  }
+}
 
 CostLibrary::~CostLibrary() = default;
 

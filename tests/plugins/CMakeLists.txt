@@ -6,6 +6,9 @@ foreach(bad abi_version struct_size no_entry null_descriptor missing_function mi
   pemo_add_cost_plugin(test_${bad} SOURCES bad/${bad}.cpp OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
   list(APPEND bad_targets pemo_cost_test_${bad})
 endforeach()
+# A plugin of the first descriptor layout (no second derivatives), built against that header.
+pemo_add_cost_plugin(test_abi_v1 SOURCES abi_v1/v1_cost.cpp OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+list(APPEND bad_targets pemo_cost_test_abi_v1)
 # Has the plugin file name, but is text: the dynamic loader must reject it.
 file(WRITE "${bad_dir}/pemo_cost_test_not_a_library.so" "this is not a shared object\n")
 

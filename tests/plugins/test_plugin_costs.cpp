@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pemo/core/error.hpp"
 #include "pemo/tasks/cost_plugin.hpp"
@@ -72,6 +74,40 @@ void expectGradientMatchesFiniteDifferences(CostInstance& cost, const CostSample
   }
   for (Eigen::Index i = 0; i < s.wrench.size(); ++i)
     check(s.wrench.data()[i], grad.wrench.data()[i], "wrench" + std::to_string(i));
+}
+
+// The plugin's second derivatives against central differences of its exact gradient, entry by
+// entry (exact but for rounding: the costs are at most quadratic).
+void expectHessianMatchesDifferencesOfTheGradient(CostInstance& cost, const CostSample& at) {
+  const int nq = static_cast<int>(at.q.size());
+  const auto nz = 1 + 4 * nq + static_cast<int>(at.wrench.size());
+  Eigen::MatrixXd hess(nz, nz);
+  ASSERT_TRUE(cost.secondDerivatives(true, at, hess));
+  CostSample s = at;
+  std::vector<double*> entries{&s.t};
+  for (auto* v : {&s.q, &s.qd, &s.qdd, &s.tau})
+    for (Eigen::Index i = 0; i < v->size(); ++i) entries.push_back(&(*v)[i]);
+  for (Eigen::Index i = 0; i < s.wrench.size(); ++i) entries.push_back(s.wrench.data() + i);
+  CostGradient up = cost.makeGradient(), down = cost.makeGradient();
+  const auto flat = [&](const CostGradient& g) {
+    Eigen::VectorXd v(nz);
+    v << g.t, g.q, g.qd, g.qdd, g.tau,
+        Eigen::Map<const Eigen::VectorXd>(g.wrench.data(), g.wrench.size());
+    return v;
+  };
+  const double h = 1e-5;
+  for (int m = 0; m < nz; ++m) {
+    double& x = *entries[static_cast<std::size_t>(m)];
+    const double x0 = x;
+    x = x0 + h;
+    cost.running(s, up);
+    x = x0 - h;
+    cost.running(s, down);
+    x = x0;
+    const Eigen::VectorXd numeric = (flat(up) - flat(down)) / (2.0 * h);
+    for (int r = 0; r < nz; ++r)
+      EXPECT_NEAR(hess(r, m), numeric[r], 1e-6 * (1.0 + std::abs(numeric[r]))) << r << ", " << m;
+  }
 }
 
 std::string createError(const std::string& name, const std::string& params,
@@ -227,6 +263,25 @@ TEST(PluginVerticalTorque, ParameterErrors) {
                  "unknown parameter 'weights' (known: joint)");
   arm.gravity.setZero();
   expectContains(createError("vertical_torque", "", arm), "gravity is zero");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PluginCosts, SecondDerivativesMatchDifferencesOfTheGradient) {
+  std::mt19937 rng(9);
+  const std::pair<const char*, const char*> costs[] = {
+      {"time_optimal", "{}"},
+      {"joint_load", R"({"joint": "shoulder_abduction", "weights": [0.3, 1, 2, 0.1, 5, 0, 1.5]})"},
+      {"vertical_torque", "{}"}};
+  for (const auto& [name, params] : costs) {
+    SCOPED_TRACE(name);
+    auto cost = makeCost(name, params, paperLikeArm());
+    CostSample s = cost->makeSample();
+    fillRandom(s, rng);
+    expectHessianMatchesDifferencesOfTheGradient(*cost, s);
+  }
 }
 
 }  // namespace

@@ -93,6 +93,26 @@ TEST(PluginLoader, StructSizeMismatch) {
                               " bytes, pemo's is " + std::to_string(sizeof(pemo_cost_descriptor)));
 }
 
+// A plugin built against the first descriptor layout loads, has no second derivatives, and
+// evaluates as before; the bundled ones supply theirs.
+TEST(PluginLoader, FirstLayoutLoadsWithoutSecondDerivatives) {
+  const auto library = CostLibrary::load(badPlugin("abi_v1"));
+  EXPECT_EQ(library->descriptor().struct_size, PEMO_COST_DESCRIPTOR_V1_SIZE);
+  EXPECT_EQ(library->runningHessian(), nullptr);
+  EXPECT_EQ(library->terminalHessian(), nullptr);
+  auto cost = pemo::tasks::CostInstance::create(library, "", twoJoints());
+  auto sample = cost->makeSample();
+  sample.tau << 1.0, 2.0;
+  sample.q[0] = 0.5;
+  sample.qd[0] = 2.0;
+  auto grad = cost->makeGradient();
+  EXPECT_DOUBLE_EQ(cost->running(sample, grad), 5.0 + 1.0);
+  Eigen::MatrixXd hess = Eigen::MatrixXd::Constant(1 + 4 * 2, 1 + 4 * 2, 7.0);
+  EXPECT_FALSE(cost->secondDerivatives(true, sample, hess));
+  EXPECT_EQ(hess, Eigen::MatrixXd::Constant(hess.rows(), hess.cols(), 7.0));
+  EXPECT_NE(CostLibrary::load(goodPlugin("joint_load"))->runningHessian(), nullptr);
+}
+
 TEST(PluginLoader, MissingFunctionPointer) {
   const std::string message =
       pluginError([&] { CostLibrary::load(badPlugin("missing_function")); });

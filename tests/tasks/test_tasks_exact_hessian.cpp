@@ -130,6 +130,10 @@ std::vector<Case> cases() {
                    task + "_free_refined_hull"});
     all.push_back({file, {"trajectory.final_time=1.5"}, true, task + "_fixed_refined"});
   }
+  // A cost without second derivatives of its own: pemo differentiates its gradient.
+  const std::string v1 = std::string("cost.plugin=") + PEMO_TEST_V1_PLUGIN;
+  all.push_back({"humanoid_arm/joint_load.yaml", {v1}, false, "v1_cost"});
+  all.push_back({"humanoid_arm/joint_load.yaml", {v1, kFreeTime}, true, "v1_cost_free_refined"});
   for (const std::string robot : {"ur5", "panda", "talos_arm", "romeo_arm"}) {
     all.push_back({"robots/" + robot + "_time_optimal.yaml", {}, false, robot + "_time_optimal"});
     all.push_back({"robots/" + robot + "_joint_load.yaml", {}, false, robot + "_joint_load"});

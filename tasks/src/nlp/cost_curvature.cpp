@@ -55,6 +55,7 @@ void CostCurvature::evaluate(bool running, const CostSample& sample, Eigen::Vect
                              Eigen::MatrixXd& hessian) {
   call(running, sample);
   read(gradient_, gradient);
+  if (cost_.secondDerivatives(running, sample, hessian)) return;
   shifted_.t = sample.t;
   shifted_.q = sample.q;
   shifted_.qd = sample.qd;

@@ -1,10 +1,10 @@
 #pragma once
 
 // Second derivatives of a cost plugin's L (or Φ) with respect to its sample quantities
-// z = (t, q, q̇, q̈, τ, wrenches), for the exact Lagrangian Hessian. The plugin supplies only
-// its exact gradient; the Hessian is central differences of that gradient in z (a few dozen
-// cheap plugin calls per sample, no dynamics), exact for the bundled costs, which are at most
-// quadratic in z.
+// z = (t, q, q̇, q̈, τ, wrenches), for the exact Lagrangian Hessian: the plugin's own when it
+// supplies them (the optional running_hessian / terminal_hessian of cost_abi.h), otherwise
+// central differences of its exact gradient in z (a few dozen cheap plugin calls per sample,
+// no dynamics; exact to rounding for costs at most quadratic in z).
 
 #include <Eigen/Core>
 

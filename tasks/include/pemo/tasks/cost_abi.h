@@ -102,7 +102,21 @@ typedef struct pemo_cost_descriptor {
   /* Phi evaluated at the final sample (t = t_f). */
   int (*terminal)(void* self, const pemo_cost_sample* final_sample, double* value,
                   pemo_cost_sample_grad* grad, char* err, size_t err_len);
+
+  /* Optional second derivatives, appended: a descriptor of the first layout ends before them
+   * (struct_size == PEMO_COST_DESCRIPTOR_V1_SIZE) and still loads; so does a NULL pointer. The
+   * Hessian of L (running_hessian) or Phi (terminal_hessian) with respect to the sample's
+   * quantities z = (t, q, qd, qdd, tau, wrench) in that order, n_z = 1 + 4 nq + 6 n_wrench:
+   * hess is n_z * n_z doubles, column-major, zeroed by pemo; write the whole symmetric matrix.
+   * *supplied = 0 says the cost has none after all (pemo then differentiates the gradient). */
+  int (*running_hessian)(void* self, const pemo_cost_sample* sample, double* hess,
+                         int32_t* supplied, char* err, size_t err_len);
+  int (*terminal_hessian)(void* self, const pemo_cost_sample* final_sample, double* hess,
+                          int32_t* supplied, char* err, size_t err_len);
 } pemo_cost_descriptor;
+
+/* struct_size of a descriptor without the optional second derivatives. */
+#define PEMO_COST_DESCRIPTOR_V1_SIZE offsetof(pemo_cost_descriptor, running_hessian)
 
 typedef const pemo_cost_descriptor* (*pemo_cost_entry_fn)(void);
 

@@ -34,6 +34,11 @@ class CostLibrary {
   const pemo_cost_descriptor& descriptor() const { return *descriptor_; }
   /// "cost plugin '<name>' (<path>)", the prefix of every message about it.
   std::string label() const;
+  /// The optional second-derivative functions, null when the plugin has none (a descriptor of
+  /// the first layout, or null pointers).
+  using HessianFunction = decltype(pemo_cost_descriptor::running_hessian);
+  HessianFunction runningHessian() const { return runningHessian_; }
+  HessianFunction terminalHessian() const { return terminalHessian_; }
 
  private:
   CostLibrary(std::unique_ptr<SharedLibrary> library, const pemo_cost_descriptor* descriptor);
@@ -41,6 +46,8 @@ class CostLibrary {
   std::unique_ptr<SharedLibrary> library_;
   const pemo_cost_descriptor* descriptor_;
   std::string name_, version_, fingerprint_;
+  HessianFunction runningHessian_ = nullptr;
+  HessianFunction terminalHessian_ = nullptr;
 };
 
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
@@ -100,6 +107,10 @@ class CostInstance {
   /// Phi at the final sample (t = t_f), like running(). Zero (and a zero gradient) if
   /// !hasTerminal().
   double terminal(const CostSample& finalSample, CostGradient& grad);
+  /// ∂²L/∂z² (`running`) or ∂²Φ/∂z² into @p hess (n_z square, z = (t, q, qd, qdd, tau,
+  /// wrench), n_z = 1 + 4 nq + 6 wrench joints) when the plugin supplies them; false (and @p hess
+  /// untouched) when it does not. Throws like running(). Allocates nothing unless it throws.
+  bool secondDerivatives(bool running, const CostSample& sample, Eigen::MatrixXd& hess);
 
  private:
   CostInstance(std::shared_ptr<const CostLibrary> library, void* object, int nq);
@@ -107,6 +118,8 @@ class CostInstance {
   void resetGradient(CostGradient& grad) const;
   double evaluate(Function function, const char* what, const CostSample& sample,
                   CostGradient& grad);
+  void checkSample(const CostSample& sample) const;
+  pemo_cost_sample view(const CostSample& sample) const;
 
   std::shared_ptr<const CostLibrary> library_;
   void* object_;

@@ -219,6 +219,24 @@ struct Gradient {
         wrenches(g.wrench, 6, nw) {}
 };
 
+/// Second derivatives of the value with respect to the Sample's entries z = (t, q, qd, qdd,
+/// tau, wrenches column by column), all zero on entry; a cost writes the whole symmetric
+/// matrix, using the index helpers.
+struct Hessian {
+  Eigen::Map<Eigen::MatrixXd> matrix;  ///< n_z x n_z, n_z = 1 + 4 nq + 6 n_wrench
+  int nq;
+
+  Hessian(double* data, uint32_t nq_, uint32_t nw)
+      : matrix(data, 1 + 4 * nq_ + 6 * nw, 1 + 4 * nq_ + 6 * nw), nq(static_cast<int>(nq_)) {}
+  static int t() { return 0; }
+  int q(int i) const { return 1 + i; }
+  int qd(int i) const { return 1 + nq + i; }
+  int qdd(int i) const { return 1 + 2 * nq + i; }
+  int tau(int i) const { return 1 + 3 * nq + i; }
+  /// Component c (0..5) of the wrench column k.
+  int wrench(int k, int c) const { return 1 + 4 * nq + 6 * k + c; }
+};
+
 /// A cost J = Phi(final sample) + integral L(sample) dt. A derived class must have a
 /// constructor (const Params&, const ModelInfo&); it should validate everything there.
 class Cost {
@@ -231,6 +249,11 @@ class Cost {
   virtual bool hasTerminal() const { return false; }
   /// Phi at the final sample (t = t_f); writes dPhi/d(entries) into @p grad.
   virtual double terminal(const Sample& /*final*/, Gradient& /*grad*/) const { return 0.0; }
+  /// Optional: d²L/dz² into @p hess; false (the default) when the cost has none, and pemo then
+  /// differentiates the gradient.
+  virtual bool runningHessian(const Sample& /*sample*/, Hessian& /*hess*/) const { return false; }
+  /// Optional: d²Phi/dz², like runningHessian().
+  virtual bool terminalHessian(const Sample& /*final*/, Hessian& /*hess*/) const { return false; }
 };
 
 namespace detail {
@@ -328,6 +351,24 @@ struct Adapter {
       *value = in.cost->terminal(Sample(*s), grad);
     });
   }
+  static int runningHessian(void* self, const pemo_cost_sample* s, double* h, int32_t* supplied,
+                            char* err, std::size_t len) noexcept {
+    return guarded(err, len, [&] {
+      const auto& in = *static_cast<Instance*>(self);
+      checkSample(in, s);
+      Hessian hess(h, in.nq, s->n_wrench);
+      *supplied = in.cost->runningHessian(Sample(*s), hess) ? 1 : 0;
+    });
+  }
+  static int terminalHessian(void* self, const pemo_cost_sample* s, double* h, int32_t* supplied,
+                             char* err, std::size_t len) noexcept {
+    return guarded(err, len, [&] {
+      const auto& in = *static_cast<Instance*>(self);
+      checkSample(in, s);
+      Hessian hess(h, in.nq, s->n_wrench);
+      *supplied = in.cost->terminalHessian(Sample(*s), hess) ? 1 : 0;
+    });
+  }
 };
 
 }  // namespace detail
@@ -350,7 +391,9 @@ struct Adapter {
         &PemoCostAdapter_::wrenchJoints,                                                 \
         &PemoCostAdapter_::running,                                                      \
         &PemoCostAdapter_::hasTerminal,                                                  \
-        &PemoCostAdapter_::terminal};                                                    \
+        &PemoCostAdapter_::terminal,                                                     \
+        &PemoCostAdapter_::runningHessian,                                               \
+        &PemoCostAdapter_::terminalHessian};                                             \
     return &descriptor;                                                                  \
   }
 
