@@ -14,7 +14,6 @@ cost:
   parameters: {joint: shoulder_flexion}
 solver:
   backend: slsqp
-  # For `--solver ipopt`: pemo's per-sample SR1 Hessian instead of Ipopt's L-BFGS. This cost is
-  # smooth and nearly flat, and L-BFGS needs ~1500 iterations here, SR1 ~150 (docs/benchmarks.md).
-  # SLSQP ignores it.
-  hessian: partitioned_sr1
+  # With `--solver ipopt` the exact Lagrangian Hessian is the default: 14 iterations here, where
+  # pemo's partitioned SR1 takes 44 and Ipopt's L-BFGS stops at its 3000-iteration limit
+  # (docs/benchmarks.md, Exact Hessian).

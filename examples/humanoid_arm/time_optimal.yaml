@@ -13,9 +13,7 @@ cost:
   plugin: time_optimal
 solver:
   backend: slsqp
-  # For `--solver ipopt`: symmetric rank-one updates in Ipopt's limited-memory Hessian instead of
-  # BFGS. The cost t_f is linear, so the Lagrangian's curvature is all from the active torque
-  # limits and indefinite, which BFGS cannot hold: ~105 iterations over the refinement rounds
-  # instead of ~250, same optimum (docs/benchmarks.md). SLSQP ignores it.
-  options:
-    ipopt.limited_memory_update_type: sr1
+  # With `--solver ipopt` the exact Lagrangian Hessian is the default: the curvature here is all
+  # from the active torque limits and indefinite, which quasi-Newton updates hold badly
+  # (69 iterations over the refinement rounds; L-BFGS with SR1 updates 331, partitioned SR1
+  # 224; docs/benchmarks.md, Exact Hessian).
