@@ -3,7 +3,13 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "pemo/tasks/task.hpp"
+
+namespace pemo::tasks {
+class PointToPointProblem;
+}
 
 namespace pemo::test {
 
@@ -16,5 +22,12 @@ tasks::Task exampleTask(const std::string& relative,
 
 /// The task of any problem file, plugins from the build tree only.
 tasks::Task taskFromFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The lower-triangle Hessian of `problem` at (x, objFactor, lambda) as a dense symmetric matrix.
+Eigen::MatrixXd denseHessian(tasks::PointToPointProblem& problem, const Eigen::VectorXd& x,
+                             double objFactor, const Eigen::VectorXd& lambda);
+/// ∇ of objFactor f + λᵀc from the exact first derivatives.
+Eigen::VectorXd lagrangianGradient(tasks::PointToPointProblem& problem, const Eigen::VectorXd& x,
+                                   double objFactor, const Eigen::VectorXd& lambda);
 
 }  // namespace pemo::test

@@ -14,33 +14,8 @@
 namespace {
 
 using pemo::tasks::PointToPointProblem;
-
-Eigen::MatrixXd denseHessian(PointToPointProblem& problem, const Eigen::VectorXd& x,
-                             double objFactor, const Eigen::VectorXd& lambda) {
-  const auto structure = problem.hessianStructure();
-  Eigen::VectorXd values(static_cast<Eigen::Index>(structure.size()));
-  problem.evalHessian(x, objFactor, lambda, values);
-  const int n = problem.numVariables();
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  for (std::size_t e = 0; e < structure.size(); ++e) {
-    H(structure[e].row, structure[e].col) += values[static_cast<Eigen::Index>(e)];
-    if (structure[e].row != structure[e].col)
-      H(structure[e].col, structure[e].row) += values[static_cast<Eigen::Index>(e)];
-  }
-  return H;
-}
-
-// ∇ of objFactor f + λᵀc from the exact first derivatives.
-Eigen::VectorXd lagrangianGradient(PointToPointProblem& problem, const Eigen::VectorXd& x,
-                                   double objFactor, const Eigen::VectorXd& lambda) {
-  const auto structure = problem.jacobianStructure();
-  Eigen::VectorXd grad(problem.numVariables()), jac(static_cast<Eigen::Index>(structure.size()));
-  problem.evalDerivatives(x, grad, jac);
-  grad *= objFactor;
-  for (std::size_t e = 0; e < structure.size(); ++e)
-    grad[structure[e].col] += lambda[structure[e].row] * jac[static_cast<Eigen::Index>(e)];
-  return grad;
-}
+using pemo::test::denseHessian;
+using pemo::test::lagrangianGradient;
 
 constexpr const char* kSr1 = "solver.hessian=partitioned_sr1";
 
