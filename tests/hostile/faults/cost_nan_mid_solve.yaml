@@ -11,3 +11,8 @@ cost:
   plugin: test_misbehaving
   parameters: {fail: "nan", after: 10}
 verify: {refine: false}
+solver:
+  # The fault counts the cost's calls. The exact Hessian (Ipopt's default) differentiates this
+  # cost's gradient, dozens of calls per sample, so the fault would strike inside the first
+  # Hessian instead of after a few iterations.
+  hessian: limited_memory
