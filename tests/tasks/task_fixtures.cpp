@@ -1,5 +1,8 @@
 #include "task_fixtures.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "pemo/tasks/point_to_point.hpp"
 
 namespace pemo::test {
@@ -42,6 +45,22 @@ Eigen::VectorXd lagrangianGradient(tasks::PointToPointProblem& problem, const Ei
   for (std::size_t e = 0; e < structure.size(); ++e)
     grad[structure[e].col] += lambda[structure[e].row] * jac[static_cast<Eigen::Index>(e)];
   return grad;
+}
+
+Eigen::MatrixXd differencedHessian(tasks::PointToPointProblem& problem, const Eigen::VectorXd& x,
+                                   double objFactor, const Eigen::VectorXd& lambda) {
+  const int n = problem.numVariables();
+  Eigen::MatrixXd fd(n, n);
+  for (int v = 0; v < n; ++v) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
+    Eigen::VectorXd xp = x, xm = x;
+    xp[v] += h;
+    xm[v] -= h;
+    fd.col(v) = (lagrangianGradient(problem, xp, objFactor, lambda) -
+                 lagrangianGradient(problem, xm, objFactor, lambda)) /
+                (2 * h);
+  }
+  return fd;
 }
 
 }  // namespace pemo::test

@@ -29,5 +29,9 @@ Eigen::MatrixXd denseHessian(tasks::PointToPointProblem& problem, const Eigen::V
 /// ∇ of objFactor f + λᵀc from the exact first derivatives.
 Eigen::VectorXd lagrangianGradient(tasks::PointToPointProblem& problem, const Eigen::VectorXd& x,
                                    double objFactor, const Eigen::VectorXd& lambda);
+/// Central differences (step 1e-6 max(1, |x_v|)) of lagrangianGradient(): the reference for a
+/// Hessian.
+Eigen::MatrixXd differencedHessian(tasks::PointToPointProblem& problem, const Eigen::VectorXd& x,
+                                   double objFactor, const Eigen::VectorXd& lambda);
 
 }  // namespace pemo::test

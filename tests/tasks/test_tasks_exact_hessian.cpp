@@ -16,23 +16,7 @@ namespace {
 using pemo::tasks::LimitKind;
 using pemo::tasks::PointToPointProblem;
 using pemo::test::denseHessian;
-using pemo::test::lagrangianGradient;
-
-Eigen::MatrixXd differencedHessian(PointToPointProblem& problem, const Eigen::VectorXd& x,
-                                   double objFactor, const Eigen::VectorXd& lambda) {
-  const int n = problem.numVariables();
-  Eigen::MatrixXd fd(n, n);
-  for (int v = 0; v < n; ++v) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
-    Eigen::VectorXd xp = x, xm = x;
-    xp[v] += h;
-    xm[v] -= h;
-    fd.col(v) = (lagrangianGradient(problem, xp, objFactor, lambda) -
-                 lagrangianGradient(problem, xm, objFactor, lambda)) /
-                (2 * h);
-  }
-  return fd;
-}
+using pemo::test::differencedHessian;
 
 /// Largest entry of |H - reference| relative to the largest of |reference|.
 double relativeError(const Eigen::MatrixXd& H, const Eigen::MatrixXd& reference) {

@@ -86,17 +86,7 @@ TEST(TasksHessian, HullRowsGiveTheirExactSecondDerivatives) {
   Eigen::VectorXd lambda(problem.numConstraints());
   for (int r = 0; r < lambda.size(); ++r) lambda[r] = multiplier(rng);
   const Eigen::MatrixXd H = denseHessian(problem, x, 0.0, lambda);
-  const int n = problem.numVariables();
-  Eigen::MatrixXd fd(n, n);
-  for (int v = 0; v < n; ++v) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
-    Eigen::VectorXd xp = x, xm = x;
-    xp[v] += h;
-    xm[v] -= h;
-    fd.col(v) = (lagrangianGradient(problem, xp, 0.0, lambda) -
-                 lagrangianGradient(problem, xm, 0.0, lambda)) /
-                (2 * h);
-  }
+  const Eigen::MatrixXd fd = pemo::test::differencedHessian(problem, x, 0.0, lambda);
   ASSERT_GT(fd.cwiseAbs().maxCoeff(), 1e-3);  // the t_f terms are there to check
   EXPECT_LE((H - fd).cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff());
 }
