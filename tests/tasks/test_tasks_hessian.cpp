@@ -14,33 +14,8 @@
 namespace {
 
 using pemo::tasks::PointToPointProblem;
-
-Eigen::MatrixXd denseHessian(PointToPointProblem& problem, const Eigen::VectorXd& x,
-                             double objFactor, const Eigen::VectorXd& lambda) {
-  const auto structure = problem.hessianStructure();
-  Eigen::VectorXd values(static_cast<Eigen::Index>(structure.size()));
-  problem.evalHessian(x, objFactor, lambda, values);
-  const int n = problem.numVariables();
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  for (std::size_t e = 0; e < structure.size(); ++e) {
-    H(structure[e].row, structure[e].col) += values[static_cast<Eigen::Index>(e)];
-    if (structure[e].row != structure[e].col)
-      H(structure[e].col, structure[e].row) += values[static_cast<Eigen::Index>(e)];
-  }
-  return H;
-}
-
-// ∇ of objFactor f + λᵀc from the exact first derivatives.
-Eigen::VectorXd lagrangianGradient(PointToPointProblem& problem, const Eigen::VectorXd& x,
-                                   double objFactor, const Eigen::VectorXd& lambda) {
-  const auto structure = problem.jacobianStructure();
-  Eigen::VectorXd grad(problem.numVariables()), jac(static_cast<Eigen::Index>(structure.size()));
-  problem.evalDerivatives(x, grad, jac);
-  grad *= objFactor;
-  for (std::size_t e = 0; e < structure.size(); ++e)
-    grad[structure[e].col] += lambda[structure[e].row] * jac[static_cast<Eigen::Index>(e)];
-  return grad;
-}
+using pemo::test::denseHessian;
+using pemo::test::lagrangianGradient;
 
 constexpr const char* kSr1 = "solver.hessian=partitioned_sr1";
 
@@ -78,16 +53,21 @@ TEST(TasksHessian, StructureIsTheLowerTriangleWithoutDuplicates) {
   }
 }
 
-TEST(TasksHessian, LimitedMemoryByDefaultLeavesTheHessianToTheBackend) {
+TEST(TasksHessian, ExactByDefaultLimitedMemoryLeavesTheHessianToTheBackend) {
   auto task = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml");
-  PointToPointProblem problem(task.model, task.spec, *task.cost);
-  EXPECT_FALSE(problem.hasHessian());
-  EXPECT_THROW(pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=exact"}),
+  EXPECT_EQ(task.spec.hessian, pemo::tasks::HessianApproximation::Exact);
+  EXPECT_TRUE(PointToPointProblem(task.model, task.spec, *task.cost).hasHessian());
+  auto lbfgs =
+      pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=limited_memory"});
+  EXPECT_FALSE(PointToPointProblem(lbfgs.model, lbfgs.spec, *lbfgs.cost).hasHessian());
+  EXPECT_THROW(pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.hessian=newton"}),
                pemo::InputError);
   // Finite-difference runs get no Hessian built from exact gradients.
-  auto fd = pemo::test::exampleTask("humanoid_arm/joint_load.yaml",
-                                    {kSr1, "solver.derivatives=finite_difference"});
-  EXPECT_FALSE(PointToPointProblem(fd.model, fd.spec, *fd.cost).hasHessian());
+  for (const char* hessian : {kSr1, "solver.hessian=exact"}) {
+    auto fd = pemo::test::exampleTask("humanoid_arm/joint_load.yaml",
+                                      {hessian, "solver.derivatives=finite_difference"});
+    EXPECT_FALSE(PointToPointProblem(fd.model, fd.spec, *fd.cost).hasHessian()) << hessian;
+  }
 }
 
 // With only velocity hull rows (linear but for 1 / t_f) the first call, which has no curvature
@@ -106,17 +86,7 @@ TEST(TasksHessian, HullRowsGiveTheirExactSecondDerivatives) {
   Eigen::VectorXd lambda(problem.numConstraints());
   for (int r = 0; r < lambda.size(); ++r) lambda[r] = multiplier(rng);
   const Eigen::MatrixXd H = denseHessian(problem, x, 0.0, lambda);
-  const int n = problem.numVariables();
-  Eigen::MatrixXd fd(n, n);
-  for (int v = 0; v < n; ++v) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
-    Eigen::VectorXd xp = x, xm = x;
-    xp[v] += h;
-    xm[v] -= h;
-    fd.col(v) = (lagrangianGradient(problem, xp, 0.0, lambda) -
-                 lagrangianGradient(problem, xm, 0.0, lambda)) /
-                (2 * h);
-  }
+  const Eigen::MatrixXd fd = pemo::test::differencedHessian(problem, x, 0.0, lambda);
   ASSERT_GT(fd.cwiseAbs().maxCoeff(), 1e-3);  // the t_f terms are there to check
   EXPECT_LE((H - fd).cwiseAbs().maxCoeff(), 1e-6 * fd.cwiseAbs().maxCoeff());
 }
