@@ -106,9 +106,9 @@ bool wantsPreciseClocks(const SolverOptions& options) {
 // "Multipliers and warm starts"). The new rows of a round are violated at its start, so the
 // start is not near-optimal: x, the slacks and the multipliers are moved 1e-2 into the interior,
 // as far as Ipopt's cold bound_push; pushes closer to the bounds took more iterations. mu_init
-// acts only with mu_strategy monotone (Ipopt's default with an exact Hessian, i.e.
-// solver.hessian: partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the start;
-// with limited-memory Ipopt picks mu adaptively and ignores it.
+// acts only with mu_strategy monotone (Ipopt's default whenever the problem gives a Hessian:
+// solver.hessian exact or partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the
+// start; with limited-memory Ipopt picks mu adaptively and ignores it.
 constexpr double kWarmBoundPush = 1e-2;
 constexpr double kWarmMultBoundPush = 1e-2;
 constexpr double kWarmMuInit = 1e-6;
