@@ -251,6 +251,9 @@ extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(v
       &pp::wrenchJoints,
       &pp::running,
       &pp::hasTerminal,
-      &pp::terminal};
+      &pp::terminal,
+      // No second derivatives: the exact Hessian differences the Python cost's gradients.
+      nullptr,
+      nullptr};
   return &descriptor;
 }
