@@ -15,11 +15,16 @@ def test_python_joint_load_matches_the_plugin():
     assert compiled.success and python.success, python.message
     assert python.summary["cost"]["name"] == "python"
     assert cost.calls > 0
-    # The same arithmetic as the plugin, so the same iterates: agreement to rounding.
+    # The same arithmetic as the plugin, so the same iterates and optimum. SLSQP stops short of
+    # the certificate here and pemo restarts it twice, the last time with tolerance 1e-14, where
+    # the last bits of the two costs' rounding steer its final steps: the control points agree
+    # to 1e-10 (measured 7.8e-11), not to the last bit.
     assert python.iterations == compiled.iterations
+    assert [c["iterations"] for c in python.summary["continuations"]] == \
+        [c["iterations"] for c in compiled.summary["continuations"]]
     assert abs(python.objective / compiled.objective - 1) < 1e-12
     np.testing.assert_allclose(python.trajectory.coefficients, compiled.trajectory.coefficients,
-                               rtol=0, atol=1e-12)
+                               rtol=0, atol=1e-10)
 
 
 def test_python_cost_in_a_problem_dict():

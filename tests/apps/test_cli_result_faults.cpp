@@ -297,10 +297,11 @@ TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePrevious
 TEST_F(CliResultFaults, AGnuplotThatRunsOutOfMemoryIsNotCalledMissing) {
   if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "gnuplot not installed";
-  // 30 MB: enough for this small solve, too little for gnuplot's shared libraries.
+  // 50 MB: enough for this small solve with its animation page (pemo needs about 35 MB),
+  // too little for gnuplot's shared libraries (it fails up to about 70 MB).
   auto args = solveArgs();
   args.erase(args.begin());  // not quiet: the warning is the point
-  const auto r = runPemo(args, root.string(), "ulimit -v 30000 && ");
+  const auto r = runPemo(args, root.string(), "ulimit -v 50000 && ");
   EXPECT_LE(r.exitStatus, 1) << r.err;
   EXPECT_NE(r.err.find("warning: gnuplot"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("not found"), std::string::npos) << r.err;

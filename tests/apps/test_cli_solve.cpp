@@ -110,14 +110,6 @@ TEST_P(CliSolve, WritesAVerifiedSolutionThatMatchesTheDynamics) {
   const auto out = dir / "result";
   const auto r = runPemo({"solve", problem.string(), "--solver", GetParam().backend, "--out",
                           out.string(), "--every", "5"});
-  if (GetParam().problem == "vertical_torque" && GetParam().backend == "slsqp") {
-    // Not certified (TasksSolve says why): exit 1, and the summary says not_optimal.
-    EXPECT_EQ(r.exitStatus, 1) << r.err;
-    const json s = json::parse(pemo::readTextFile((out / "summary.json").string()));
-    EXPECT_EQ(s["status"], "not_optimal");
-    EXPECT_FALSE(s["optimality"]["certified"].get<bool>());
-    return;
-  }
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_EQ(r.err.find("error:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("iter "), std::string::npos) << "no progress lines:\n" << r.err;

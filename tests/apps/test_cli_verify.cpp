@@ -43,12 +43,16 @@ class CliVerify : public ::testing::Test {
     return path;
   }
 
-  // `pemo verify --json` on a file that should be valid input (exit 0 or 1).
+  // `pemo verify --json` on a file that should be valid input: exit expectedStatus, or either
+  // 0 or 1 when expectedStatus < 0.
   static json verifyJson(const std::vector<std::string>& args, int expectedStatus) {
     std::vector<std::string> all{"verify", "--json"};
     all.insert(all.end(), args.begin(), args.end());
     const auto r = runPemo(all);
-    EXPECT_EQ(r.exitStatus, expectedStatus) << r.out << r.err;
+    if (expectedStatus >= 0)
+      EXPECT_EQ(r.exitStatus, expectedStatus) << r.out << r.err;
+    else
+      EXPECT_TRUE(r.exitStatus == 0 || r.exitStatus == 1) << r.out << r.err;
     try {
       return json::parse(r.out);
     } catch (const json::exception&) {
@@ -135,12 +139,22 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
     const bool truthHolds =
         truth.at("position") <= 1e-6 && truth.at("velocity") <= 1e-6 && truth.at("torque") <= 1e-6;
 
-    const json v = verifyJson({kUrdf, yaml}, truthHolds ? 0 : 1);
-    EXPECT_EQ(v.value("holds", !truthHolds), truthHolds) << v.dump(2);
+    // The file holds 1 kHz samples, not the spline, so verify's worst values match the truth to
+    // the interpolation's accuracy. Where the truth lies within that accuracy of the tolerance
+    // (a limit the optimum holds active, as time-optimal's torques are), either verdict is right.
+    const auto accuracy = [](double value) { return 2e-6 + 1e-3 * std::abs(value); };
+    bool borderline = false;
+    for (const char* kind : {"position", "velocity", "torque"})
+      borderline = borderline || std::abs(truth.at(kind) - 1e-6) <= accuracy(truth.at(kind));
+    const int expected = borderline ? -1 : (truthHolds ? 0 : 1);
+    const json v = verifyJson({kUrdf, yaml}, expected);
+    if (!borderline) {
+      EXPECT_EQ(v.value("holds", !truthHolds), truthHolds) << v.dump(2);
+    }
     EXPECT_NE(v["interpolation"].get<std::string>().find("quintic"), std::string::npos);
     for (const char* kind : {"position", "velocity", "torque"})
       EXPECT_NEAR(v["max_violation"][kind]["value"].get<double>(), truth.at(kind),
-                  2e-6 + 1e-3 * std::abs(truth.at(kind)))
+                  accuracy(truth.at(kind)))
           << kind;
     // 1 kHz from 0 to t_f, plus t_f itself when 1 kHz does not divide it.
     const auto points = v["points"].get<int>();
@@ -159,8 +173,10 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
     ASSERT_EQ(runPemo({"export", out.string(), "--format", "csv", "--rate", "2000", "--out", csv})
                   .exitStatus,
               0);
-    const json c = verifyJson({kUrdf, csv}, truthHolds ? 0 : 1);
-    EXPECT_EQ(c.value("holds", !truthHolds), truthHolds) << c.dump(2);
+    const json c = verifyJson({kUrdf, csv}, expected);
+    if (!borderline) {
+      EXPECT_EQ(c.value("holds", !truthHolds), truthHolds) << c.dump(2);
+    }
   }
 }
 

@@ -25,15 +25,6 @@ TEST_P(TasksSolve, ExampleSolvesAndSatisfiesLimitsOnTheDenseGrid) {
   std::ostringstream sink;
   pemo::Log log(pemo::Verbosity::Quiet, sink);
   const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
-  if (c.problem == "vertical_torque" && c.backend == "slsqp") {
-    // A finding, not a pass: SLSQP ends (ROUNDOFF_LIMITED, after two restarts) with nearly all
-    // torque rows within ~1e-6 of their limits but only one inside the active tolerance, and a
-    // velocity violation of 1.5e-2 on the grid; pemo cannot show it optimal and says so.
-    EXPECT_EQ(result.solve.status, pemo::solvers::SolveStatus::NotOptimal)
-        << pemo::solvers::toString(result.solve.status);
-    EXPECT_FALSE(result.success(task.spec.verify.tolerance));
-    return;
-  }
   EXPECT_TRUE(result.solve.success())
       << pemo::solvers::toString(result.solve.status) << ": " << result.solve.message << " / "
       << result.solve.backendMessage;
@@ -106,7 +97,9 @@ TEST(TasksSolveOptimality, AnEarlyStopOnTimeOptimalIsNotOptimal) {
     EXPECT_LE(result.verification.worst(), task.spec.verify.tolerance) << "feasible";
     EXPECT_FALSE(result.solve.optimality.certified);
     EXPECT_GT(result.solve.optimality.stationarity, 1e-3) << result.solve.optimality.describe();
-    EXPECT_GT(result.trajectory.finalTime(), 1.1 * reference) << "the optimum is shorter";
+    // Feasible and strictly slower than the optimum (on the calibrated arm Ipopt's early stop
+    // is within 0.4 % of it), yet refused: closeness in value is not optimality.
+    EXPECT_GT(result.trajectory.finalTime(), (1 + 1e-3) * reference) << "the optimum is shorter";
     EXPECT_TRUE(result.continuations.empty());
   }
 }

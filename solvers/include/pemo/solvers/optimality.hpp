@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "pemo/core/eigen_abi.hpp"
 #include "pemo/solvers/nlp_problem.hpp"
 
 namespace pemo::solvers {
