@@ -60,5 +60,8 @@ if(PEMO_BUILD_TESTS)
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PEMO_BIN=$<TARGET_FILE:pemo>;PEMO_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
-    TIMEOUT 600)
+    TIMEOUT 600
+    # Its thread test measures two solves at once against one: with another test on the other
+    # core it measures the machine instead. Alone, it takes about 12 s.
+    RUN_SERIAL TRUE)
 endif()
