@@ -124,8 +124,9 @@ TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
 
   ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
   const auto previous = completeResult();
-  // The CSV, five scripts, summary.json and the manifest: every one of them fails in turn.
-  for (int n = 1; n <= 8; ++n) {
+  // The CSV, animation.html, five scripts, summary.json and the manifest: every one of them
+  // fails in turn.
+  for (int n = 1; n <= 9; ++n) {
     SCOPED_TRACE("write " + std::to_string(n));
     const auto r = runPemo(solveArgs(), root.string(),
                            "PEMO_TEST_FAIL_WRITE=" + std::to_string(n) + " PEMO_GNUPLOT=false ");
