@@ -296,8 +296,8 @@ TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePrevious
 }
 
 TEST_F(CliResultFaults, AGnuplotThatRunsOutOfMemoryIsNotCalledMissing) {
-  if (std::system("gnuplot --version >/dev/null 2>&1") != 0)
-    GTEST_SKIP() << "gnuplot not installed";
+  ASSERT_EQ(std::system("gnuplot --version >/dev/null 2>&1"), 0)
+      << "gnuplot (gnuplot-nox, scripts/debian-packages.txt) is not installed";
   // 50 MB: enough for this small solve with its animation page (pemo needs about 35 MB),
   // too little for gnuplot's shared libraries (it fails up to about 70 MB).
   auto args = solveArgs();
