@@ -14,6 +14,6 @@ cost:
   parameters: {joint: shoulder_flexion}
 solver:
   backend: slsqp
-  # With `--solver ipopt` the exact Lagrangian Hessian is the default: 14 iterations here, where
-  # pemo's partitioned SR1 takes 44 and Ipopt's L-BFGS stops at its 3000-iteration limit
-  # (docs/benchmarks.md, Exact Hessian).
+  # With `--solver ipopt` the exact Lagrangian Hessian is the default; on this smooth, nearly
+  # flat cost it needs far fewer iterations than the quasi-Newton options (docs/benchmarks.md,
+  # Exact Hessian).

@@ -15,5 +15,4 @@ solver:
   backend: slsqp
   # With `--solver ipopt` the exact Lagrangian Hessian is the default: the curvature here is all
   # from the active torque limits and indefinite, which quasi-Newton updates hold badly
-  # (69 iterations over the refinement rounds; L-BFGS with SR1 updates 331, partitioned SR1
-  # 224; docs/benchmarks.md, Exact Hessian).
+  # (docs/benchmarks.md, Exact Hessian, has the iterations of each option).

@@ -21,8 +21,7 @@ cost:
   parameters: {joint: shoulder_flexion}
 solver:
   backend: slsqp
-  # For `--solver ipopt`: Ipopt's L-BFGS rather than the exact Hessian (the default), measured:
-  # 129 iterations over the refinement rounds against the exact Hessian's 237, same optimum
-  # (docs/benchmarks.md, Exact Hessian). Maximizing a square makes the Lagrangian indefinite.
-  # SLSQP ignores it.
+  # For `--solver ipopt`: Ipopt's L-BFGS rather than the exact Hessian (the default): measured,
+  # it reaches the same optimum in fewer iterations here (docs/benchmarks.md, Exact Hessian).
+  # Maximizing a square makes the Lagrangian indefinite. SLSQP ignores it.
   hessian: limited_memory
