@@ -77,11 +77,11 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
   std::vector<OutputFile> files;
   files.push_back({"trajectory.csv", trajectoryCsv(out.samples, joints)});
   setActivity("drawing animation.html");
-  files.push_back({"animation.html",
-                   animationPage({task.model, result.trajectory, task.spec.limits.effort,
-                                  task.spec.urdf, task.spec.name + " (" + task.spec.solver + ")",
-                                  packageRoots({})},
-                                 log)});
+  files.push_back(
+      {"animation.html",
+       animationPage({task.model, result.trajectory, task.spec.limits.effort, task.spec.urdf,
+                      task.spec.name + " (" + task.spec.solver + ")", packageRoots({})},
+                     log)});
   const auto scripts = solutionFigures(joints, task.spec.limits, joints.front(),
                                        "../trajectory.csv", figureDecimation(rows));
   for (const auto& script : scripts)

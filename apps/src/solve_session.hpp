@@ -47,10 +47,10 @@ struct SolveOutputs {
 };
 
 /// Writes the result folder `dir` as one unit (pemo::ResultStage: staged beside it, swapped in,
-/// under its lock): trajectory.csv, animation.html, the gnuplot scripts and the SVGs gnuplot draws from them
-/// by `figureDeadline` (runElapsed() seconds; infinite: within 60 s), then summary.json (with the
-/// run id and the figures drawn and missing), then result.manifest. A signal that arrives while it
-/// writes (and not before) abandons the new result: `dir` keeps the previous one.
+/// under its lock): trajectory.csv, animation.html, the gnuplot scripts and the SVGs gnuplot draws
+/// from them by `figureDeadline` (runElapsed() seconds; infinite: within 60 s), then summary.json
+/// (with the run id and the figures drawn and missing), then result.manifest. A signal that arrives
+/// while it writes (and not before) abandons the new result: `dir` keeps the previous one.
 /// @throws pemo::IoError naming the file that cannot be written; InterruptedWrite.
 SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
                                const tasks::TaskResult& result, Log& log,

@@ -241,19 +241,10 @@ row k = (fx, fy, fz [N], mx, my, mz [N m]) of wrench_joints[k] in that joint's f
 extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(void) {
   namespace pp = pemo::python;
   static const pemo_cost_descriptor descriptor = {
-      PEMO_COST_ABI_VERSION,
-      static_cast<uint32_t>(sizeof(pemo_cost_descriptor)),
-      "python",
-      PEMO_VERSION_TEXT,
-      PEMO_COST_BUILD_FINGERPRINT,
-      &pp::create,
-      &pp::destroy,
-      &pp::wrenchJoints,
-      &pp::running,
-      &pp::hasTerminal,
-      &pp::terminal,
+      PEMO_COST_ABI_VERSION, static_cast<uint32_t>(sizeof(pemo_cost_descriptor)), "python",
+      PEMO_VERSION_TEXT, PEMO_COST_BUILD_FINGERPRINT, &pp::create, &pp::destroy, &pp::wrenchJoints,
+      &pp::running, &pp::hasTerminal, &pp::terminal,
       // No second derivatives: the exact Hessian differences the Python cost's gradients.
-      nullptr,
-      nullptr};
+      nullptr, nullptr};
   return &descriptor;
 }

@@ -285,12 +285,12 @@ TEST(PaperClaims, MissingOrFailedRunsFailTheirClaims) {
 TEST(PaperClaims, BestRunsTakeTheLowestCertifiedObjectiveOverBackends) {
   auto runs = passingRuns("slsqp");
   auto ipopt = passingRuns("ipopt");
-  runs[0].objective = 0.9;   // time-optimal: slsqp worse
+  runs[0].objective = 0.9;  // time-optimal: slsqp worse
   ipopt[0].objective = 0.8;
-  runs[1].objective = 5.0;   // joint load: ipopt lower but not a solution
+  runs[1].objective = 5.0;  // joint load: ipopt lower but not a solution
   ipopt[1].objective = 4.0;
   ipopt[1].success = false;
-  runs[2].success = false;   // vertical torque: nobody solved it
+  runs[2].success = false;  // vertical torque: nobody solved it
   ipopt[2].success = false;
   runs.insert(runs.end(), ipopt.begin(), ipopt.end());
   const auto best = bestRuns(runs);
@@ -332,8 +332,7 @@ TEST(PaperReport, HasTheTableEveryStartEveryVerdictAndTheFigureLinks) {
   EXPECT_NE(report.find("**FAIL** joint-load"), std::string::npos) << report;
   EXPECT_NE(report.find("  - ipopt: holds — "), std::string::npos) << report;
   EXPECT_NE(report.find("  - ipopt: does not hold — "), std::string::npos) << report;
-  EXPECT_NE(report.find("| time_optimal | ipopt | 1 (best) | iteration_limit |"),
-            std::string::npos)
+  EXPECT_NE(report.find("| time_optimal | ipopt | 1 (best) | iteration_limit |"), std::string::npos)
       << report;
   EXPECT_NE(report.find("against the paper's 0.83 s"), std::string::npos) << report;
   EXPECT_NE(report.find("| task | backend | 0 | 1 |\n|---|---|---|---|\n"), std::string::npos)

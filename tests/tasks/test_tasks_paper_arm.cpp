@@ -13,8 +13,8 @@ namespace {
 class TasksPaperArm : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(TasksPaperArm, TimeOptimalFinalTimeIsThePapers) {
-  auto task = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml",
-                                      {"solver.backend=" + GetParam()});
+  auto task =
+      pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.backend=" + GetParam()});
   std::ostringstream sink;
   pemo::Log log(pemo::Verbosity::Quiet, sink);
   const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);

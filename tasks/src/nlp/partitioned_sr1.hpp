@@ -2,8 +2,9 @@
 
 // The partitioned quasi-Newton Hessian (see PointToPointProblem::evalHessian). Ipopt's
 // limited-memory BFGS stalls on smooth costs like the joint load: a handful of pairs cannot
-// hold the curvature of a hundred samples (docs/benchmarks.md has the counts). A sample's Lagrangian terms depend on only 3J spline
-// coordinates (and t_f), so one small matrix per sample learns its curvature from few steps.
+// hold the curvature of a hundred samples (docs/benchmarks.md has the counts). A sample's
+// Lagrangian terms depend on only 3J spline coordinates (and t_f), so one small matrix per sample
+// learns its curvature from few steps.
 
 #include <vector>
 
