@@ -1,5 +1,6 @@
 // `pemo export OUTDIR --format joint-trajectory|csv [--rate HZ]`: the solution of a `pemo
-// solve` folder resampled at a controller's rate, from the spline itself (not the CSV grid).
+// solve` folder resampled at a controller's rate (and at the spline's knots), from the spline
+// itself (not the CSV grid).
 
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@ struct ExportArgs {
   std::string format = "joint-trajectory";
   double rate = 1000.0;
   std::string out;
+  bool uniform = false;
 };
 
 void runExport(const ExportArgs& args, Context& ctx) {
@@ -28,7 +30,8 @@ void runExport(const ExportArgs& args, Context& ctx) {
   if (!yaml && args.format != "csv")
     throw InputError("--format '" + args.format + "': expected joint-trajectory or csv");
   const SavedSolution saved = loadSavedSolution(args.dir);
-  const auto times = controllerTimes(saved.trajectory.finalTime(), args.rate);
+  const Eigen::VectorXd regular = controllerTimes(saved.trajectory.finalTime(), args.rate);
+  const Eigen::VectorXd times = args.uniform ? regular : withKnots(regular, saved.trajectory);
   const auto samples = tasks::sampleSolutionAt(saved.model, saved.trajectory, times);
   const auto joints = saved.model.jointNames();
   char rate[32];
@@ -44,7 +47,8 @@ void runExport(const ExportArgs& args, Context& ctx) {
                               " Hz, SI units";
   writeFileAtomically(
       file, yaml ? jointTrajectoryYaml(samples, joints, comment) : trajectoryCsv(samples, joints));
-  ctx.log.info("wrote " + file + " (" + std::to_string(times.size()) + " points, " + rate + " Hz)");
+  ctx.log.info("wrote " + file + " (" + std::to_string(times.size()) + " points: " + rate + " Hz" +
+               (args.uniform ? "" : " and the spline's knots") + ")");
   ctx.exitStatus = 0;
 }
 
@@ -67,6 +71,9 @@ void register_export(CLI::App& app, Context& ctx) {
                   "File to write (default DIR/joint_trajectory_<rate>hz.yaml or "
                   "DIR/trajectory_<rate>hz.csv)")
       ->type_name("FILE");
+  cmd->add_flag("--uniform", args->uniform,
+                "Points at the rate only; by default the spline's knots are points too, so that a "
+                "quintic through the points is the spline");
   cmd->callback([args, &ctx] { runExport(*args, ctx); });
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "commands.hpp"
 #include "model_arguments.hpp"
@@ -116,7 +117,16 @@ void runVerify(const VerifyArgs& args, Context& ctx) {
     motion.evaluate(t[m], q.col(m), qd.col(m), qdd.col(m), jerk.col(m));
   }
   const auto samples = tasks::samplesWithDynamics(model, t, q, qd, qdd);
-  const auto checked = tasks::verify(samples, limits.limits, args.tolerance);
+  // Near-limit maxima are maximized between the grid points on the interpolated motion itself.
+  const tasks::MotionAt motionAt = [&motion, &model, J](const Eigen::VectorXd& at) {
+    const auto n = at.size();
+    Eigen::MatrixXd aq(J, n), aqd(J, n), aqdd(J, n);
+    Eigen::VectorXd unused(J);
+    for (Eigen::Index m = 0; m < n; ++m)
+      motion.evaluate(at[m], aq.col(m), aqd.col(m), aqdd.col(m), unused);
+    return tasks::samplesWithDynamics(model, at, std::move(aq), std::move(aqd), std::move(aqdd));
+  };
+  const auto checked = tasks::verify(samples, limits.limits, args.tolerance, motionAt);
   const auto finiteAny = [](const Eigen::VectorXd& v) { return v.array().isFinite().any(); };
   const bool bounded =
       (limits.limits.lower.array().isFinite() && limits.limits.upper.array().isFinite()).any();
@@ -138,6 +148,7 @@ void runVerify(const VerifyArgs& args, Context& ctx) {
                 {"points", given.t.size()},
                 {"interpolation", toString(motion.method())},
                 {"grid_points", M},
+                {"maxima_searched", checked.peaksSearched},
                 {"tolerance", args.tolerance},
                 {"holds", holds}};
     for (const auto& c : checks)
@@ -149,9 +160,11 @@ void runVerify(const VerifyArgs& args, Context& ctx) {
                     : Json(nullptr);
     std::cout << out.dump(2) << "\n";
   } else {
-    std::printf("%s on %s: %d joints, %lld points, %s; checked on %lld grid points\n",
-                given.file.c_str(), model.source.c_str(), J, static_cast<long long>(given.t.size()),
-                toString(motion.method()), static_cast<long long>(M));
+    std::printf(
+        "%s on %s: %d joints, %lld points, %s; checked on %lld grid points and %d maxima "
+        "between them\n",
+        given.file.c_str(), model.source.c_str(), J, static_cast<long long>(given.t.size()),
+        toString(motion.method()), static_cast<long long>(M), checked.peaksSearched);
     for (const auto& c : checks) {
       if (!c.limited) {
         std::printf("  %-12s no limit given\n", c.kind);

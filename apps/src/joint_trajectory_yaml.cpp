@@ -1,7 +1,9 @@
 #include "joint_trajectory_yaml.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -30,13 +32,39 @@ Eigen::VectorXd controllerTimes(double finalTime, double rate) {
   if (!(rate > 0.0) || !std::isfinite(rate) || finalTime * rate > kMaxPoints)
     throw InputError("--rate " + std::to_string(rate) + ": expected a rate > 0 Hz giving at most " +
                      "10^7 points over t_f = " + std::to_string(finalTime) + " s");
-  // A time within 1 ns of t_f is t_f: the last regular point must not duplicate it.
-  const auto whole = static_cast<Eigen::Index>(std::floor(finalTime * rate + 1e-9 * rate));
-  const bool exact = std::abs(static_cast<double>(whole) / rate - finalTime) <= 1e-9;
-  Eigen::VectorXd t(exact ? whole + 1 : whole + 2);
-  for (Eigen::Index k = 0; k <= whole; ++k) t[k] = static_cast<double>(k) / rate;
-  t[t.size() - 1] = finalTime;
+  // Every time is a whole number of nanoseconds, the resolution of time_from_start: a point
+  // written half a nanosecond from where it was evaluated would make a quintic through the
+  // points bend by up to 1e-3 of the acceleration at kHz rates. t_f is rounded down, where the
+  // spline is defined.
+  const auto nanoseconds = [](double seconds) {
+    return static_cast<double>(std::llround(seconds * 1e9));
+  };
+  const double last = std::floor(finalTime * 1e9);
+  // The last regular point is dropped when it is within half a period of t_f: an interval of a
+  // few microseconds makes any interpolation through it ill-conditioned.
+  const auto whole = static_cast<Eigen::Index>(std::floor((last * 1e-9 - 0.5 / rate) * rate));
+  Eigen::VectorXd t(std::max<Eigen::Index>(whole, 0) + 2);
+  for (Eigen::Index k = 0; k + 1 < t.size(); ++k)
+    t[k] = nanoseconds(static_cast<double>(k) / rate) * 1e-9;
+  t[t.size() - 1] = last * 1e-9;
   return t;
+}
+
+Eigen::VectorXd withKnots(const Eigen::VectorXd& times, const spline::JointTrajectory& trajectory) {
+  std::vector<double> all(times.data(), times.data() + times.size());
+  const Eigen::VectorXd& knots = trajectory.basis().knots();
+  const double tf = times[times.size() - 1];
+  for (Eigen::Index i = 0; i < knots.size(); ++i) {
+    const double t = std::floor(knots[i] * trajectory.finalTime() * 1e9) * 1e-9;
+    if (t > 0.0 && t < tf) all.push_back(t);
+  }
+  std::sort(all.begin(), all.end());
+  // A knot within a microsecond of a point is that point: a shorter interval only adds rounding.
+  std::vector<double> kept;
+  for (double t : all)
+    if (kept.empty() || t - kept.back() >= 1e-6) kept.push_back(t);
+  if (tf - kept.back() < 1e-6) kept.back() = tf;
+  return Eigen::Map<const Eigen::VectorXd>(kept.data(), static_cast<Eigen::Index>(kept.size()));
 }
 
 std::string jointTrajectoryYaml(const tasks::SolutionSamples& samples,

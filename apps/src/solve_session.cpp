@@ -158,9 +158,10 @@ std::string solveSummaryText(const tasks::Task& task, const tasks::TaskResult& r
     << printf1("%.3f", result.evaluationTime) << " s in pemo's evaluations)";
   if (result.rounds > 1) s << ", " << result.rounds << " rounds";
   s << "\n  worst normalized violation " << printf1("%.2e", v.worst()) << " on " << v.gridPoints
-    << " grid points (position " << printf1("%.2e", v.position.value) << ", velocity "
-    << printf1("%.2e", v.velocity.value) << ", torque " << printf1("%.2e", v.torque.value)
-    << "; tolerance " << printf1("%.0e", tolerance) << ")\n"
+    << " grid points and " << v.peaksSearched << " maxima between them (position "
+    << printf1("%.2e", v.position.value) << ", velocity " << printf1("%.2e", v.velocity.value)
+    << ", torque " << printf1("%.2e", v.torque.value) << "; tolerance "
+    << printf1("%.0e", tolerance) << ")\n"
     << "  optimality: " << result.solve.optimality.describe()
     << (result.solve.optimality.certified ? ", certified" : ", NOT certified") << "\n";
   if (!result.solve.message.empty()) s << "  " << result.solve.message << "\n";

@@ -145,6 +145,7 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
         {"torque", violationJson(result.verification.torque, joints)},
         {"worst", jsonNumber(result.verification.worst())},
         {"grid_points", result.verification.gridPoints},
+        {"maxima_searched", result.verification.peaksSearched},
         {"tolerance", jsonNumber(spec.verify.tolerance)}}},
       {"optimality", optimalityJson(solve.optimality)},
       {"continuations", continuationsJson(result.continuations)},

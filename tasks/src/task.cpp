@@ -32,40 +32,41 @@ Task loadTask(const std::string& path, const std::vector<std::string>& overrides
 
 namespace {
 
-/// The rows of one refinement round: for every base sample interval where one limit of one joint
-/// is violated, that limit at all of the interval's dense-grid times. Adding only the violated
-/// times let an optimizer move the violation around the interval, round after round (vertical
-/// torque: 9 rounds, still violated); once an interval's grid is constrained, its grid points
-/// cannot be violated again. Other limits and joints stay unsampled there, which keeps the row
-/// count, and with it SLSQP's time per iteration, down.
+/// The rows of one refinement round. A violated limit of one joint is constrained on a finer
+/// grid where it was violated: the base sample interval around the violation gets that limit at
+/// all of its dense-grid times; where those are constrained already (the violation lies between
+/// them, found by verification's search between grid points), the dense interval around it gets
+/// a grid `density` times finer, and so on down to kFinestLevel. Adding only the violated times
+/// let an optimizer move the violation around the interval, round after round (vertical torque:
+/// 9 rounds, still violated); a filled grid cannot be violated at its points again, and what rises
+/// between them shrinks with the square of their spacing. Other limits and joints stay unsampled
+/// there, which keeps the row count, and with it SLSQP's time per iteration, down.
 std::vector<RefinementRow> refinementRows(const std::vector<GridViolation>& violations,
                                           const PointToPointProblem& problem, int samples,
                                           int density) {
-  const int intervals = samples - 1;
-  const double gridPoints = static_cast<double>(density) * intervals;
-  struct Touched {
-    int interval;
-    LimitKind kind;
-    int joint;
-    bool operator==(const Touched& o) const {
-      return interval == o.interval && kind == o.kind && joint == o.joint;
-    }
-  };
-  std::vector<Touched> touched;
-  for (const auto& v : violations) {
-    // A limit the spec does not sample (e.g. velocity bounded by its hull) cannot be refined,
-    // and a violation at a constrained time cannot be fixed by sampling it again.
-    if (!problem.samplesLimit(v.kind, v.joint) || problem.constrains(v.tau, v.kind, v.joint))
-      continue;
-    const Touched t{std::min(intervals - 1, static_cast<int>(v.tau * intervals)), v.kind, v.joint};
-    if (std::find(touched.begin(), touched.end(), t) == touched.end()) touched.push_back(t);
-  }
+  constexpr int kFinestLevel = 3;  // the base interval split density³ times
   std::vector<RefinementRow> added;
-  for (const auto& t : touched) {
-    const int interval = t.interval;
-    for (int g = interval * density + 1; g < (interval + 1) * density; ++g) {
-      const double tau = g / gridPoints;
-      if (!problem.constrains(tau, t.kind, t.joint)) added.push_back({tau, t.kind, t.joint});
+  const auto known = [&](double tau, LimitKind kind, int joint) {
+    return problem.constrains(tau, kind, joint) ||
+           std::any_of(added.begin(), added.end(), [&](const RefinementRow& r) {
+             return r.kind == kind && r.joint == joint && std::abs(r.tau - tau) < 1e-12;
+           });
+  };
+  for (const auto& v : violations) {
+    // A limit the spec does not sample (e.g. velocity bounded by its hull) cannot be refined.
+    if (!problem.samplesLimit(v.kind, v.joint)) continue;
+    double coarse = samples - 1;  // intervals per unit of normalized time at the level above
+    for (int level = 1; level <= kFinestLevel; ++level, coarse *= density) {
+      const double interval = std::min(std::floor(v.tau * coarse), coarse - 1.0);
+      const double fine = coarse * density;
+      std::vector<double> missing;
+      for (int g = 1; g < density; ++g) {
+        const double tau = (interval * density + g) / fine;
+        if (!known(tau, v.kind, v.joint)) missing.push_back(tau);
+      }
+      if (missing.empty()) continue;  // filled already: the violation lies between its points
+      for (double tau : missing) added.push_back({tau, v.kind, v.joint});
+      break;
     }
   }
   return added;
@@ -140,8 +141,11 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     result.evaluationTime += problem.evaluationTime();
     result.cost = result.solve.objective / problem.objectiveScale();
     result.trajectory = problem.trajectory(result.solve.x);
+    const MotionAt motionAt = [&task, &result](const Eigen::VectorXd& t) {
+      return sampleSolutionAt(task.model, result.trajectory, t);
+    };
     result.verification = verify(sampleSolution(task.model, result.trajectory, densePoints),
-                                 spec.limits, spec.verify.tolerance);
+                                 spec.limits, spec.verify.tolerance, motionAt);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violations.empty())
@@ -156,8 +160,9 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
         refinementRows(result.verification.violations, problem, K, spec.verify.density);
     if (added.empty()) break;
     std::ostringstream note;
-    note << "refine: worst violation " << worst << " on the dense grid; adding " << added.size()
-         << " rows (round " << round + 2 << ")";
+    note << "refine: worst violation " << worst
+         << " on the dense grid or between its points; adding " << added.size() << " rows (round "
+         << round + 2 << ")";
     log.info(note.str());
     extra.insert(extra.end(), added.begin(), added.end());
     x = result.solve.x;

@@ -26,7 +26,7 @@ pemo_add_cli_test(test_cli_multibody SOURCES test_cli_multibody.cpp
 
 # `pemo export` / `pemo verify` end to end.
 pemo_add_cli_test(test_cli_verify SOURCES test_cli_verify.cpp
-                  LIBS pemo::multibody nlohmann_json::nlohmann_json)
+                  LIBS pemo::multibody pemo::tasks nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_verify pemo_cost_plugins)
 
 # animation.html in headless Chromium, `pemo animate`.

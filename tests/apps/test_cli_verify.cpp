@@ -16,6 +16,7 @@
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/urdf.hpp"
+#include "pemo/tasks/verification.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -112,9 +113,9 @@ std::map<std::string, double> worstOfCsv(const std::string& path, const json& li
 }
 
 // Every example solved, exported at the default 1 kHz and verified from the file alone. The
-// verdict must be the truth about the spline: its values at 20001 times, evaluated exactly from
-// summary.json by `pemo export --format csv` and maximized here. (Two examples break a limit
-// slightly between the points of pemo's own dense check; see docs/cli.md.)
+// verdict must be the truth about the spline: pemo's own check (its grid and the maxima between
+// its points) must hold, and agree with the spline's values at 20001 times, evaluated exactly
+// from summary.json by `pemo export --format csv`; verify must say the same of the file.
 TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
   for (const char* name : {"time_optimal", "joint_load", "vertical_torque"}) {
     SCOPED_TRACE(name);
@@ -124,6 +125,7 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
     ASSERT_EQ(solved.exitStatus, 0) << solved.err;
     const json summary = json::parse(pemo::readTextFile((out / "summary.json").string()));
     const double tf = summary["final_time"].get<double>();
+    const json& own = summary["max_violation"];
 
     const auto exported = runPemo({"export", out.string(), "--format", "joint-trajectory"});
     ASSERT_EQ(exported.exitStatus, 0) << exported.err;
@@ -131,53 +133,72 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
     ASSERT_TRUE(fs::exists(yaml));
     const auto dense = (out / "dense.csv").string();
     const std::string denseRate = std::to_string(static_cast<int>(std::ceil(20000 / tf)));
-    ASSERT_EQ(
-        runPemo({"export", out.string(), "--format", "csv", "--rate", denseRate, "--out", dense})
-            .exitStatus,
-        0);
+    ASSERT_EQ(runPemo({"export", out.string(), "--format", "csv", "--rate", denseRate, "--out",
+                       dense, "--uniform"})
+                  .exitStatus,
+              0);
     const auto truth = worstOfCsv(dense, summary["limits"]);
-    const bool truthHolds =
-        truth.at("position") <= 1e-6 && truth.at("velocity") <= 1e-6 && truth.at("torque") <= 1e-6;
-
-    // The file holds 1 kHz samples, not the spline, so verify's worst values match the truth to
-    // the interpolation's accuracy. Where the truth lies within that accuracy of the tolerance
-    // (a limit the optimum holds active, as time-optimal's torques are), either verdict is right.
-    const auto accuracy = [](double value) { return 2e-6 + 1e-3 * std::abs(value); };
-    bool borderline = false;
-    for (const char* kind : {"position", "velocity", "torque"})
-      borderline = borderline || std::abs(truth.at(kind) - 1e-6) <= accuracy(truth.at(kind));
-    const int expected = borderline ? -1 : (truthHolds ? 0 : 1);
-    const json v = verifyJson({kUrdf, yaml}, expected);
-    if (!borderline) {
-      EXPECT_EQ(v.value("holds", !truthHolds), truthHolds) << v.dump(2);
-    }
+    const json v = verifyJson({kUrdf, yaml}, 0);
+    EXPECT_TRUE(v.value("holds", false)) << v.dump(2);
     EXPECT_NE(v["interpolation"].get<std::string>().find("quintic"), std::string::npos);
-    for (const char* kind : {"position", "velocity", "torque"})
-      EXPECT_NEAR(v["max_violation"][kind]["value"].get<double>(), truth.at(kind),
-                  accuracy(truth.at(kind)))
-          << kind;
-    // 1 kHz from 0 to t_f, plus t_f itself when 1 kHz does not divide it.
+    for (const char* kind : {"position", "velocity", "torque"}) {
+      SCOPED_TRACE(kind);
+      const double mine = own[kind]["value"].get<double>();
+      const double theirs = v["max_violation"][kind]["value"].get<double>();
+      EXPECT_LE(truth.at(kind), 1e-6);
+      if (mine > -pemo::tasks::kPeakSearchMargin) {
+        // Both searched this maximum, on the spline and on the quintics through the exported
+        // points (which are the spline, the knots being points); no grid finds more.
+        EXPECT_NEAR(theirs, mine, 1e-9);
+        EXPECT_LE(truth.at(kind), mine + 1e-12);
+      } else {
+        // Grid values only: each grid's worst, within its spacing's accuracy.
+        EXPECT_NEAR(theirs, truth.at(kind), 1e-3 * std::abs(truth.at(kind)));
+      }
+    }
+    // 1 kHz up to half a millisecond before t_f, t_f, and the 15 interior knots of the spline
+    // (20 control points, degree 4) where they are not on the 1 kHz grid.
     const auto points = v["points"].get<int>();
-    EXPECT_GE(points, static_cast<int>(std::floor(tf * 1000)) + 1);
-    EXPECT_LE(points, static_cast<int>(std::floor(tf * 1000)) + 2);
-    // Times as time_from_start: the last point is t_f.
+    const int regular = static_cast<int>(std::floor((tf - 5e-4) * 1000)) + 2;
+    EXPECT_GE(points, regular);
+    EXPECT_LE(points, regular + 15);
+    // Times as time_from_start: the last point is t_f, rounded down to the nanosecond.
     const std::string text = pemo::readTextFile(yaml);
     const auto last = text.rfind("time_from_start: {sec: ");
     ASSERT_NE(last, std::string::npos);
     const double sec = std::stod(text.substr(last + 23));
     const double nanosec = std::stod(text.substr(text.find("nanosec: ", last) + 9));
-    EXPECT_NEAR(sec + 1e-9 * nanosec, tf, 1e-9);
+    EXPECT_LE(sec + 1e-9 * nanosec, tf);
+    EXPECT_GT(sec + 1e-9 * nanosec, tf - 1.01e-9);
 
     // The CSV form at another rate gets the same verdict.
     const auto csv = (out / "export.csv").string();
     ASSERT_EQ(runPemo({"export", out.string(), "--format", "csv", "--rate", "2000", "--out", csv})
                   .exitStatus,
               0);
-    const json c = verifyJson({kUrdf, csv}, expected);
-    if (!borderline) {
-      EXPECT_EQ(c.value("holds", !truthHolds), truthHolds) << c.dump(2);
-    }
+    const json c = verifyJson({kUrdf, csv}, 0);
+    EXPECT_TRUE(c.value("holds", false)) << c.dump(2);
   }
+}
+
+// A strict 1 kHz grid (`--uniform`) leaves the spline's knots between points, where a quintic
+// through them differs from the spline: on time_optimal, whose torque limits are active, by more
+// than the tolerance; adding the knots (the default) removes exactly that difference.
+TEST_F(CliVerify, KnotsInTheExportMakeTheQuinticsTheSpline) {
+  const auto out = dir / "time_optimal";
+  ASSERT_EQ(runPemo({"solve", (kArm / "time_optimal.yaml").string(), "--out", out.string(),
+                     "--every", "0"})
+                .exitStatus,
+            0);
+  const json summary = json::parse(pemo::readTextFile((out / "summary.json").string()));
+  const double mine = summary["max_violation"]["torque"]["value"].get<double>();
+  const auto uniform = (out / "uniform.yaml").string();
+  ASSERT_EQ(runPemo({"export", out.string(), "--uniform", "--out", uniform}).exitStatus, 0);
+  const json strict = verifyJson({kUrdf, uniform}, -1);
+  EXPECT_GT(strict["max_violation"]["torque"]["value"].get<double>(), mine + 1e-7);
+  ASSERT_EQ(runPemo({"export", out.string()}).exitStatus, 0);
+  const json knots = verifyJson({kUrdf, (out / "joint_trajectory_1000hz.yaml").string()}, 0);
+  EXPECT_NEAR(knots["max_violation"]["torque"]["value"].get<double>(), mine, 1e-9);
 }
 
 // Shoulder flexion from -pi/4 to pi/4 in T seconds, at rest at both points, the others held:

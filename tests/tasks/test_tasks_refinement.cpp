@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "pemo/tasks/point_to_point.hpp"
 #include "pemo/tasks/verification.hpp"
@@ -50,6 +51,53 @@ TEST(TasksRefinement, VerificationNamesTheLimitAndJointAtEachLocalPeak) {
   EXPECT_FALSE(has(v.violations, 0.4, LimitKind::Velocity, 1)) << "not a local peak";
   EXPECT_NEAR(v.velocity.value, 0.2, 1e-12);
   EXPECT_EQ(v.velocity.joint, 1);
+}
+
+// Torque of joint 0 as a bump of height 1.0001 τ_max at t* = 0.4637, between the points of an
+// 11-point grid over 1 s; joint 1 has a bump at half its limit; joint 0's position peaks 0.002
+// below its upper limit at t = 0.71, velocity stays flat at half its limit.
+pemo::tasks::SolutionSamples bumpsAt(const Eigen::VectorXd& t) {
+  pemo::tasks::SolutionSamples s;
+  const auto n = t.size();
+  s.t = t;
+  s.q = Eigen::MatrixXd::Zero(2, n);
+  s.qd = Eigen::MatrixXd::Constant(2, n, 0.5);
+  s.qdd = Eigen::MatrixXd::Zero(2, n);
+  s.tau.resize(2, n);
+  for (Eigen::Index m = 0; m < n; ++m) {
+    const double d = t[m] - 0.4637;
+    s.tau(0, m) = 10.001 * std::exp(-d * d / (2 * 0.15 * 0.15));
+    s.tau(1, m) = 5.0 * std::exp(-d * d / (2 * 0.15 * 0.15));
+    s.q(0, m) = 0.998 - 0.5 * (t[m] - 0.71) * (t[m] - 0.71);
+  }
+  return s;
+}
+
+TEST(TasksRefinement, VerificationMaximizesNearLimitPeaksBetweenGridPoints) {
+  const Eigen::VectorXd grid = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
+  const auto samples = bumpsAt(grid);
+  // The grid alone sees the bump at 0.5: 10.001 exp(-0.0363² / 0.045) = 9.71 N m, 2.9 % below.
+  const auto sampled = pemo::tasks::verify(samples, unitLimits(), 1e-6);
+  EXPECT_NEAR(sampled.torque.value, 10.001 * std::exp(-0.0363 * 0.0363 / 0.045) / 10.0 - 1.0,
+              1e-12);
+  EXPECT_TRUE(sampled.violations.empty());
+  EXPECT_EQ(sampled.peaksSearched, 0);
+
+  const auto searched = pemo::tasks::verify(samples, unitLimits(), 1e-6, bumpsAt);
+  EXPECT_NEAR(searched.torque.value, 1e-4, 1e-10);
+  EXPECT_NEAR(searched.torque.time, 0.4637, 1e-6);
+  EXPECT_EQ(searched.torque.joint, 0);
+  ASSERT_EQ(searched.violations.size(), 1u);
+  EXPECT_NEAR(searched.violations[0].tau, 0.4637, 1e-6);
+  EXPECT_EQ(searched.violations[0].kind, LimitKind::Torque);
+  EXPECT_EQ(searched.violations[0].joint, 0);
+  // Position peaks at 0.998 of the upper limit of 1 at t = 0.71, between grid points: a margin
+  // of 0.001 of the range 2, found exactly.
+  EXPECT_NEAR(searched.position.value, -0.001, 1e-10);
+  EXPECT_NEAR(searched.position.time, 0.71, 1e-6);
+  // Peaks far below the limit (joint 1's torque at half of it, the flat velocities, each point
+  // of which is a local maximum) are not searched; joint 0's torque and position peaks are.
+  EXPECT_EQ(searched.peaksSearched, 2);
 }
 
 TEST(TasksRefinement, ProblemAddsExactlyTheRequestedRows) {

@@ -44,7 +44,7 @@ struct SolverOptions {
   /// Restarts (0..5) of the backend from a feasible point pemo's optimality certificate refuses
   /// (status NotOptimal, e.g. SLSQP stopping on a small change of f), each from the previous
   /// stop (and its multipliers) with the tolerance tightened by Solver::kRestartFactor.
-  int restarts = 2;
+  int restarts = 3;
   /// Keys "ipopt.<option>" or "nlopt.<option>" with values as text, checked against what the
   /// chosen backend accepts before it runs; an unknown key or a bad value is a pemo::InputError.
   /// Keys with the other backend's prefix are ignored, so one map can serve every backend.
