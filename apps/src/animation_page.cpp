@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh_files.hpp"
-#include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/kinematics.hpp"
@@ -206,10 +205,6 @@ std::string animationPage(const AnimationInput& in, Log& log) {
                                          {"@PEMO_ORBIT_CONTROLS_JS@", assets::kOrbitControlsJs},
                                          {"@PEMO_DATA@", dataText},
                                          {"@PEMO_VIEWER_JS@", assets::kAnimationViewerJs}});
-}
-
-void writeAnimationPage(const std::string& path, const AnimationInput& input, Log& log) {
-  writeFileAtomically(path, animationPage(input, log));
 }
 
 }  // namespace pemo::app

@@ -34,7 +34,4 @@ constexpr int kMaxAnimationFrames = 1500;
 /// reported through @p log as warnings.
 std::string animationPage(const AnimationInput& input, Log& log);
 
-/// Writes animationPage() to @p path atomically.
-void writeAnimationPage(const std::string& path, const AnimationInput& input, Log& log);
-
 }  // namespace pemo::app

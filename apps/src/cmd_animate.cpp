@@ -9,6 +9,8 @@
 #include "animation_page.hpp"
 #include "commands.hpp"
 #include "mesh_files.hpp"
+#include "pemo/core/atomic_file.hpp"
+#include "pemo/core/result_stage.hpp"
 #include "saved_solution.hpp"
 
 namespace pemo::app {
@@ -31,7 +33,15 @@ void runAnimate(const AnimateArgs& args, Context& ctx) {
                              saved.summary.value("problem", std::string()) + " (" +
                                  saved.summary.value("solver", std::string()) + ")",
                              packageRoots(args.packagePaths)};
-  writeAnimationPage(file, input, ctx.log);
+  const std::string page = animationPage(input, ctx.log);
+  if (args.out.empty()) {
+    // The page is a file of the result: the manifest gets its new size, under the folder's lock.
+    replaceResultFile(args.dir, "animation.html", page, [&ctx, &args](bool first) {
+      if (first) ctx.log.info("waiting: another pemo is writing " + args.dir);
+    });
+  } else {
+    writeFileAtomically(file, page);
+  }
   ctx.log.info("wrote " + file);
   ctx.exitStatus = 0;
 }

@@ -66,6 +66,27 @@ std::vector<std::pair<std::uintmax_t, std::string>> readResultManifest(const std
   return files;
 }
 
+void replaceResultFile(const std::string& dir, const std::string& relative,
+                       const std::string& content,
+                       const std::function<void(bool first)>& whileWaiting) {
+  const DirLock lock(dir, whileWaiting);
+  std::string runId;
+  auto files = readResultManifest(dir, &runId);
+  const std::string file = (fs::path(dir) / relative).string();
+  writeFileAtomically(file, content);
+  if (files.empty()) return;
+  const auto entry =
+      std::find_if(files.begin(), files.end(), [&](const auto& f) { return f.second == relative; });
+  if (entry == files.end())
+    files.emplace_back(content.size(), relative);
+  else
+    entry->first = content.size();
+  std::ostringstream manifest;
+  manifest << kManifestHeader << "\nrun_id " << runId << "\n";
+  for (const auto& [bytes, name] : files) manifest << bytes << ' ' << name << "\n";
+  writeFileAtomically((fs::path(dir) / ResultStage::kManifest).string(), manifest.str());
+}
+
 ResultStage::ResultStage(const std::string& dir, std::string runId,
                          const std::function<void(bool first)>& whileWaiting)
     : runId_(std::move(runId)) {

@@ -115,6 +115,24 @@ TEST_F(CliResultFaults, AResultIsCompleteAndASecondRunReplacesItWhole) {
   expectNoStrays();
 }
 
+// `pemo animate DIR` redraws a file of the result: the manifest follows it (a page of another
+// size, here with another title), the run id stays, nothing is left beside it.
+TEST_F(CliResultFaults, AnimateKeepsTheManifestTrue) {
+  ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
+  const auto id = completeResult();
+  const auto before = fs::file_size(out / "animation.html");
+  auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  summary["problem"] = "a much longer problem name than the example's own, to change the size";
+  const std::string text = summary.dump(2);
+  pemo::replaceResultFile(out.string(), "summary.json", text);
+  EXPECT_EQ(completeResult(), id);
+  const auto animated = runPemo({"-q", "animate", out.string()}, root.string());
+  ASSERT_EQ(animated.exitStatus, 0) << animated.err;
+  EXPECT_NE(fs::file_size(out / "animation.html"), before);
+  EXPECT_EQ(completeResult(), id);
+  expectNoStrays();
+}
+
 TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
   // Into a folder that does not exist: nothing is left.
   const auto fresh = runPemo(solveArgs(), root.string(), "PEMO_TEST_FAIL_WRITE=1 ");

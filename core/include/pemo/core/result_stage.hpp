@@ -75,6 +75,15 @@ class ResultStage {
   bool committed_ = false;
 };
 
+/// Replaces the file `relative` of the committed result at `dir` (animation.html redrawn by
+/// `pemo animate`) under the folder's lock: the file is written atomically, then the manifest
+/// with its new size, run id and the other entries kept, so the manifest stays true of the
+/// folder. A folder without a manifest gets the file only. `whileWaiting` as for DirLock.
+/// @throws pemo::IoError naming the file that cannot be written.
+void replaceResultFile(const std::string& dir, const std::string& relative,
+                       const std::string& content,
+                       const std::function<void(bool first)>& whileWaiting = {});
+
 /// The files of the manifest at `dir`/result.manifest (its run id in `runId`); empty when there
 /// is none or it is not a pemo manifest.
 std::vector<std::pair<std::uintmax_t, std::string>> readResultManifest(
