@@ -21,9 +21,9 @@
 #include "bench_stats.hpp"
 #include "commands.hpp"
 #include "figures.hpp"
-#include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/core/exit_status.hpp"
+#include "pemo/core/result_stage.hpp"
 #include "pemo/core/version.hpp"
 #include "solve_session.hpp"
 #include "summary_json.hpp"
@@ -238,16 +238,22 @@ void runBench(const BenchArgs& args, Context& ctx) {
         {"problems", profileProblems},
         {"ratios", ratios}}}};
 
-  std::error_code error;
-  fs::create_directories(args.out, error);
-  if (error)
-    throw InputError(args.out + ": cannot create the output folder (" + error.message() + ")");
+  // The output folder is one result, as pemo solve's: staged, then swapped in whole.
+  ResultStage stage(args.out, newRunId(), [&ctx, &args](bool first) {
+    if (first) ctx.log.info("waiting: another pemo is writing " + args.out);
+  });
+  stage.write("bench.json",
+              bench.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  stage.write("performance_profile.csv", performanceProfileCsv(profile));
+  const FigureScript figure = performanceProfileFigure(labels, "performance_profile.csv");
+  stage.write(figure.stem + ".gp", figure.script);
+  RenderLimits limits;
+  limits.writeScripts = false;
+  limits.shownDir = args.out;
+  for (const auto& svg : renderFigures(stage.path(""), {figure}, ctx.log, limits).made)
+    stage.adopt(fs::path(svg).filename().string());
+  stage.commit();
   const auto jsonPath = (fs::path(args.out) / "bench.json").string();
-  writeFileAtomically(jsonPath,
-                      bench.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  writeFileAtomically((fs::path(args.out) / "performance_profile.csv").string(),
-                      performanceProfileCsv(profile));
-  renderFigures(args.out, {performanceProfileFigure(labels, "performance_profile.csv")}, ctx.log);
   ctx.log.info("wrote " + jsonPath + " and " + args.out + "/performance_profile.{csv,gp,svg}");
 
   bool allSolved = true;

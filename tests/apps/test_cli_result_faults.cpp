@@ -133,6 +133,51 @@ TEST_F(CliResultFaults, AnimateKeepsTheManifestTrue) {
   expectNoStrays();
 }
 
+// `pemo bench --out D` writes its folder as one result too: a manifest true of D, a new run id
+// for a second run, a failing write leaving the previous folder, nothing stray beside it.
+TEST_F(CliResultFaults, BenchOutputIsOneResult) {
+  const auto problem = root / "cheap.yaml";
+  const auto arm = fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm";
+  std::string yaml = pemo::readTextFile((arm / "joint_load.yaml").string());
+  const std::string urdf = "urdf: humanoid_arm.urdf";
+  ASSERT_NE(yaml.find(urdf), std::string::npos);
+  yaml.replace(yaml.find(urdf), urdf.size(), "urdf: " + (arm / "humanoid_arm.urdf").string());
+  yaml += "\nverify: {refine: false}\n";
+  pemo::writeFileAtomically(problem.string(), yaml);
+  const std::vector<std::string> args{"-q",    "bench", problem.string(), "--solvers",
+                                      "slsqp", "--out", out.string()};
+  const auto manifest = [this](std::string& runId) {
+    std::set<std::string> names;
+    for (const auto& [bytes, name] : pemo::readResultManifest(out.string(), &runId)) {
+      std::error_code ec;
+      EXPECT_EQ(fs::file_size(out / name, ec), bytes) << name;
+      names.insert(name);
+    }
+    for (const auto& entry : fs::directory_iterator(out)) {
+      const auto name = entry.path().filename().string();
+      EXPECT_TRUE(names.count(name) || name == pemo::ResultStage::kManifest) << name;
+    }
+    return names;
+  };
+  ASSERT_LE(runPemo(args, root.string()).exitStatus, 1);
+  std::string first, second, third;
+  const auto names = manifest(first);
+  EXPECT_TRUE(names.count("bench.json") && names.count("performance_profile.csv") &&
+              names.count("performance_profile.gp"));
+  ASSERT_LE(runPemo(args, root.string()).exitStatus, 1);
+  manifest(second);
+  EXPECT_NE(first, second);
+  const auto failed = runPemo(args, root.string(), "PEMO_TEST_FAIL_WRITE=1 ");
+  EXPECT_EQ(failed.exitStatus, 4) << failed.err;
+  manifest(third);
+  EXPECT_EQ(third, second);
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const auto name = entry.path().filename().string();
+    EXPECT_TRUE(name == "result" || name == ".result.lock" || name == "cheap.yaml")
+        << "stray: " << entry.path();
+  }
+}
+
 TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
   // Into a folder that does not exist: nothing is left.
   const auto fresh = runPemo(solveArgs(), root.string(), "PEMO_TEST_FAIL_WRITE=1 ");
