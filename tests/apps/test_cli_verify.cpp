@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -179,6 +181,39 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
     const json c = verifyJson({kUrdf, csv}, 0);
     EXPECT_TRUE(c.value("holds", false)) << c.dump(2);
   }
+}
+
+// The real robots' examples (Ipopt, the fast backend on them; the 40 / 400 panda left out for
+// time): each solved, exported at 1 kHz and verified from the file with the summary's locks,
+// and verify's worst torque is pemo's own, both having searched between their grid points.
+TEST_F(CliVerify, ExportedRobotExamplesHoldTheirLimits) {
+  const fs::path robots = fs::path(PEMO_SOURCE_DIR) / "examples" / "robots";
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(robots)) {
+    const auto file = entry.path();
+    if (file.extension() != ".yaml" || file.stem() == "panda_joint_load_fine") continue;
+    SCOPED_TRACE(file.stem().string());
+    const auto out = dir / file.stem();
+    const auto solved = runPemo(
+        {"solve", file.string(), "--solver", "ipopt", "--out", out.string(), "--every", "0"});
+    ASSERT_EQ(solved.exitStatus, 0) << solved.err;
+    ASSERT_EQ(runPemo({"export", out.string()}).exitStatus, 0);
+    const json summary = json::parse(pemo::readTextFile((out / "summary.json").string()));
+    std::vector<std::string> args{summary["urdf"].get<std::string>(),
+                                  (out / "joint_trajectory_1000hz.yaml").string()};
+    std::string locks;
+    for (const auto& [name, value] : summary["locked"].items())
+      locks += (locks.empty() ? "" : ",") + name + "=" + std::to_string(value.get<double>());
+    if (!locks.empty()) args.insert(args.end(), {"--lock", locks});
+    const json v = verifyJson(args, 0);
+    EXPECT_TRUE(v.value("holds", false)) << v.dump(2);
+    const double mine = summary["max_violation"]["torque"]["value"].get<double>();
+    if (mine > -pemo::tasks::kPeakSearchMargin) {
+      EXPECT_NEAR(v["max_violation"]["torque"]["value"].get<double>(), mine, 1e-9);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 8);
 }
 
 // A strict 1 kHz grid (`--uniform`) leaves the spline's knots between points, where a quintic
