@@ -102,6 +102,8 @@ bool Evaluator::ensureValues(const double* x) {
 bool Evaluator::ensureDerivatives(const double* x) {
   if (stop_ != StopReason::None) return false;
   if (derivativesValid_ && samePoint(xDerivatives_, x)) return true;
+  // Derivatives and the Hessian cost more than values: past the limit none is started.
+  if (timeLimitReached()) return false;
   derivativesValid_ = false;
   load(xDerivatives_, x);
   ++counts_.derivativeCalls;
@@ -149,7 +151,7 @@ bool Evaluator::jacobianValues(const double* x, double* values) {
 
 bool Evaluator::hessianValues(const double* x, double objFactor, const double* lambda,
                               double* values) {
-  if (stop_ != StopReason::None) return false;
+  if (stop_ != StopReason::None || timeLimitReached()) return false;
   ++counts_.hessian;
   load(xHessian_, x);
   load(lambda_, lambda);
