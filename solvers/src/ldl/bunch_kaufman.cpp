@@ -59,10 +59,14 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
       const double d = at(k, k);
       kind[k] = 1;
       if (d < 0) ++count.negative;
+      // Column k read as row k (both triangles are kept, and row k is not written until the
+      // next pivot): contiguous, so the update vectorizes.
+      const double* rowK = &at(k, 0);
       for (int i = k + 1; i < m; ++i) {
         const double f = at(i, k) / d;
         if (f == 0) continue;
-        for (int j = k + 1; j < m; ++j) at(i, j) -= f * at(j, k);
+        double* rowI = &at(i, 0);
+        for (int j = k + 1; j < m; ++j) rowI[j] -= f * rowK[j];
       }
       for (int i = k + 1; i < m; ++i) at(i, k) /= d;
       ++k;
@@ -74,12 +78,15 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
     kind[k + 1] = 0;
     ++count.twoByTwo;
     count.negative += det < 0 ? 1 : (a < 0 ? 2 : 0);
+    const double* rowK = &at(k, 0);
+    const double* rowK1 = &at(k + 1, 0);
     for (int i = k + 2; i < m; ++i) {
       const double ci = at(i, k), di = at(i, k + 1);
       const double li = (c * ci - b * di) / det;
       const double mi = (a * di - b * ci) / det;
       if (li == 0 && mi == 0) continue;
-      for (int j = k + 2; j < m; ++j) at(i, j) -= li * at(j, k) + mi * at(j, k + 1);
+      double* rowI = &at(i, 0);
+      for (int j = k + 2; j < m; ++j) rowI[j] -= li * rowK[j] + mi * rowK1[j];
     }
     for (int i = k + 2; i < m; ++i) {
       const double ci = at(i, k), di = at(i, k + 1);
