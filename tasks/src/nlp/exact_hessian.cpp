@@ -32,8 +32,9 @@ ExactHessian::ExactHessian(const multibody::Model& model, const SplineVariables&
   hl_.resize(Y, Y);
   hy_.resize(Y, Y);
   hm_.resize(Z, Y);
-  m_ = Eigen::MatrixXd::Zero(Y, E);
-  ym_.resize(Y, E);
+  d_.resize(3 * J);
+  c_ = Eigen::VectorXd::Zero(Y);
+  hc_.resize(Y);
   b_.resize(E, E);
 }
 
@@ -84,6 +85,9 @@ void ExactHessian::addCostTerm(int k, bool running, double c, const multibody::D
   const int T = 3 * J;  // index of t_f in y
   const CostSample& sample = cost_.sampleAt(k, state_, data);
   curvature_.evaluate(running, sample, gz_, hz_);
+  // A cost that does not depend on the sample (time-optimal's L = 1) adds nothing.
+  const bool curved = !hz_.isZero(0.0);
+  if (!curved && gz_.isZero(0.0)) return;
   // z(y): t = τ_k t_f, (q, q̇, q̈) = y's, τ(y), W(y); its Jacobian P (the t_f column only at t).
   pz_(0, T) = variables_.samples().taus[k];
   pz_.block(curvature_.offsetQ(), 0, 3 * J, 3 * J).setIdentity();
@@ -97,11 +101,13 @@ void ExactHessian::addCostTerm(int k, bool running, double c, const multibody::D
     pz_.block(row, 2 * J, 6, J) = data.dwrench_dqdd[index];
   }
   gl_.noalias() = pz_.transpose() * gz_;
-  hm_.noalias() = hz_ * pz_;
-  hl_.noalias() = pz_.transpose() * hm_;
   // The running term is c t_f w_k L, the terminal one c Φ.
   const double f = running ? cost_.weight(k) * state_.tf : 1.0;
-  hy_.noalias() += (c * f) * hl_;
+  if (curved) {
+    hm_.noalias() = hz_ * pz_;
+    hl_.noalias() = pz_.transpose() * hm_;
+    hy_.noalias() += (c * f) * hl_;
+  }
   if (running) {
     const double df = c * cost_.weight(k);
     hy_.row(T) += df * gl_.transpose();
@@ -118,20 +124,26 @@ void ExactHessian::toSplineCoordinates(int k) {
   const int T = 3 * J;
   const double tf = state_.tf;
   const bool freeTime = elements_.size() > T;
-  // y = (q, v / t_f, a / t_f², t_f) of u = (q, v, a [, t_f]).
+  // y = (q, v / t_f, a / t_f², t_f) of u = (q, v, a [, t_f]): M = ∂y/∂u is diagonal (d) on
+  // (q, v, a) plus, with t_f free, a column c at t_f, so B = Mᵀ ∇²Ψ M takes O(E²) by entries
+  // instead of two dense products.
   for (int i = 0; i < J; ++i) {
-    m_(i, i) = 1.0;
-    m_(J + i, J + i) = 1.0 / tf;
-    m_(2 * J + i, 2 * J + i) = 1.0 / (tf * tf);
-    if (freeTime) {
-      m_(J + i, T) = -state_.qd(i, k) / tf;
-      m_(2 * J + i, T) = -2.0 * state_.qdd(i, k) / tf;
-    }
+    d_[i] = 1.0;
+    d_[J + i] = 1.0 / tf;
+    d_[2 * J + i] = 1.0 / (tf * tf);
   }
-  if (freeTime) m_(T, T) = 1.0;
-  ym_.noalias() = hy_ * m_;
-  b_.noalias() = m_.transpose() * ym_;
+  for (int b = 0; b < T; ++b)
+    for (int a = 0; a < T; ++a) b_(a, b) = d_[a] * d_[b] * hy_(a, b);
   if (!freeTime) return;
+  c_.segment(J, J) = -state_.qd.col(k) / tf;
+  c_.segment(2 * J, J) = -2.0 * state_.qdd.col(k) / tf;
+  c_[T] = 1.0;
+  hc_.noalias() = hy_.rightCols(2 * J + 1) * c_.tail(2 * J + 1);
+  for (int a = 0; a < T; ++a) {
+    b_(a, T) = d_[a] * hc_[a];
+    b_(T, a) = b_(a, T);
+  }
+  b_(T, T) = c_.dot(hc_);
   // The map's own curvature: ∂²q̇/∂v∂t_f = -1/t_f², ∂²q̇/∂t_f² = 2 q̇/t_f², ∂²q̈/∂a∂t_f =
   // -2/t_f³, ∂²q̈/∂t_f² = 6 q̈/t_f².
   const auto gqd = gy_.segment(J, J);

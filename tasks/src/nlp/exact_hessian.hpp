@@ -57,7 +57,8 @@ class ExactHessian final : public HessianStrategy {
   Eigen::MatrixXd sWeights_, tauWeights_;     ///< the rows' weights per sample (columns)
   Eigen::VectorXd tauWeight_, wrenchWeight_;  ///< the contraction weights of one sample
   Eigen::VectorXd gz_, gl_, gy_;
-  Eigen::MatrixXd hz_, pz_, hl_, hy_, hm_, m_, ym_, b_;
+  Eigen::VectorXd d_, c_, hc_;  ///< ∂y/∂u: its diagonal, its t_f column; ∇²Ψ c
+  Eigen::MatrixXd hz_, pz_, hl_, hy_, hm_, b_;
 };
 
 }  // namespace pemo::tasks::detail
