@@ -127,6 +127,39 @@ TEST(TasksExactHessianRandomTree, MatchesDifferencesOfTheExactLagrangianGradient
   }
 }
 
+// The Hessian reads the derivative pass the problem keeps from its last Jacobian (τ's and the
+// cost's wrenches' derivatives): after a Jacobian at another point, or a values pass that
+// overwrote the samples, it must still be the Hessian at its own x.
+TEST(TasksExactHessianCache, FollowsXAcrossJacobianAndValueCalls) {
+  for (const char* file : {"humanoid_arm/joint_load.yaml", "humanoid_arm/vertical_torque.yaml",
+                           "humanoid_arm/time_optimal.yaml"}) {
+    auto task = pemo::test::exampleTask(file, {"solver.hessian=exact", kFreeTime});
+    PointToPointProblem problem(task.model, task.spec, *task.cost, kRefinement);
+    PointToPointProblem fresh(task.model, task.spec, *task.cost, kRefinement);
+    std::mt19937 rng(29);
+    const Point a = randomPoint(problem, rng);
+    const Point b = randomPoint(problem, rng);
+    const Eigen::MatrixXd Ha = denseHessian(fresh, a.x, a.objFactor, a.lambda);
+    const Eigen::MatrixXd Hb = denseHessian(fresh, b.x, a.objFactor, a.lambda);
+    ASSERT_GT((Ha - Hb).cwiseAbs().maxCoeff(), 1e-3 * Ha.cwiseAbs().maxCoeff()) << file;
+    Eigen::VectorXd grad(problem.numVariables());
+    Eigen::VectorXd jac(static_cast<Eigen::Index>(problem.jacobianStructure().size()));
+    Eigen::VectorXd c(problem.numConstraints());
+    double f = 0.0;
+    problem.evalDerivatives(a.x, grad, jac);
+    EXPECT_LE(relativeError(denseHessian(problem, b.x, a.objFactor, a.lambda), Hb), 1e-14)
+        << file << ": Jacobian at a, Hessian at b";
+    problem.evalDerivatives(a.x, grad, jac);
+    problem.evalValues(b.x, f, c);
+    EXPECT_LE(relativeError(denseHessian(problem, a.x, a.objFactor, a.lambda), Ha), 1e-14)
+        << file << ": Jacobian at a, values at b, Hessian at a";
+    problem.evalDerivatives(a.x, grad, jac);
+    problem.evalValues(b.x, f, c);
+    EXPECT_LE(relativeError(denseHessian(problem, b.x, a.objFactor, a.lambda), Hb), 1e-14)
+        << file << ": Jacobian at a, values at b, Hessian at b";
+  }
+}
+
 // The check can fail: one term of the Hessian off by 1 % (the cost's part, or the torque rows'
 // part) is caught at this tolerance.
 TEST(TasksExactHessianCheck, OneBrokenTermFails) {

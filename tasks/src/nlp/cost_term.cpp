@@ -35,22 +35,21 @@ double CostTerm::end() {
   return value_ * scale_;
 }
 
-const CostSample& CostTerm::sampleAt(int k, const SampleState& state, const multibody::Data& data) {
+const CostSample& CostTerm::sampleAt(int k, const SampleState& state) {
   sample_.t = variables_.samples().taus[k] * state.tf;
   sample_.q = state.q.col(k);
   sample_.qd = state.qd.col(k);
   sample_.qdd = state.qdd.col(k);
-  sample_.tau = data.tau;
-  const auto& indices = cost_.wrenchJointIndices();
-  for (std::size_t w = 0; w < indices.size(); ++w)
-    sample_.wrench.col(static_cast<Eigen::Index>(w)) = data.wrench[indices[w]];
+  sample_.tau = state.tau.col(k);
+  for (Eigen::Index w = 0; w < sample_.wrench.cols(); ++w)
+    sample_.wrench.col(w) = state.wrench.col(k).segment<6>(6 * w);
   return sample_;
 }
 
 void CostTerm::add(int k, const SampleState& state, const multibody::Data& data) {
   const bool terminal = terminalAt(k);
   if (weights_[k] == 0.0 && !terminal) return;
-  sampleAt(k, state, data);
+  sampleAt(k, state);
   if (differentiate_) {
     addGradient(k, state, data);
     return;

@@ -40,8 +40,8 @@ class CostTerm {
   double weight(int k) const { return weights_[k]; }
   /// True when sample k carries the terminal term.
   bool terminalAt(int k) const { return k == variables_.numSamples() - 1 && cost_.hasTerminal(); }
-  /// The plugin's sample k (t, q, q̇, q̈, τ, wrenches), while `data` holds sample k.
-  const CostSample& sampleAt(int k, const SampleState& state, const multibody::Data& data);
+  /// The plugin's sample k (t, q, q̇, q̈, τ, wrenches) from the state.
+  const CostSample& sampleAt(int k, const SampleState& state);
 
  private:
   void addGradient(int k, const SampleState& state, const multibody::Data& data);

@@ -3,7 +3,7 @@
 namespace pemo::tasks::detail {
 
 ExactHessian::ExactHessian(const multibody::Model& model, const SplineVariables& variables,
-                           SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
+                           const SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
                            const std::vector<PlacedSet>& sets)
     : model_(model),
       variables_(variables),
@@ -65,25 +65,23 @@ void ExactHessian::sampleHessian(int k, double objFactor) {
   gy_ = sWeights_.col(k);
   tauWeight_ = tauWeights_.col(k);
   wrenchWeight_.setZero();
-  // Sample k's wrenches and their first derivatives (the state keeps only τ's).
-  const multibody::Data& data = dynamics_.evaluate(k, true, state_);
   const double c = objFactor * cost_.scale();
   if (c != 0.0) {
-    if (cost_.weight(k) != 0.0) addCostTerm(k, true, c, data);
-    if (cost_.terminalAt(k)) addCostTerm(k, false, c, data);
+    if (cost_.weight(k) != 0.0) addCostTerm(k, true, c);
+    if (cost_.terminalAt(k)) addCostTerm(k, false, c);
   }
   if (tauWeight_.isZero(0.0) && wrenchWeight_.isZero(0.0)) return;
   multibody::computeInverseDynamicsSecondDerivatives(
-      model_, data, second_, state_.q.col(k), state_.qd.col(k), state_.qdd.col(k), tauWeight_,
-      cost_.cost().wrenchJointIndices(), wrenchWeight_);
+      model_, dynamics_.data(), second_, state_.q.col(k), state_.qd.col(k), state_.qdd.col(k),
+      tauWeight_, cost_.cost().wrenchJointIndices(), wrenchWeight_);
   hy_.topLeftCorner(3 * J, 3 * J) += second_.hessian;
   gy_ += second_.gradient;
 }
 
-void ExactHessian::addCostTerm(int k, bool running, double c, const multibody::Data& data) {
+void ExactHessian::addCostTerm(int k, bool running, double c) {
   const int J = variables_.numJoints();
   const int T = 3 * J;  // index of t_f in y
-  const CostSample& sample = cost_.sampleAt(k, state_, data);
+  const CostSample& sample = cost_.sampleAt(k, state_);
   curvature_.evaluate(running, sample, gz_, hz_);
   // A cost that does not depend on the sample (time-optimal's L = 1) adds nothing.
   const bool curved = !hz_.isZero(0.0);
@@ -92,14 +90,8 @@ void ExactHessian::addCostTerm(int k, bool running, double c, const multibody::D
   pz_(0, T) = variables_.samples().taus[k];
   pz_.block(curvature_.offsetQ(), 0, 3 * J, 3 * J).setIdentity();
   pz_.block(curvature_.offsetTau(), 0, J, 3 * J) = state_.dtau[static_cast<std::size_t>(k)];
-  const auto wrenches = static_cast<int>(cost_.cost().wrenchJointIndices().size());
-  for (int w = 0; w < wrenches; ++w) {
-    const auto row = curvature_.offsetWrench() + 6 * w;
-    const auto index = static_cast<std::size_t>(w);
-    pz_.block(row, 0, 6, J) = data.dwrench_dq[index];
-    pz_.block(row, J, 6, J) = data.dwrench_dqd[index];
-    pz_.block(row, 2 * J, 6, J) = data.dwrench_dqdd[index];
-  }
+  const auto& dwrench = state_.dwrench[static_cast<std::size_t>(k)];
+  pz_.block(curvature_.offsetWrench(), 0, dwrench.rows(), 3 * J) = dwrench;
   gl_.noalias() = pz_.transpose() * gz_;
   // The running term is c t_f w_k L, the terminal one c Φ.
   const double f = running ? cost_.weight(k) * state_.tf : 1.0;

@@ -27,7 +27,7 @@ class ExactHessian final : public HessianStrategy {
  public:
   /// All arguments outlive the strategy.
   ExactHessian(const multibody::Model& model, const SplineVariables& variables,
-               SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
+               const SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
                const std::vector<PlacedSet>& sets);
 
   const std::vector<solvers::SparseEntry>& structure() const override {
@@ -40,13 +40,13 @@ class ExactHessian final : public HessianStrategy {
   /// ∇²Ψ_k into hy_ and ∂Ψ_k/∂y into gy_ (the rows' part comes in through the weights).
   void sampleHessian(int k, double objFactor);
   /// Adds c (f ∇²ℓ + ∇f ∇ℓᵀ + ∇ℓ ∇fᵀ) of one cost term c f(t_f) ℓ(t(t_f), y) at sample k.
-  void addCostTerm(int k, bool running, double c, const multibody::Data& data);
+  void addCostTerm(int k, bool running, double c);
   /// B_k from ∇²Ψ and ∂Ψ/∂y: the map to u_k.
   void toSplineCoordinates(int k);
 
   const multibody::Model& model_;
   const SplineVariables& variables_;
-  SampleDynamics& dynamics_;
+  const SampleDynamics& dynamics_;
   SampleState& state_;
   CostTerm& cost_;
   const std::vector<PlacedSet>& sets_;

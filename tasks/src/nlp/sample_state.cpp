@@ -25,6 +25,9 @@ SampleState SampleDynamics::makeState() const {
   state.qdd.resize(J, S);
   state.tau.resize(J, S);
   state.dtau.assign(static_cast<std::size_t>(S), Eigen::MatrixXd::Zero(J, 3 * J));
+  const auto W = 6 * static_cast<Eigen::Index>(wrenchJoints_.size());
+  state.wrench = Eigen::MatrixXd::Zero(W, S);
+  state.dwrench.assign(static_cast<std::size_t>(S), Eigen::MatrixXd::Zero(W, 3 * J));
   return state;
 }
 
@@ -57,10 +60,20 @@ const multibody::Data& SampleDynamics::evaluate(int k, bool derivatives, SampleS
     dtau.leftCols(J) = data_.dtau_dq;
     dtau.middleCols(J, J) = data_.dtau_dqd;
     dtau.rightCols(J) = data_.dtau_dqdd;
+    auto& dwrench = state.dwrench[static_cast<std::size_t>(k)];
+    for (std::size_t w = 0; w < wrenchJoints_.size(); ++w) {
+      const auto row = 6 * static_cast<Eigen::Index>(w);
+      dwrench.block(row, 0, 6, J) = data_.dwrench_dq[w];
+      dwrench.block(row, J, 6, J) = data_.dwrench_dqd[w];
+      dwrench.block(row, 2 * J, 6, J) = data_.dwrench_dqdd[w];
+    }
   } else {
     multibody::computeInverseDynamics(model_, data_, q_, qd_, qdd_);
   }
   state.tau.col(k) = data_.tau;
+  for (std::size_t w = 0; w < wrenchJoints_.size(); ++w)
+    state.wrench.col(k).segment<6>(6 * static_cast<Eigen::Index>(w)) =
+        data_.wrench[wrenchJoints_[w]];
   return data_;
 }
 

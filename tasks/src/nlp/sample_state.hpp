@@ -13,14 +13,17 @@
 
 namespace pemo::tasks::detail {
 
-/// The state at x of every sample k (columns): q, q̇ [/s], q̈ [/s²], τ [N m], and after a
-/// derivative pass dτ/d(q, q̇, q̈) per sample.
+/// The state at x of every sample k (columns): q, q̇ [/s], q̈ [/s²], τ [N m] and the wrenches
+/// of the cost's joints, and after a derivative pass their derivatives in (q, q̇, q̈) per sample
+/// (what the exact Hessian reads, so that it needs no dynamics pass of its own).
 struct SampleState {
-  double tf = 0.0;                    ///< [s]
-  Eigen::MatrixXd D;                  ///< all control points, J x n
-  Eigen::MatrixXd q, qd, qdd;         ///< J x samples
-  Eigen::MatrixXd tau;                ///< J x samples
-  std::vector<Eigen::MatrixXd> dtau;  ///< per sample J x 3J: [dτ/dq, dτ/dq̇, dτ/dq̈]
+  double tf = 0.0;                       ///< [s]
+  Eigen::MatrixXd D;                     ///< all control points, J x n
+  Eigen::MatrixXd q, qd, qdd;            ///< J x samples
+  Eigen::MatrixXd tau;                   ///< J x samples
+  std::vector<Eigen::MatrixXd> dtau;     ///< per sample J x 3J: [dτ/dq, dτ/dq̇, dτ/dq̈]
+  Eigen::MatrixXd wrench;                ///< 6 per wrench joint x samples
+  std::vector<Eigen::MatrixXd> dwrench;  ///< per sample 6 per wrench joint x 3J, as dtau
 };
 
 /// The dynamics pass: one inverse dynamics (with derivatives when asked) per sample, into a
@@ -38,6 +41,8 @@ class SampleDynamics {
   const multibody::Data& evaluate(int k, bool derivatives, SampleState& state);
   /// A state sized for this problem.
   SampleState makeState() const;
+  /// The workspace, for what reads only its model constants.
+  const multibody::Data& data() const { return data_; }
 
  private:
   const multibody::Model& model_;
