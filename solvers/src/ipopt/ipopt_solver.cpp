@@ -108,10 +108,12 @@ bool wantsPreciseClocks(const SolverOptions& options) {
 // as far as Ipopt's cold bound_push; pushes closer to the bounds took more iterations. mu_init
 // acts only with mu_strategy monotone (Ipopt's default whenever the problem gives a Hessian:
 // solver.hessian exact or partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the
-// start; with limited-memory Ipopt picks mu adaptively and ignores it.
+// start, and 1e-6 still spent about ten iterations on that barrier before the last one (1e-8:
+// time-optimal rounds 69 -> 54 iterations on the paper's arm, 97 -> 79 on TALOS' arm); with
+// limited-memory Ipopt picks mu adaptively and ignores it.
 constexpr double kWarmBoundPush = 1e-2;
 constexpr double kWarmMultBoundPush = 1e-2;
-constexpr double kWarmMuInit = 1e-6;
+constexpr double kWarmMuInit = 1e-8;
 
 class IpoptSolver final : public Solver {
  public:
