@@ -69,6 +69,8 @@ class Factorizer {
         partners_(static_cast<std::size_t>(n_), 0.0),
         seconds_(static_cast<std::size_t>(n_), 0.0),
         denseIndex_(static_cast<std::size_t>(n_), -1),
+        gatherIndex_(static_cast<std::size_t>(n_), 0),
+        gatherWeight_(static_cast<std::size_t>(n_), 0.0),
         done_(static_cast<std::size_t>(n_), 0),
         pending_(static_cast<std::size_t>(n_), 0) {}
 
@@ -127,14 +129,11 @@ class Factorizer {
   void update(int k) {
     for (int a = begin(k); a < end(k); ++a) {
       const int i = rows_[a];
+      // The pattern lies on k's path to the root and a dense row's ancestors are dense: the
+      // rest of the column is in the dense block.
+      if (denseIndex_[i] >= 0) return updateDense(a, end(k));
       const double w = weights_[i];
       if (w == 0) continue;
-      if (denseIndex_[i] >= 0) {
-        const int di = denseIndex_[i];
-        for (int b = a; b < end(k); ++b)
-          denseAt(di, denseIndex_[rows_[b]]) -= w * column_[rows_[b]];
-        continue;
-      }
       diagonal_[i] -= w * column_[i];
       if (!s_.relative.empty()) {
         const long base = s_.relativeStart[a] - (a + 1);
@@ -147,6 +146,31 @@ class Factorizer {
         const int j = rows_[b];
         while (rows_[slot] < j) ++slot;
         entries_[slot] -= w * column_[j];
+      }
+    }
+  }
+
+  // update() on the dense rows rows_[first, last): entry (a, b), a <= b, less w_a c_b. By rows
+  // of the lower triangle (b outer), so that where the rows' dense indices run consecutively,
+  // as the clique's do, the inner loop runs along memory.
+  void updateDense(int first, int last) {
+    const int count = last - first;
+    for (int t = 0; t < count; ++t) {
+      const int i = rows_[first + t];
+      gatherIndex_[t] = denseIndex_[i];
+      gatherWeight_[t] = weights_[i];
+    }
+    const int d0 = gatherIndex_[0];
+    const bool consecutive = gatherIndex_[count - 1] - d0 == count - 1 &&
+                             std::is_sorted(gatherIndex_.begin(), gatherIndex_.begin() + count);
+    const double* w = gatherWeight_.data();
+    for (int b = 0; b < count; ++b) {
+      const double c = column_[rows_[first + b]];
+      if (consecutive) {
+        double* row = dense_ + long(d0 + b) * lay_.capacity + d0;
+        for (int a = 0; a <= b; ++a) row[a] -= w[a] * c;
+      } else {
+        for (int a = 0; a <= b; ++a) denseAt(gatherIndex_[a], gatherIndex_[b]) -= w[a] * c;
       }
     }
   }
@@ -287,7 +311,8 @@ class Factorizer {
   double* entries_;
   double* dense_;
   std::vector<double> diagonal_, column_, weights_, partners_, seconds_;
-  std::vector<int> denseIndex_;
+  std::vector<int> denseIndex_, gatherIndex_;
+  std::vector<double> gatherWeight_;
   std::vector<char> done_;
   std::vector<int> pending_;
   int denseCount_ = 0, steps_ = 0, negative_ = 0, twoByTwo_ = 0;
