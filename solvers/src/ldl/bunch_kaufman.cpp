@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 namespace pemo::solvers::ldl {
 
@@ -11,10 +12,16 @@ namespace {
 // Bunch and Kaufman's constant: it bounds the element growth of either pivot size alike.
 const double kAlpha = (1.0 + std::sqrt(17.0)) / 8.0;
 
+// Swaps rows and columns r < s of the symmetric matrix held by its lower triangle: the parts
+// of the two rows left of r, of column r and row s between them, the diagonal, and of the two
+// columns below s; (s, r) stays.
 void swapSymmetric(double* F, int m, int ld, int r, int s, int* perm) {
   if (r == s) return;
-  for (int j = 0; j < m; ++j) std::swap(F[long(r) * ld + j], F[long(s) * ld + j]);
-  for (int i = 0; i < m; ++i) std::swap(F[long(i) * ld + r], F[long(i) * ld + s]);
+  auto at = [F, ld](int i, int j) -> double& { return F[long(i) * ld + j]; };
+  for (int j = 0; j < r; ++j) std::swap(at(r, j), at(s, j));
+  for (int j = r + 1; j < s; ++j) std::swap(at(j, r), at(s, j));
+  std::swap(at(r, r), at(s, s));
+  for (int i = s + 1; i < m; ++i) std::swap(at(i, r), at(i, s));
   std::swap(perm[r], perm[s]);
 }
 
@@ -23,6 +30,8 @@ void swapSymmetric(double* F, int m, int ld, int r, int s, int* perm) {
 DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
   DenseCount count;
   auto at = [F, ld](int i, int j) -> double& { return F[long(i) * ld + j]; };
+  // The pivot columns, copied so that the updates of the rows below read them contiguously.
+  std::vector<double> first(static_cast<std::size_t>(m)), second(static_cast<std::size_t>(m));
   int k = 0;
   while (k < m) {
     const double akk = std::abs(at(k, k));
@@ -42,10 +51,10 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
     }
     int size = 1;
     if (akk < kAlpha * colmax) {
+      // Row imax of the active part: left of the diagonal in the row, right of it down the column.
       double rowmax = 0;
-      for (int j = k; j < m; ++j) {
-        if (j != imax) rowmax = std::max(rowmax, std::abs(at(imax, j)));
-      }
+      for (int j = k; j < imax; ++j) rowmax = std::max(rowmax, std::abs(at(imax, j)));
+      for (int i = imax + 1; i < m; ++i) rowmax = std::max(rowmax, std::abs(at(i, imax)));
       if (akk * rowmax >= kAlpha * colmax * colmax) {
         // the 1 x 1 pivot at k is stable after all
       } else if (std::abs(at(imax, imax)) >= kAlpha * rowmax) {
@@ -59,16 +68,15 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
       const double d = at(k, k);
       kind[k] = 1;
       if (d < 0) ++count.negative;
-      // Column k read as row k (both triangles are kept, and row k is not written until the
-      // next pivot): contiguous, so the update vectorizes.
-      const double* rowK = &at(k, 0);
+      double* c = first.data();
+      for (int i = k + 1; i < m; ++i) c[i] = at(i, k);
       for (int i = k + 1; i < m; ++i) {
-        const double f = at(i, k) / d;
+        const double f = c[i] / d;
         if (f == 0) continue;
-        double* rowI = &at(i, 0);
-        for (int j = k + 1; j < m; ++j) rowI[j] -= f * rowK[j];
+        double* row = &at(i, 0);
+        for (int j = k + 1; j <= i; ++j) row[j] -= f * c[j];
       }
-      for (int i = k + 1; i < m; ++i) at(i, k) /= d;
+      for (int i = k + 1; i < m; ++i) at(i, k) = c[i] / d;
       ++k;
       continue;
     }
@@ -78,26 +86,27 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
     kind[k + 1] = 0;
     ++count.twoByTwo;
     count.negative += det < 0 ? 1 : (a < 0 ? 2 : 0);
-    const double* rowK = &at(k, 0);
-    const double* rowK1 = &at(k + 1, 0);
+    double* c0 = first.data();
+    double* c1 = second.data();
     for (int i = k + 2; i < m; ++i) {
-      const double ci = at(i, k), di = at(i, k + 1);
-      const double li = (c * ci - b * di) / det;
-      const double mi = (a * di - b * ci) / det;
-      if (li == 0 && mi == 0) continue;
-      double* rowI = &at(i, 0);
-      for (int j = k + 2; j < m; ++j) rowI[j] -= li * rowK[j] + mi * rowK1[j];
+      c0[i] = at(i, k);
+      c1[i] = at(i, k + 1);
     }
     for (int i = k + 2; i < m; ++i) {
-      const double ci = at(i, k), di = at(i, k + 1);
-      at(i, k) = (c * ci - b * di) / det;
-      at(i, k + 1) = (a * di - b * ci) / det;
+      const double li = (c * c0[i] - b * c1[i]) / det;
+      const double mi = (a * c1[i] - b * c0[i]) / det;
+      if (li == 0 && mi == 0) continue;
+      double* row = &at(i, 0);
+      for (int j = k + 2; j <= i; ++j) row[j] -= li * c0[j] + mi * c1[j];
+    }
+    for (int i = k + 2; i < m; ++i) {
+      at(i, k) = (c * c0[i] - b * c1[i]) / det;
+      at(i, k + 1) = (a * c1[i] - b * c0[i]) / det;
     }
     k += 2;
   }
   return count;
 }
-
 void bunchKaufmanSolve(const double* F, int m, int ld, const int* kind, double* x) {
   auto at = [F, ld](int i, int j) { return F[long(i) * ld + j]; };
   for (int k = 0; k < m; ++k) {

@@ -10,7 +10,8 @@ struct DenseCount {
 };
 
 /// Bunch-Kaufman factorization P F Pᵀ = L D Lᵀ of the symmetric m x m matrix F (row-major with
-/// leading dimension ld, both triangles set), in place: L below the diagonal, D's 1 x 1 pivots
+/// leading dimension ld, held by its lower triangle; the upper one is neither read nor
+/// written), in place: L below the diagonal, D's 1 x 1 pivots
 /// on it, a 2 x 2 pivot at (k, k + 1) as F[k][k], F[k+1][k], F[k+1][k+1]. kind[k] is 1 for a
 /// 1 x 1 pivot, 2 and 0 for the first and second row of a 2 x 2 one, -1 for a zero pivot (a
 /// column that is exactly zero); perm[k] is the row of F that ended up at k, and starts as the

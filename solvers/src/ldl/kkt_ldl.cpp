@@ -264,9 +264,6 @@ class Factorizer {
 
   FactorInfo finish() {
     const int m = denseCount_, ld = lay_.capacity;
-    for (int i = 0; i < m; ++i) {
-      for (int j = 0; j < i; ++j) dense_[long(j) * ld + i] = dense_[long(i) * ld + j];
-    }
     int* kind = ints_ + lay_.denseKind();
     const DenseCount dc = bunchKaufman(dense_, m, ld, kind, ints_ + lay_.denseRow());
     ints_[kN] = n_;
