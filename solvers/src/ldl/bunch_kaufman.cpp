@@ -107,6 +107,7 @@ DenseCount bunchKaufman(double* F, int m, int ld, int* kind, int* perm) {
   }
   return count;
 }
+
 void bunchKaufmanSolve(const double* F, int m, int ld, const int* kind, double* x) {
   auto at = [F, ld](int i, int j) { return F[long(i) * ld + j]; };
   for (int k = 0; k < m; ++k) {
