@@ -171,7 +171,11 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,
     record.tolerance = tighter.tolerance;
     record.before = result.optimality.failure();
     evaluator.restartFrom(result.x);
-    const DualStart again{result.constraintMultipliers, result.boundMultipliers};
+    // A backend without multipliers of its own (NLopt) continues from the certificate's.
+    const bool own = result.constraintMultipliers.size() > 0;
+    const Optimality& kkt = result.optimality;
+    const DualStart again{own ? result.constraintMultipliers : kkt.constraintMultipliers,
+                          own ? result.boundMultipliers : kkt.boundMultipliers};
     SolveResult next;
     next.solver = name_;
     next.x = result.x;

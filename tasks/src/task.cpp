@@ -113,11 +113,15 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     // A round restarts from the previous solution; with its multipliers too (a backend that
     // reports them), an interior-point backend need not find its way back from the central
     // path. The variables are the same every round, so the bound multipliers carry over as is.
+    // A backend without multipliers of its own (NLopt) gets the certificate's.
     solvers::DualStart dual;
-    if (previous && result.solve.constraintMultipliers.size() > 0) {
-      dual.constraintMultipliers =
-          problem.multipliersFrom(*previous, result.solve.constraintMultipliers);
-      dual.boundMultipliers = result.solve.boundMultipliers;
+    const solvers::SolveResult& last = result.solve;
+    const bool own = last.constraintMultipliers.size() > 0;
+    const Eigen::VectorXd& lambda =
+        own ? last.constraintMultipliers : last.optimality.constraintMultipliers;
+    if (previous && lambda.size() > 0) {
+      dual.constraintMultipliers = problem.multipliersFrom(*previous, lambda);
+      dual.boundMultipliers = own ? last.boundMultipliers : last.optimality.boundMultipliers;
     }
     // Set-up, every round and its verification share one wall-time budget.
     solvers::SolverOptions roundOptions = options;

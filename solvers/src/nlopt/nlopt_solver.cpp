@@ -13,7 +13,9 @@
 #include "constraint_rows.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/evaluator.hpp"
+#include "pemo/solvers/optimality.hpp"
 #include "row_screen.hpp"
+#include "variable_map.hpp"
 
 namespace pemo::solvers::detail {
 
@@ -29,19 +31,30 @@ const std::vector<OptionInfo> kStoppingOptions = {
     {"nlopt.maxeval", "integer", "max_iterations", "objective evaluations before stopping"},
 };
 
-// pemo's own option of its NLopt backends (RowScreen says what it does). SLSQP screens by
-// default: its subproblem is dense in the rows, and from a point that a joining row finds
-// infeasible it steps back along the linearized rows. MMA and CCSAQ, continued from such a point
-// (inside the hole of the shared test annulus_lower_side), stopped at a non-KKT point, so they
-// carry every row unless told otherwise.
+// pemo's own options of its NLopt backends. Screening (RowScreen says what it does): SLSQP
+// screens by default: its subproblem is dense in the rows, and from a point that a joining row
+// finds infeasible it steps back along the linearized rows. MMA and CCSAQ, continued from such a
+// point (inside the hole of the shared test annulus_lower_side), stopped at a non-KKT point, so
+// they carry every row unless told otherwise. Preconditioning (VariableMap says what it does)
+// gives SLSQP's BFGS matrix the curvature it otherwise has to learn; MMA and CCSAQ keep no such
+// matrix, so it is off for them.
 constexpr const char* kScreenMarginKey = "screen_margin";
-constexpr double kSlsqpScreenMargin = 0.5;
-OptionInfo screenOption(double margin) {
-  std::ostringstream text;
-  text << margin;
-  return {"nlopt.screen_margin", "number", text.str(),
-          "carry a two-sided row once it is within this fraction of its half width of a bound; "
-          "check the others after the run (0 = carry every row)"};
+constexpr const char* kPreconditionKey = "precondition";
+struct PemoDefaults {
+  double screenMargin;
+  bool precondition;
+};
+constexpr PemoDefaults kSlsqpDefaults{0.5, true};
+constexpr PemoDefaults kCcsaDefaults{0.0, false};
+std::vector<OptionInfo> pemoOptions(const PemoDefaults& defaults) {
+  std::ostringstream margin;
+  margin << defaults.screenMargin;
+  return {{"nlopt.screen_margin", "number", margin.str(),
+           "carry a two-sided row once it is within this fraction of its half width of a bound; "
+           "check the others after the run (0 = carry every row)"},
+          {"nlopt.precondition", "integer", defaults.precondition ? "1" : "0",
+           "1: run in variables scaled by the Lagrangian Hessian at each run's start, when the "
+           "problem has one; 0: in the problem's own"}};
 }
 
 // Parameters MMA and CCSAQ read through nlopt_set_param (NLopt 2.7).
@@ -91,33 +104,55 @@ SolveStatus mapStatus(nlopt_result code) {
 
 struct ObjectiveData {
   Evaluator* evaluator;
+  const VariableMap* map;
   nlopt_opt opt;
+  Eigen::VectorXd x, gradient;
   int evaluations = 0;
 };
 
 // NLopt has no iteration callback, so every objective evaluation counts as one iteration.
-double objectiveCallback(unsigned, const double* x, double* grad, void* data) {
+double objectiveCallback(unsigned, const double* y, double* grad, void* data) {
   auto& d = *static_cast<ObjectiveData*>(data);
+  d.map->toX(y, d.x);
   double f = HUGE_VAL;
-  const bool ok = d.evaluator->objective(x, f) &&
-                  (grad == nullptr || d.evaluator->gradient(x, grad)) &&
+  const bool ok = d.evaluator->objective(d.x.data(), f) &&
+                  (grad == nullptr || d.evaluator->gradient(d.x.data(), d.gradient.data())) &&
                   d.evaluator->iterationDone(++d.evaluations);
   if (!ok) nlopt_force_stop(d.opt);
+  if (ok && grad != nullptr) d.map->gradientToY(d.gradient, grad);
   return f;
+}
+
+// Multipliers for the Hessian at the start of the next run: least squares (pemo's
+// certificate's) on the rows and bounds at or beyond a bound at x; empty when x cannot be
+// evaluated. When the bounds take the whole gradient (a time-optimal run that stopped with t_f
+// at its lower bound and the torque rows violated), the fit is redone on the rows alone: what
+// matters for the curvature is what the rows would have to carry.
+Eigen::VectorXd multipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x, double active) {
+  KktPoint point;
+  if (!evaluator.finalPoint(x, point)) return {};
+  OptimalityTolerances tolerances;
+  tolerances.active = active;
+  Eigen::VectorXd lambda = checkLeastSquares(point, tolerances).constraintMultipliers;
+  if (lambda.size() == 0 || !lambda.isZero(0.0)) return lambda;
+  point.xLower.setConstant(-HUGE_VAL);
+  point.xUpper.setConstant(HUGE_VAL);
+  return checkLeastSquares(point, tolerances).constraintMultipliers;
 }
 
 using OptPtr = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
 
 class NloptSolver final : public Solver {
  public:
-  NloptSolver(std::string name, nlopt_algorithm algorithm, bool equalities, double screenMargin,
-              std::vector<OptionInfo> params)
+  NloptSolver(std::string name, nlopt_algorithm algorithm, bool equalities,
+              const PemoDefaults& defaults, std::vector<OptionInfo> params)
       : Solver(std::move(name)),
         algorithm_(algorithm),
         equalities_(equalities),
-        screenMargin_(screenMargin),
+        defaults_(defaults),
         params_(std::move(params)) {
-    params_.insert(params_.begin(), screenOption(screenMargin));
+    const std::vector<OptionInfo> own = pemoOptions(defaults);
+    params_.insert(params_.begin(), own.begin(), own.end());
   }
 
  private:
@@ -151,11 +186,20 @@ class NloptSolver final : public Solver {
     if (key == kScreenMarginKey && !(v >= 0.0 && v <= 1.0)) {
       throw InputError("solver option 'nlopt." + key + "': '" + value + "' is not in [0, 1]");
     }
+    if (key == kPreconditionKey && v != 0.0 && v != 1.0) {
+      throw InputError("solver option 'nlopt." + key + "': '" + value + "' is not 0 or 1");
+    }
   }
 
   double screenMargin(const SolverOptions& options) const {
     const std::string* margin = options.backendOption(options::kNloptPrefix, kScreenMarginKey);
-    return margin == nullptr ? screenMargin_ : parseNumber(kScreenMarginKey, *margin, false);
+    return margin == nullptr ? defaults_.screenMargin
+                             : parseNumber(kScreenMarginKey, *margin, false);
+  }
+
+  bool precondition(const SolverOptions& options) const {
+    const std::string* on = options.backendOption(options::kNloptPrefix, kPreconditionKey);
+    return on == nullptr ? defaults_.precondition : parseNumber(kPreconditionKey, *on, true) != 0.0;
   }
 
   void apply(nlopt_opt opt, const SolverOptions& options) const {
@@ -183,7 +227,7 @@ class NloptSolver final : public Solver {
         nlopt_set_stopval(opt, v);
       else if (key == "maxeval")
         nlopt_set_maxeval(opt, static_cast<int>(v));
-      else if (key == kScreenMarginKey)
+      else if (key == kScreenMarginKey || key == kPreconditionKey)
         continue;  // read by doSolve
       else
         nlopt_set_param(opt, key.c_str(), v);
@@ -192,19 +236,22 @@ class NloptSolver final : public Solver {
 
   // One NLopt run from x (overwritten with its final point) on the rows `keep` marks.
   nlopt_result optimize(Evaluator& evaluator, const SolverOptions& options,
-                        const std::vector<char>& keep, Eigen::VectorXd& x, ObjectiveData& objective,
-                        std::string& message) const {
+                        const std::vector<char>& keep, const VariableMap& map, Eigen::VectorXd& x,
+                        ObjectiveData& objective, std::string& message) const {
     const int n = evaluator.numVariables();
     OptPtr opt(nlopt_create(algorithm_, static_cast<unsigned>(n)), &nlopt_destroy);
     if (!opt) throw SolverError(name() + ": nlopt_create failed");
     objective.opt = opt.get();
-    ConstraintRows inequalities(evaluator, false, keep);
-    ConstraintRows equalities(evaluator, true, keep);
+    objective.map = &map;
+    ConstraintRows inequalities(evaluator, false, keep, map);
+    ConstraintRows equalities(evaluator, true, keep, map);
     inequalities.setOptimizer(opt.get());
     equalities.setOptimizer(opt.get());
 
-    nlopt_set_lower_bounds(opt.get(), evaluator.variableLower().data());
-    nlopt_set_upper_bounds(opt.get(), evaluator.variableUpper().data());
+    if (map.identity()) {
+      nlopt_set_lower_bounds(opt.get(), evaluator.variableLower().data());
+      nlopt_set_upper_bounds(opt.get(), evaluator.variableUpper().data());
+    }
     nlopt_set_min_objective(opt.get(), objectiveCallback, &objective);
     const std::vector<double> ineqTol(inequalities.size(), options.constraintTolerance);
     const std::vector<double> eqTol(equalities.size(), options.constraintTolerance);
@@ -220,35 +267,62 @@ class NloptSolver final : public Solver {
     // Runs after the first share one evaluation budget.
     nlopt_set_maxeval(opt.get(), std::max(1, nlopt_get_maxeval(opt.get()) - objective.evaluations));
     double f = 0.0;
-    const nlopt_result code = nlopt_optimize(opt.get(), x.data(), &f);
+    Eigen::VectorXd y(n);
+    map.toY(x, y.data());
+    const nlopt_result code = nlopt_optimize(opt.get(), y.data(), &f);
+    map.toX(y.data(), x);
     message = nlopt_result_to_string(code);
     if (const char* detail = nlopt_get_errmsg(opt.get())) message += std::string(": ") + detail;
     return code;
   }
 
-  // NLopt has no API for multipliers, neither to read them nor to start from them.
-  void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart&,
+  // NLopt has no API for multipliers, neither to read them nor to start from them; a dual
+  // start only weights the Hessian of the first run's VariableMap.
+  void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
                SolveResult& result) override {
     // NLopt rejects a start outside the bounds; the nearest point inside is what a user means.
     const Eigen::VectorXd x0 = evaluator.initialGuess()
                                    .cwiseMax(evaluator.variableLower())
                                    .cwiseMin(evaluator.variableUpper());
+    const int n = evaluator.numVariables();
     Eigen::VectorXd x = x0;
-    ObjectiveData objective{&evaluator, nullptr};
+    ObjectiveData objective{&evaluator, nullptr, nullptr, Eigen::VectorXd(n), Eigen::VectorXd(n)};
     RowScreen screen(evaluator, screenMargin(options));
     std::vector<char> keep = screen.start(x0.data());
     const auto outOfBudget = [](nlopt_result c) {
       return c == NLOPT_MAXEVAL_REACHED || c == NLOPT_MAXTIME_REACHED;
     };
+    const bool scaled = precondition(options);
+    VariableMap map(n);
+    Eigen::VectorXd lambda = dual.constraintMultipliers;
+    // One run from x; a run in scaled variables that fails (the Newton-sized first step of a
+    // strongly non-convex cost can leave the region where the rows' linearization holds) is
+    // repeated from the same point in the problem's own variables.
+    const auto run = [&] {
+      map.reset();
+      if (scaled && !map.build(evaluator, x, lambda)) return NLOPT_FORCED_STOP;
+      const Eigen::VectorXd from = x;
+      nlopt_result c = optimize(evaluator, options, keep, map, x, objective, result.backendMessage);
+      if (c < 0 && c != NLOPT_FORCED_STOP && !map.identity()) {
+        map.reset();
+        x = from;
+        c = optimize(evaluator, options, keep, map, x, objective, result.backendMessage);
+      }
+      return c;
+    };
     nlopt_result code;
-    do {
-      code = optimize(evaluator, options, keep, x, objective, result.backendMessage);
-    } while (code > 0 && !outOfBudget(code) && screen.extend(x.data(), keep));
+    for (;;) {
+      code = run();
+      if (!(code > 0 && !outOfBudget(code) && screen.extend(x.data(), keep, !map.identity())))
+        break;
+      if (scaled) lambda = multipliersAt(evaluator, x, options.constraintTolerance);
+    }
     if (evaluator.stopReason() == StopReason::None && !outOfBudget(code) &&
         screen.shouldRetry(x.data(), options.constraintTolerance)) {
       keep.assign(keep.size(), 1);
       x = x0;
-      code = optimize(evaluator, options, keep, x, objective, result.backendMessage);
+      lambda = dual.constraintMultipliers;
+      code = run();
     }
     result.backendCode = static_cast<int>(code);
     result.status = mapStatus(code);
@@ -258,23 +332,23 @@ class NloptSolver final : public Solver {
 
   nlopt_algorithm algorithm_;
   bool equalities_;
-  double screenMargin_;
+  PemoDefaults defaults_;
   std::vector<OptionInfo> params_;
 };
 
 }  // namespace
 
 std::unique_ptr<Solver> makeSlsqpSolver() {
-  return std::make_unique<NloptSolver>("slsqp", NLOPT_LD_SLSQP, true, kSlsqpScreenMargin,
+  return std::make_unique<NloptSolver>("slsqp", NLOPT_LD_SLSQP, true, kSlsqpDefaults,
                                        std::vector<OptionInfo>{});
 }
 
 std::unique_ptr<Solver> makeMmaSolver() {
-  return std::make_unique<NloptSolver>("mma", NLOPT_LD_MMA, false, 0.0, kCcsaParams);
+  return std::make_unique<NloptSolver>("mma", NLOPT_LD_MMA, false, kCcsaDefaults, kCcsaParams);
 }
 
 std::unique_ptr<Solver> makeCcsaqSolver() {
-  return std::make_unique<NloptSolver>("ccsaq", NLOPT_LD_CCSAQ, false, 0.0, kCcsaParams);
+  return std::make_unique<NloptSolver>("ccsaq", NLOPT_LD_CCSAQ, false, kCcsaDefaults, kCcsaParams);
 }
 
 }  // namespace pemo::solvers::detail

@@ -1,5 +1,6 @@
 #include "row_screen.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pemo::solvers::detail {
@@ -11,40 +12,53 @@ constexpr int kMaxRounds = 3;
 }  // namespace
 
 RowScreen::RowScreen(Evaluator& evaluator, double margin)
-    : evaluator_(evaluator), margin_(margin), c_(evaluator.numConstraints()) {}
+    : evaluator_(evaluator),
+      margin_(margin),
+      m_(evaluator.numConstraints()),
+      values_(evaluator.numConstraints() + evaluator.numVariables()),
+      lower_(values_.size()),
+      upper_(values_.size()) {
+  lower_ << evaluator.constraintLower(), evaluator.variableLower();
+  upper_ << evaluator.constraintUpper(), evaluator.variableUpper();
+}
+
+bool RowScreen::evaluate(const double* x) {
+  const int n = evaluator_.numVariables();
+  std::copy(x, x + n, values_.data() + m_);
+  return m_ == 0 || evaluator_.constraints(x, values_.data());
+}
 
 bool RowScreen::screened(int row) const {
-  const double lower = evaluator_.constraintLower()[row];
-  const double upper = evaluator_.constraintUpper()[row];
-  return margin_ > 0.0 && std::isfinite(lower) && std::isfinite(upper) && lower < upper;
+  return margin_ > 0.0 && std::isfinite(lower_[row]) && std::isfinite(upper_[row]) &&
+         lower_[row] < upper_[row];
 }
 
 bool RowScreen::near(int row) const {
-  const double lower = evaluator_.constraintLower()[row];
-  const double upper = evaluator_.constraintUpper()[row];
-  const double halfWidth = 0.5 * (upper - lower);
-  return !(std::fabs(c_[row] - 0.5 * (upper + lower)) <= (1.0 - margin_) * halfWidth);
+  const double halfWidth = 0.5 * (upper_[row] - lower_[row]);
+  return !(std::fabs(values_[row] - 0.5 * (upper_[row] + lower_[row])) <=
+           (1.0 - margin_) * halfWidth);
 }
 
 std::vector<char> RowScreen::start(const double* x) {
-  const int m = evaluator_.numConstraints();
-  std::vector<char> keep(static_cast<std::size_t>(m), 1);
-  if (m == 0 || !evaluator_.constraints(x, c_.data())) return keep;
-  for (int j = 0; j < m; ++j) {
+  const auto rows = static_cast<int>(values_.size());
+  std::vector<char> keep(static_cast<std::size_t>(rows), 1);
+  if (!evaluate(x)) return keep;
+  for (int j = 0; j < rows; ++j) {
     keep[std::size_t(j)] = !screened(j) || near(j);
     leftOut_ = leftOut_ || !keep[std::size_t(j)];
   }
   return keep;
 }
 
-bool RowScreen::extend(const double* x, std::vector<char>& keep) {
-  const int m = evaluator_.numConstraints();
+bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarried) {
+  const auto rows = static_cast<int>(values_.size());
   bool added = false;
-  const bool evaluated = m > 0 && evaluator_.constraints(x, c_.data());
-  for (int j = 0; j < m; ++j) {
+  const bool evaluated = evaluate(x);
+  for (int j = 0; j < rows; ++j) {
     if (keep[std::size_t(j)] || (evaluated && !near(j))) continue;
     keep[std::size_t(j)] = 1;
-    added = true;
+    // A bound NLopt enforced itself needs no further run; it is kept for a run that carries it.
+    added = added || j < m_ || boundsCarried;
   }
   if (added && ++rounds_ >= kMaxRounds) keep.assign(keep.size(), 1);
   return added;
@@ -53,11 +67,9 @@ bool RowScreen::extend(const double* x, std::vector<char>& keep) {
 bool RowScreen::shouldRetry(const double* x, double tolerance) {
   if (!leftOut_) return false;
   leftOut_ = false;  // the retry carries every row
-  if (!evaluator_.constraints(x, c_.data())) return true;
-  const Eigen::VectorXd& lower = evaluator_.constraintLower();
-  const Eigen::VectorXd& upper = evaluator_.constraintUpper();
-  for (int j = 0; j < evaluator_.numConstraints(); ++j) {
-    if (!(c_[j] >= lower[j] - tolerance && c_[j] <= upper[j] + tolerance)) return true;
+  if (!evaluate(x)) return true;
+  for (Eigen::Index j = 0; j < values_.size(); ++j) {
+    if (!(values_[j] >= lower_[j] - tolerance && values_[j] <= upper_[j] + tolerance)) return true;
   }
   return false;
 }

@@ -27,20 +27,24 @@ class RowScreen {
   std::vector<char> start(const double* x);
 
   /// Adds the rows that x brings within the margin (all of them when c(x) cannot be evaluated);
-  /// false when there are none. After a few rounds every row is carried, so a loop over it ends.
-  bool extend(const double* x, std::vector<char>& keep);
+  /// false when there are none among the rows of c, or among the variable bounds when the run
+  /// carried them as rows (boundsCarried). After a few rounds every row is carried, so a loop
+  /// over it ends.
+  bool extend(const double* x, std::vector<char>& keep, bool boundsCarried);
 
   /// True when rows were left out and x violates a row by more than `tolerance` (or c(x) cannot
   /// be evaluated): the solve should start again from x0 with every row carried.
   bool shouldRetry(const double* x, double tolerance);
 
  private:
+  bool evaluate(const double* x);  // values_ at x; false when c(x) cannot be evaluated
   bool screened(int row) const;
   bool near(int row) const;
 
   Evaluator& evaluator_;
   double margin_;
-  Eigen::VectorXd c_;
+  int m_;
+  Eigen::VectorXd values_, lower_, upper_;  // rows of c, then the variables
   int rounds_ = 0;
   bool leftOut_ = false;
 };
