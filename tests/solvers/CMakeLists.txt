@@ -10,6 +10,7 @@ pemo_add_gtest(test_solvers
           test_solvers_multipliers.cpp
           test_solvers_ipopt_defaults.cpp
           test_solvers_row_screen.cpp
+          test_solvers_precondition.cpp
           test_solvers_optimality.cpp
   LIBS pemo::solvers pemo_ipopt_clock Threads::Threads)
 

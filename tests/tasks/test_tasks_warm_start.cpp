@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/registry.hpp"
 #include "pemo/tasks/point_to_point.hpp"
+#include "pemo/tasks/task.hpp"
 #include "task_fixtures.hpp"
 
 namespace {
@@ -92,6 +96,33 @@ TEST(TasksWarmStart, IpoptFromItsOwnSolutionAndMultipliersTakesFarFewerIteration
       << "cold " << first.iterations << ", from x alone " << restarted.iterations << ", warm "
       << second.iterations;
   EXPECT_LE(4 * second.iterations, restarted.iterations);
+}
+
+}  // namespace
+
+namespace {
+
+pemo::tasks::TaskResult solveSlsqp(const std::string& example, const char* precondition) {
+  auto task = pemo::test::exampleTask(example, {"solver.backend=slsqp"});
+  task.spec.solverOptions.backendOptions["nlopt.precondition"] = precondition;
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  return pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+}
+
+// SLSQP's runs start from the Lagrangian Hessian at their start point, weighted with the
+// least-squares multipliers of the previous run, restart or refinement round: on the paper's
+// joint_load it must end at the optimum the unscaled runs reach, verified and certified, and
+// far sooner (measured: 8 against 227 evaluations).
+TEST(TasksWarmStart, SlsqpInScaledVariablesEndsAtTheUnscaledCertifiedOptimumSooner) {
+  const auto plain = solveSlsqp("humanoid_arm/joint_load.yaml", "0");
+  const auto scaled = solveSlsqp("humanoid_arm/joint_load.yaml", "1");
+  ASSERT_TRUE(plain.success(1e-6)) << plain.solve.message;
+  ASSERT_TRUE(scaled.success(1e-6)) << scaled.solve.message;
+  EXPECT_TRUE(scaled.solve.optimality.certified);
+  EXPECT_NEAR(scaled.cost, plain.cost, 1e-6 * plain.cost);
+  EXPECT_LE(4 * scaled.iterations, plain.iterations)
+      << "scaled " << scaled.iterations << ", plain " << plain.iterations;
 }
 
 }  // namespace

@@ -1,0 +1,116 @@
+// SLSQP runs in variables scaled by the Lagrangian Hessian at each run's start
+// (nlopt.precondition): on an ill-conditioned problem it must end at the same certified optimum
+// as in the problem's own variables, in far fewer evaluations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/QR>
+
+#include "pemo/core/error.hpp"
+#include "pemo/solvers/registry.hpp"
+#include "solvers_test_problems.hpp"
+
+namespace pemo::solvers {
+namespace {
+
+constexpr int kN = 20;
+
+// f = ½ (x - 3)ᵀ A (x - 3) + Σ x_i⁴ / 10⁵ with A = Q diag(10^-4 ... 10^2) Qᵀ (Q a fixed rotation)
+// from x = 0, x_i in [-10, 2] (active at the optimum for some i), one row Σ x_i in [-100, 5]
+// that is active and rows x_i - x_{i+1} in [-50, 50] that stay inactive:
+// the curvature spans six decades and the quartic term makes it change along the way.
+test::ProblemSpec illConditioned() {
+  Eigen::MatrixXd seed(kN, kN);
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j) seed(i, j) = std::sin(1.0 + i + 7.0 * j);
+  const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(seed).householderQ();
+  Eigen::VectorXd eigenvalues(kN);
+  for (int i = 0; i < kN; ++i) eigenvalues[i] = std::pow(10.0, -4.0 + 6.0 * i / (kN - 1));
+  const Eigen::MatrixXd A = Q * eigenvalues.asDiagonal() * Q.transpose();
+  test::ProblemSpec s;
+  s.n = kN;
+  s.m = kN;
+  s.xLower = Eigen::VectorXd::Constant(kN, -10);
+  s.xUpper = Eigen::VectorXd::Constant(kN, 2);
+  s.cLower = Eigen::VectorXd::Constant(kN, -50);
+  s.cUpper = Eigen::VectorXd::Constant(kN, 50);
+  s.cLower[0] = -100;
+  s.cUpper[0] = 5;
+  s.x0 = Eigen::VectorXd::Zero(kN);
+  for (int i = 0; i < kN; ++i) s.jacobian.push_back({0, i});
+  for (int k = 1; k < kN; ++k) {
+    s.jacobian.push_back({k, k - 1});
+    s.jacobian.push_back({k, k});
+  }
+  s.values = [A](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    const Eigen::VectorXd d = x.array() - 3.0;
+    f = 0.5 * d.dot(A * d) + x.array().pow(4).sum() * 1e-5;
+    c[0] = x.sum();
+    for (int k = 1; k < kN; ++k) c[k] = x[k - 1] - x[k];
+  };
+  s.derivatives = [A](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                      Eigen::Ref<Eigen::VectorXd> jac) {
+    g = A * (x.array() - 3.0).matrix() + (x.array().pow(3) * 4e-5).matrix();
+    for (int i = 0; i < kN; ++i) jac[i] = 1;
+    for (int k = 1; k < kN; ++k) {
+      jac[kN + 2 * k - 2] = 1;
+      jac[kN + 2 * k - 1] = -1;
+    }
+  };
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j <= i; ++j) s.hessian.push_back({i, j});
+  s.hessianValues = [A](const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd&,
+                        Eigen::Ref<Eigen::VectorXd> values) {
+    Eigen::Index k = 0;
+    for (int i = 0; i < kN; ++i)
+      for (int j = 0; j <= i; ++j)
+        values[k++] = objFactor * (A(i, j) + (i == j ? 1.2e-4 * x[i] * x[i] : 0.0));
+  };
+  return s;
+}
+
+SolveResult solveWith(const char* precondition, bool hessian) {
+  test::SpecProblem problem(illConditioned());
+  problem.useHessian = hessian;
+  SolverOptions options;
+  options.backendOptions["nlopt.precondition"] = precondition;
+  return makeSolver("slsqp")->solve(problem, options);
+}
+
+TEST(SolversSlsqpPrecondition, ReachesTheSameCertifiedOptimumInFewerEvaluations) {
+  const SolveResult plain = solveWith("0", true);
+  const SolveResult scaled = solveWith("1", true);
+  ASSERT_TRUE(plain.success()) << toString(plain.status) << " " << plain.message;
+  ASSERT_TRUE(scaled.success()) << toString(scaled.status) << " " << scaled.message;
+  EXPECT_TRUE(scaled.optimality.certified);
+  EXPECT_EQ(scaled.optimality.activeRows, 1);  // the sum
+  EXPECT_GE(scaled.optimality.activeBounds, 1);
+  EXPECT_NEAR(scaled.objective, plain.objective, 1e-6 * std::abs(plain.objective));
+  EXPECT_LT((scaled.x - plain.x).lpNorm<Eigen::Infinity>(), 1e-4);
+  EXPECT_LE(scaled.maxViolation, 1e-6);
+  // The identity start costs BFGS dozens of steps here; the scaled start a few.
+  EXPECT_LT(2 * scaled.iterations, plain.iterations)
+      << "scaled " << scaled.iterations << ", plain " << plain.iterations;
+}
+
+TEST(SolversSlsqpPrecondition, WithoutAHessianTheRunIsTheUnscaledOne) {
+  const SolveResult plain = solveWith("0", false);
+  const SolveResult scaled = solveWith("1", false);
+  ASSERT_TRUE(scaled.success()) << toString(scaled.status) << " " << scaled.message;
+  EXPECT_EQ(scaled.iterations, plain.iterations);
+  EXPECT_EQ(scaled.x, plain.x);
+}
+
+TEST(SolversSlsqpPrecondition, OnlyZeroOrOneIsAccepted) {
+  for (const char* value : {"2", "-1", "0.5", "yes"}) {
+    test::SpecProblem problem(illConditioned());
+    SolverOptions options;
+    options.backendOptions["nlopt.precondition"] = value;
+    EXPECT_THROW(makeSolver("slsqp")->solve(problem, options), InputError) << value;
+  }
+}
+
+}  // namespace
+}  // namespace pemo::solvers
