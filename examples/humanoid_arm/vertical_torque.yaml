@@ -23,5 +23,6 @@ solver:
   backend: slsqp
   # For `--solver ipopt`: Ipopt's L-BFGS rather than the exact Hessian (the default): measured,
   # it reaches the same optimum in fewer iterations here (docs/benchmarks.md, Exact Hessian).
-  # Maximizing a square makes the Lagrangian indefinite. SLSQP ignores it.
+  # Maximizing a square makes the Lagrangian indefinite. SLSQP then runs unscaled (with `exact`
+  # it scales its variables by that Hessian: fewer evaluations, not less time, docs/benchmarks.md).
   hessian: limited_memory

@@ -17,7 +17,9 @@ namespace pemo::solvers::detail {
 /// A row still left out at the end lies strictly inside its range, so its
 /// multiplier is zero and the final point is a KKT point of the full problem too. A run that
 /// ends infeasible after rows joined (SLSQP can stop on ftol there) is not the answer: the solve
-/// then starts again from x0 with every row (shouldRetry).
+/// then starts again from x0 with every row (shouldRetry). Rows are numbered: the m rows of c,
+/// then the n variable bounds, which are rows only in a run whose VariableMap is not the
+/// identity (ConstraintRows); in the others NLopt enforces them itself.
 class RowScreen {
  public:
   /// margin in (0, 1]; 0 switches screening off (every row is carried).

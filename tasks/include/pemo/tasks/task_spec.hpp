@@ -78,8 +78,8 @@ struct VerifySpec {
   double tolerance = 1e-6;  ///< normalized violation accepted on the dense grid
 };
 
-/// Where a backend that takes second derivatives (Ipopt) gets them; NLopt's SLSQP keeps its
-/// own dense BFGS matrix either way.
+/// Where a backend that takes second derivatives (Ipopt) gets them, and what NLopt's SLSQP scales
+/// its variables by (nlopt.precondition; without a Hessian it runs unscaled).
 enum class HessianApproximation {
   LimitedMemory,   ///< the backend's own limited-memory quasi-Newton (Ipopt's L-BFGS)
   PartitionedSr1,  ///< one SR1 matrix per sample, from pemo (see PointToPointProblem)
