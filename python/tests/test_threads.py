@@ -17,8 +17,9 @@ def cpus():
 
 
 def problem():
-    # SLSQP (Ipopt serializes itself); CPU-bound, a few hundred ms per solve.
-    return pemo.Problem.from_file(ARM / "joint_load.yaml")
+    # SLSQP (Ipopt serializes itself); CPU-bound, a few hundred ms per solve (joint_load takes
+    # ten since SLSQP is preconditioned: too short to see the main thread run beside it).
+    return pemo.Problem.from_file(ARM / "time_optimal.yaml")
 
 
 def test_main_thread_runs_while_a_solve_runs():
