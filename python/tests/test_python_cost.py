@@ -49,7 +49,12 @@ def test_python_cost_in_a_problem_dict():
 
 
 def test_terminal_cost_final_time_matches_time_optimal():
-    problem = pemo.Problem.from_file(ARM / "time_optimal.yaml")
+    # Unscaled SLSQP: its preconditioned runs start from Hessians weighted with the certificate's
+    # least-squares multipliers, whose active sets follow the last bits in which Phi = t_f and the
+    # plugin's integral of L = 1 differ, so the two solves would end at certified points of the
+    # same optimum that differ by ~1e-8 in t_f (within the constraint tolerance), not on one path.
+    problem = pemo.Problem.from_file(ARM / "time_optimal.yaml",
+                                     overrides={"solver.options.nlopt.precondition": 0})
     compiled = pemo.solve(problem)
     python = pemo.solve(problem, cost=FinalTime())
     assert compiled.success and python.success, python.message

@@ -18,7 +18,7 @@ def cpus():
 
 def problem():
     # SLSQP (Ipopt serializes itself); CPU-bound, a few hundred ms per solve.
-    return pemo.Problem.from_file(ARM / "joint_load.yaml")
+    return pemo.Problem.from_file(ARM / "time_optimal.yaml")
 
 
 def test_main_thread_runs_while_a_solve_runs():

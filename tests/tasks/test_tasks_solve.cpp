@@ -143,7 +143,10 @@ TEST(TasksSolveRowScreening, SlsqpFindsTheSameOptimaWithAndWithoutScreening) {
     for (int screened = 0; screened < 2; ++screened) {
       auto task = pemo::test::exampleTask(
           std::string("humanoid_arm/") + problem + ".yaml",
-          {"solver.backend=slsqp",
+          // Unscaled: with preconditioning the two runs' paths differ so much that on
+          // time_optimal they end at the arm's two certified first-order optima (t_f 0.830393 s
+          // screened, 0.830752 s with every row), which says nothing about screening.
+          {"solver.backend=slsqp", "solver.options.nlopt.precondition=0",
            std::string("solver.options.nlopt.screen_margin=") + (screened ? "0.5" : "0")});
       const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
       ASSERT_TRUE(result.solve.success()) << pemo::solvers::toString(result.solve.status);

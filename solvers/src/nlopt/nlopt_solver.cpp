@@ -271,6 +271,10 @@ class NloptSolver final : public Solver {
     map.toY(x, y.data());
     const nlopt_result code = nlopt_optimize(opt.get(), y.data(), &f);
     map.toX(y.data(), x);
+    // NLopt keeps x within its bounds; rows keep it there only to their tolerance (and not
+    // where they are screened out), so the point is put back, as NLopt would.
+    if (!map.identity())
+      x = x.cwiseMax(evaluator.variableLower()).cwiseMin(evaluator.variableUpper());
     message = nlopt_result_to_string(code);
     if (const char* detail = nlopt_get_errmsg(opt.get())) message += std::string(": ") + detail;
     return code;
