@@ -17,7 +17,8 @@ def cpus():
 
 
 def problem():
-    # SLSQP (Ipopt serializes itself); CPU-bound, a few hundred ms per solve.
+    # SLSQP (Ipopt serializes itself); CPU-bound, a few hundred ms per solve (joint_load takes
+    # ten since SLSQP is preconditioned: too short to see the main thread run beside it).
     return pemo.Problem.from_file(ARM / "time_optimal.yaml")
 
 
