@@ -12,6 +12,13 @@ int Model::jointIndex(const std::string& name) const {
                    name + "'");
 }
 
+const BodyFrame& Model::linkFrame(const std::string& name) const {
+  for (const Link& link : links) {
+    if (link.name == name) return link.frame;
+  }
+  throw InputError((source.empty() ? std::string("model") : source) + ": no link '" + name + "'");
+}
+
 std::vector<std::string> Model::jointNames() const {
   std::vector<std::string> names;
   names.reserve(joints.size());

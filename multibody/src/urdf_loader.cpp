@@ -65,6 +65,7 @@ class ModelBuilder {
     model.rootLink = urdf_.getRoot()->name;
     if (options_.gravity) model.gravity = *options_.gravity;
     traverse(model);
+    model.links = std::move(links_);
     finishBodies(model);
     if (!model.joints.empty()) detail::checkMassMatrix(model);
     for (const auto& [name, role] : roles_) {
@@ -287,6 +288,7 @@ class ModelBuilder {
   }
 
   void addLinkInertia(const urdf::Link& link, int owner, const Eigen::Isometry3d& ownerFromLink) {
+    links_.push_back({link.name, {owner, ownerFromLink}});
     if (owner < 0) return;  // rigidly attached to the root: never moves, never loads a joint
     const auto index = static_cast<std::size_t>(owner);
     groupLinks_[index].push_back(link.name);
@@ -345,6 +347,7 @@ class ModelBuilder {
   std::vector<Eigen::Matrix3d> rotorInertia_;         // held rotors carried, per model joint
   std::vector<std::vector<std::string>> groupLinks_;  // links merged into each body
   std::vector<std::string> linkProblem_;              // first invalid link inertia per body
+  std::vector<Link> links_;                           // every link visited, in order
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <kdl/chain.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 
 #include <filesystem>
 #include <random>
@@ -14,6 +15,7 @@
 
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/frame_kinematics.hpp"
 #include "pemo/multibody/second_derivatives.hpp"
 #include "pemo/multibody/urdf.hpp"
 
@@ -132,6 +134,43 @@ void kdlRne(benchmark::State& st, const Model* model) {
   }
 }
 
+// The last body's frame, as a tool pose or a workspace row sees it: pose and Jacobian; and
+// everything with the q- and qd-derivatives, as a cost on the tool's motion needs.
+void frameJacobian(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  FrameKinematics kin(*model);
+  const BodyFrame tool{model->nq() - 1, Eigen::Isometry3d::Identity()};
+  const State s = randomState(model->nq());
+  for (auto _ : st) {
+    computeFrameJacobian(*model, data, tool, s.q, kin);
+    benchmark::DoNotOptimize(kin.jacobian.data());
+  }
+}
+
+void frameDerivatives(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  FrameKinematics kin(*model);
+  const BodyFrame tool{model->nq() - 1, Eigen::Isometry3d::Identity()};
+  const State s = randomState(model->nq());
+  for (auto _ : st) {
+    computeFrameKinematicsDerivatives(*model, data, tool, s.q, s.qd, s.qdd, kin);
+    benchmark::DoNotOptimize(kin.dacceleration_dq.data());
+  }
+}
+
+void kdlJacobian(benchmark::State& st, const Model* model) {
+  const KDL::Chain chain = toKdlChain(*model);
+  KDL::ChainJntToJacSolver solver(chain);
+  const unsigned n = chain.getNrOfJoints();
+  KDL::JntArray q(n);
+  q.data = randomState(model->nq()).q;
+  KDL::Jacobian jac(n);
+  for (auto _ : st) {
+    solver.JntToJac(q, jac);
+    benchmark::DoNotOptimize(jac.data.data());
+  }
+}
+
 std::vector<Case> cases() {
   std::vector<Case> out;
   const std::string arm = std::string(PEMO_SOURCE_DIR) + "/examples/humanoid_arm/humanoid_arm.urdf";
@@ -172,6 +211,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("SecondDerivatives_TauAndOneWrench" + tag).c_str(),
                                  secondDerivatives, m);
     benchmark::RegisterBenchmark(("KDL_ChainIdSolver_RNE" + tag).c_str(), kdlRne, m);
+    benchmark::RegisterBenchmark(("FrameJacobian" + tag).c_str(), frameJacobian, m);
+    benchmark::RegisterBenchmark(("FrameKinematicsDerivatives" + tag).c_str(), frameDerivatives, m);
+    benchmark::RegisterBenchmark(("KDL_ChainJntToJacSolver" + tag).c_str(), kdlJacobian, m);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -1,7 +1,8 @@
 # Multibody suites. The dynamics tests need Orocos KDL as the independent reference.
 set(_mb_support mb_random_model.cpp)
 pemo_add_gtest(test_mb_kdl
-  SOURCES test_mb_kdl.cpp mb_kdl_reference.cpp ${_mb_support}
+  SOURCES test_mb_kdl.cpp test_mb_frame_kinematics.cpp mb_kdl_reference.cpp mb_shared_robots.cpp
+          ${_mb_support}
   LIBS pemo::multibody ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
 target_include_directories(test_mb_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 

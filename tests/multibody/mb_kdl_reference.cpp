@@ -1,5 +1,8 @@
 #include "mb_kdl_reference.hpp"
 
+#include <kdl/chainfksolvervel_recursive.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
 
 #include <stdexcept>
@@ -92,6 +95,7 @@ KdlReference::KdlReference(const urdf::ModelInterface& urdf, const Model& model,
 
 void KdlReference::build(const std::vector<Element>& elements, const std::string& root,
                          int wrenchJoint) {
+  root_ = root;
   tree_ = KDL::Tree(root);
   if (wrenchJoint >= 0) wrenchJointName_ = model_.joints[wrenchJoint].name;
   auto add = [&](const KDL::Segment& s, const std::string& hook) {
@@ -165,6 +169,58 @@ Eigen::Isometry3d KdlReference::linkPose(const Eigen::VectorXd& q, const std::st
     t.translation()[r] = f.p[r];
   }
   return t;
+}
+
+KdlReference::FrameMotion KdlReference::frameMotion(const Eigen::VectorXd& q,
+                                                    const Eigen::VectorXd& qd,
+                                                    const Eigen::VectorXd& qdd,
+                                                    const std::string& link,
+                                                    const Eigen::Isometry3d& placement) const {
+  KDL::Chain chain;
+  if (!tree_.getChain(root_, link, chain)) throw std::runtime_error("KDL: no chain to " + link);
+  chain.addSegment(KDL::Segment("frame", KDL::Joint(KDL::Joint::None), toKdl(placement)));
+  const unsigned n = chain.getNrOfJoints();
+  KDL::JntArray cq(n), cqd(n), cqdd(n);
+  std::vector<int> column;  // model joint of each chain joint, -1 = locked
+  for (const KDL::Segment& seg : chain.segments) {
+    const KDL::Joint& j = seg.getJoint();
+    if (j.getType() == KDL::Joint::None) continue;
+    const unsigned k = static_cast<unsigned>(column.size());
+    const auto held = model_.locked.find(j.getName());
+    if (held != model_.locked.end()) {
+      cq(k) = held->second;
+      column.push_back(-1);
+      continue;
+    }
+    const int m = model_.jointIndex(j.getName());
+    cq(k) = q[m];
+    cqd(k) = qd[m];
+    cqdd(k) = qdd[m];
+    column.push_back(m);
+  }
+  FrameMotion r;
+  KDL::FrameVel fv;
+  KDL::ChainFkSolverVel_recursive(chain).JntToCart(KDL::JntArrayVel(cq, cqd), fv);
+  KDL::Jacobian jac(n);
+  KDL::ChainJntToJacSolver(chain).JntToJac(cq, jac);
+  KDL::Twist jdotqd;
+  KDL::ChainJntToJacDotSolver(chain).JntToJacDot(KDL::JntArrayVel(cq, cqd), jdotqd);
+  r.pose = Eigen::Isometry3d::Identity();
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) r.pose.linear()(a, b) = fv.M.R(a, b);
+    r.pose.translation()[a] = fv.p.p[a];
+    r.velocity[a] = fv.p.v[a];
+    r.velocity[3 + a] = fv.M.w[a];
+  }
+  r.jacobian = Eigen::MatrixXd::Zero(6, model_.nq());
+  Eigen::Matrix<double, 6, 1> jqdd = Eigen::Matrix<double, 6, 1>::Zero();
+  for (unsigned k = 0; k < n; ++k) {
+    if (column[k] < 0) continue;
+    for (int a = 0; a < 6; ++a) r.jacobian(a, column[k]) = jac(a, k);
+    for (int a = 0; a < 6; ++a) jqdd[a] += jac(a, k) * cqdd(k);
+  }
+  for (int a = 0; a < 6; ++a) r.acceleration[a] = jqdd[a] + jdotqd[a];
+  return r;
 }
 
 KdlReference::Result KdlReference::inverseDynamics(const Eigen::VectorXd& q,

@@ -32,6 +32,16 @@ class KdlReference {
   };
   Result inverseDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                          const Eigen::VectorXd& qdd) const;
+  /// Motion of a frame fixed to a KDL segment (= link), from KDL's chain solvers: pose,
+  /// hybrid twist and Jacobian (model joint columns), and J qdd + Jdot qd.
+  struct FrameMotion {
+    Eigen::Isometry3d pose;
+    Eigen::Matrix<double, 6, 1> velocity, acceleration;  // (linear, angular)
+    Eigen::MatrixXd jacobian;                            // 6 x N
+  };
+  FrameMotion frameMotion(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                          const Eigen::VectorXd& qdd, const std::string& link,
+                          const Eigen::Isometry3d& placement) const;
   /// Pose of the KDL segment (= link) @p link in the root frame at positions @p q.
   Eigen::Isometry3d linkPose(const Eigen::VectorXd& q, const std::string& link) const;
 
@@ -48,6 +58,7 @@ class KdlReference {
   void build(const std::vector<Element>& elements, const std::string& root, int wrenchJoint);
 
   const Model& model_;
+  std::string root_;
   KDL::Tree tree_;
   KDL::JntArray positions(const Eigen::VectorXd& q) const;
   std::map<std::string, int> qnr_;

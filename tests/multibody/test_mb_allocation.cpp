@@ -6,6 +6,7 @@
 #include "mb_random_model.hpp"
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
+#include "pemo/multibody/frame_kinematics.hpp"
 #include "pemo/multibody/kinematics.hpp"
 #include "pemo/multibody/second_derivatives.hpp"
 
@@ -24,6 +25,9 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
                         qdd = randomVector(rng, 7, 2), lambda = randomVector(rng, 7, 1),
                         mu = randomVector(rng, 12, 1);
   SecondDerivativesData second(model);
+  FrameKinematics frame(model);
+  const BodyFrame tool{6, Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.0, 0.2))};
+  Eigen::MatrixXd hessian(7, 7);
   const long before = pemo::test::heapAllocations();
   for (int i = 0; i < 3; ++i) {
     computeTorques(model, data, q, qd, qdd);
@@ -31,6 +35,10 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
     computeMassMatrix(model, data, q);
     computeNonlinearTerms(model, data, q, qd);
     computeForwardKinematics(model, data, q);
+    computeFrameJacobian(model, data, tool, q, frame);
+    computeFrameKinematics(model, data, tool, q, qd, qdd, frame);
+    computeFrameKinematicsDerivatives(model, data, tool, q, qd, qdd, frame);
+    computeFramePositionHessian(model, frame, Eigen::Vector3d::UnitZ(), hessian);
     computeInverseDynamicsDerivatives(model, data, q, qd, qdd, wrenches);
     computeInverseDynamicsSecondDerivatives(model, data, second, q, qd, qdd, lambda, wrenches, mu);
   }

@@ -12,6 +12,7 @@
 
 #include "mb_kdl_reference.hpp"
 #include "mb_random_model.hpp"
+#include "mb_shared_robots.hpp"
 #include "mb_test_util.hpp"
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
@@ -99,43 +100,24 @@ TEST(MultibodyKdl, ForwardKinematicsMatchesKdl) {
   }
 }
 
+TEST(MultibodyKdl, SharedRobotsMatchKdl) {
+  std::mt19937 rng(4242);
+  for (const SharedRobot& robot : loadSharedRobots()) {
+    SCOPED_TRACE(robot.path);
+    const Model& model = robot.model;
+    ASSERT_GT(model.nq(), 0);
+    for (int trial = 0; trial < 3; ++trial) {
+      const State s = randomState(rng, model.nq());
+      compareWithKdl(model, s, [&](int k) { return KdlReference(*robot.urdf, model, k); });
+    }
+  }
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-TEST(MultibodyKdl, SharedRobotsMatchKdl) {
-  const std::string dir = PEMO_ROBOTS_DIR;
-  std::mt19937 rng(4242);
-  for (const char* name :
-       {"ur5_robot", "panda", "talos_left_arm", "romeo_small", "double_pendulum"}) {
-    const std::string path = dir + "/" + name + ".urdf";
-    SCOPED_TRACE(path);
-    const std::string xml = readFile(path);
-    const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
-    ASSERT_TRUE(urdf);
-    LoadOptions options;
-    for (const auto& [jn, joint] : urdf->joints_) {
-      if (!joint->mimic || joint->type == urdf::Joint::FIXED) continue;
-      double hold = 0.0;
-      if (joint->limits) hold = std::clamp(0.0, joint->limits->lower, joint->limits->upper);
-      options.locked[jn] = hold;
-    }
-    if (std::string(name) == "romeo_small") {
-      // The full humanoid has arm links whose inertias break the triangle inequality (the
-      // loader rightly refuses them); the trunk and left arm are valid and form a 8-joint tree.
-      options.activeJoints = {"TrunkYaw",  "LShoulderPitch", "LShoulderYaw", "LElbowRoll",
-                              "LElbowYaw", "LWristRoll",     "LWristYaw",    "LWristPitch"};
-    }
-    const Model model = loadUrdf(path, options);
-    ASSERT_GT(model.nq(), 0);
-    for (int trial = 0; trial < 3; ++trial) {
-      const State s = randomState(rng, model.nq());
-      compareWithKdl(model, s, [&](int k) { return KdlReference(*urdf, model, k); });
-    }
-  }
 }
 
 TEST(MultibodyKdl, PointMassLinksLoadAndMatchKdl) {

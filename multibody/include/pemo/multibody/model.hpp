@@ -56,6 +56,19 @@ struct Joint {
   JointLimits limits;
 };
 
+/// A frame fixed to one body of the model: a link frame, or a tool frame or point on it.
+struct BodyFrame {
+  int body = -1;  ///< joint whose subsystem carries the frame; -1 = fixed to the root
+  /// The frame in that subsystem frame (in the root frame for body -1) [m].
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+};
+
+/// A URDF link and where it sits on the model (held joints at their Model::locked values).
+struct Link {
+  std::string name;
+  BodyFrame frame;
+};
+
 /// Immutable model. Subsystem frame of joint n = its child link frame
 /// = origin * motion(q_n) (rotation about axis by q, or translation axis * q).
 struct Model {
@@ -64,11 +77,14 @@ struct Model {
   std::vector<Joint> joints;                 ///< depth-first URDF order, parents before children
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  ///< [m/s^2], in the root frame
   std::map<std::string, double> locked;      ///< joints held fixed, and their values
+  std::vector<Link> links;  ///< every URDF link, depth-first (empty for a model built in code)
 
   /// Number of generalized coordinates (= joints.size()).
   int nq() const { return static_cast<int>(joints.size()); }
   /// Index of the joint called @p name; throws pemo::InputError naming the model otherwise.
   int jointIndex(const std::string& name) const;
+  /// The frame of the link called @p name; throws pemo::InputError naming the model otherwise.
+  const BodyFrame& linkFrame(const std::string& name) const;
   /// Joint names in model order.
   std::vector<std::string> jointNames() const;
 };
