@@ -78,16 +78,7 @@ struct Check {
 // Worst |x| / limit - 1 over the grid, for joints whose limit is finite.
 Check worstOver(const char* kind, const Eigen::MatrixXd& x, const Eigen::VectorXd& limit,
                 const Eigen::VectorXd& t) {
-  Check c{kind, {kind, -std::numeric_limits<double>::infinity(), 0.0, -1}, false};
-  for (Eigen::Index j = 0; j < x.rows(); ++j) {
-    if (!std::isfinite(limit[j])) continue;
-    c.limited = true;
-    for (Eigen::Index m = 0; m < x.cols(); ++m) {
-      const double value = std::abs(x(j, m)) / limit[j] - 1.0;
-      if (value > c.worst.value) c.worst = {kind, value, t[m], static_cast<int>(j)};
-    }
-  }
-  return c;
+  return {kind, tasks::worstOverLimit(kind, x, limit, t), limit.array().isFinite().any()};
 }
 
 void runVerify(const VerifyArgs& args, Context& ctx) {
@@ -123,8 +114,8 @@ void runVerify(const VerifyArgs& args, Context& ctx) {
   const std::vector<Check> checks = {
       {"position", checked.position, bounded},
       {"velocity", checked.velocity, finiteAny(limits.limits.velocity)},
-      worstOver("acceleration", samples.qdd, limits.acceleration, t),
-      worstOver("jerk", jerk, limits.jerk, t),
+      worstOver("acceleration", samples.qdd, limits.limits.acceleration, t),
+      worstOver("jerk", jerk, limits.limits.jerk, t),
       {"torque", checked.torque, finiteAny(limits.limits.effort)},
   };
   bool holds = true;

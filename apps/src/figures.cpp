@@ -147,6 +147,52 @@ std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints
   };
 }
 
+std::vector<FigureScript> taskSpaceFigures(const tasks::TaskSpec& spec,
+                                           const std::vector<std::string>& joints,
+                                           const std::vector<std::string>& links,
+                                           const std::string& csvPath, int every) {
+  std::vector<FigureScript> figures;
+  if (spec.limits.acceleration.array().isFinite().any())
+    figures.push_back(normalized("acceleration_normalized", "Normalized joint accelerations",
+                                 "q̈ / q̈_max [-]", "qdd.", joints, spec.limits.acceleration, csvPath,
+                                 every));
+  for (const auto& link : links) {
+    const std::string stem = "link_" + link;
+    std::ostringstream s;
+    s << header(stem, "Path of link " + link + " and its workspace bounds", "x [m]", "y [m]")
+      << "set zlabel 'z [m]'\nset view equal xyz\nset xyplane 0\n";
+    std::ostringstream extra;
+    for (const auto& bound : spec.workspace) {
+      if (bound.link != link) continue;
+      if (!bound.box && std::abs(bound.normal.z()) > 1e-9) {
+        // The plane as z(x, y) over the path's range.
+        extra << ", (" << number(bound.offset) << " - " << number(bound.normal.x()) << " * x - "
+              << number(bound.normal.y()) << " * y) / " << number(bound.normal.z())
+              << " with lines lc rgb 'gray' title 'plane'";
+      }
+      if (bound.box && bound.lower.allFinite() && bound.upper.allFinite())
+        for (int a = 0; a < 3; ++a)
+          for (int corner = 0; corner < 4; ++corner) {
+            Eigen::Vector3d from = bound.lower, to;
+            const int b = (a + 1) % 3, c = (a + 2) % 3;
+            if (corner & 1) from[b] = bound.upper[b];
+            if (corner & 2) from[c] = bound.upper[c];
+            to = from;
+            to[a] = bound.upper[a];
+            s << "set arrow from " << number(from.x()) << "," << number(from.y()) << ","
+              << number(from.z()) << " to " << number(to.x()) << "," << number(to.y()) << ","
+              << number(to.z()) << " nohead lc rgb 'gray'\n";
+          }
+    }
+    s << "set isosamples 8\ncsv = " << gnuplotString(csvPath) << "\n"
+      << "splot " << source(every) << "using (" << column("link." + link + ".x") << "):("
+      << column("link." + link + ".y") << "):(" << column("link." + link + ".z")
+      << ") with lines lw 2 lt 1 title " << gnuplotString(link) << extra.str() << "\n";
+    figures.push_back({stem, s.str()});
+  }
+  return figures;
+}
+
 FigureScript performanceProfileFigure(const std::vector<std::string>& solvers,
                                       const std::string& csvPath) {
   const std::string stem = "performance_profile";

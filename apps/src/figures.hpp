@@ -32,6 +32,15 @@ std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints
                                           const std::string& csvPath = "../trajectory.csv",
                                           int every = 1);
 
+/// The task-space figures of a solution, for what the task has: the path of every link it names
+/// in 3-D (`link_<link>`, trajectory.csv's link columns) with its workspace planes and boxes,
+/// and q̈ / q̈_max of the joints with an acceleration limit.
+std::vector<FigureScript> taskSpaceFigures(const tasks::TaskSpec& spec,
+                                           const std::vector<std::string>& joints,
+                                           const std::vector<std::string>& links,
+                                           const std::string& csvPath = "../trajectory.csv",
+                                           int every = 1);
+
 /// Row step that leaves at most kFigurePoints points per curve of a CSV with `rows` rows: an
 /// SVG 900 pixels wide shows no more, and gnuplot reads the whole CSV once per curve.
 int figureDecimation(int rows);

@@ -11,6 +11,7 @@
 #include "mesh_files.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/core/result_stage.hpp"
+#include "pemo/tasks/task_links.hpp"
 #include "run_control.hpp"
 #include "summary_json.hpp"
 #include "trajectory_csv.hpp"
@@ -75,15 +76,23 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
               std::to_string(columns) + " columns)");
   // The files of the result; summary.json comes last, once the figures are known.
   std::vector<OutputFile> files;
-  files.push_back({"trajectory.csv", trajectoryCsv(out.samples, joints)});
+  std::vector<LinkPath> links;
+  for (const auto& link : tasks::taskLinks(task.model, task.spec))
+    links.push_back({link.name, tasks::linkPositions(task.model, link, out.samples.q)});
+  files.push_back({"trajectory.csv", trajectoryCsv(out.samples, joints, links)});
   setActivity("drawing animation.html");
   files.push_back(
       {"animation.html",
        animationPage({task.model, result.trajectory, task.spec.limits.effort, task.spec.urdf,
                       task.spec.name + " (" + task.spec.solver + ")", packageRoots({})},
                      log)});
-  const auto scripts = solutionFigures(joints, task.spec.limits, joints.front(),
-                                       "../trajectory.csv", figureDecimation(rows));
+  std::vector<std::string> linkNames;
+  for (const auto& link : links) linkNames.push_back(link.name);
+  auto scripts = solutionFigures(joints, task.spec.limits, joints.front(), "../trajectory.csv",
+                                 figureDecimation(rows));
+  for (auto& script :
+       taskSpaceFigures(task.spec, joints, linkNames, "../trajectory.csv", figureDecimation(rows)))
+    scripts.push_back(std::move(script));
   for (const auto& script : scripts)
     files.push_back({"figures/" + script.stem + ".gp", script.script});
 

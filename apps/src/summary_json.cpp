@@ -6,6 +6,9 @@
 #include "pemo/core/version.hpp"
 #include "pemo/multibody/kernel_path.hpp"
 #include "pemo/tasks/multi_start.hpp"
+#include "pemo/tasks/task_links.hpp"
+
+#include <Eigen/Geometry>
 
 namespace pemo::app {
 namespace {
@@ -21,6 +24,52 @@ Json violationJson(const tasks::Violation& v, const std::vector<std::string>& jo
   return {{"value", jsonNumber(v.value)},
           {"time", jsonNumber(v.time)},
           {"joint", known ? Json(joints[static_cast<std::size_t>(v.joint)]) : Json(nullptr)}};
+}
+
+// Metres outside a workspace bound; `bound` is its index in the problem's list.
+Json workspaceJson(const tasks::Violation& v, const tasks::TaskSpec& spec) {
+  const bool known = v.joint >= 0 && v.joint < static_cast<int>(spec.workspace.size());
+  return {{"value", jsonNumber(v.value)},
+          {"time", jsonNumber(v.time)},
+          {"bound", known ? Json(v.joint) : Json(nullptr)},
+          {"link",
+           known ? Json(spec.workspace[static_cast<std::size_t>(v.joint)].link) : Json(nullptr)}};
+}
+
+// Each via point and how far the solution's link point passes from it at its time.
+Json viaPointsJson(const tasks::Task& task, const tasks::TaskResult& result) {
+  Json out = Json::array();
+  const auto errors = tasks::viaPointErrors(task.model, task.spec, result.trajectory);
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    const auto& via = task.spec.viaPoints[i];
+    out.push_back({{"link", via.link},
+                   {"time", jsonNumber(via.time)},
+                   {"position", vectorJson(via.position)},
+                   {"tolerance", jsonNumber(via.tolerance)},
+                   {"position_error", jsonNumber(errors[i])}});
+  }
+  return out;
+}
+
+// The goal pose and how far q(t_f) of the solution leaves it; null for a joint-space goal.
+Json goalPoseJson(const tasks::Task& task, const tasks::TaskResult& result) {
+  const auto& spec = task.spec;
+  if (!spec.hasGoalPose) return nullptr;
+  const auto& target = spec.goalPose;
+  const auto& traj = result.trajectory;
+  const auto error = tasks::goalPoseError(task.model, spec, traj.position(traj.finalTime()));
+  Json pose = {{"link", target.link},
+               {"point", vectorJson(target.point)},
+               {"position", vectorJson(target.position)},
+               {"position_tolerance", jsonNumber(target.positionTolerance)},
+               {"position_error", jsonNumber(error.position)}};
+  if (target.hasOrientation) {
+    const Eigen::Quaterniond rotation(target.rotation);
+    pose["quaternion"] = {rotation.w(), rotation.x(), rotation.y(), rotation.z()};
+    pose["orientation_tolerance"] = jsonNumber(target.orientationTolerance);
+    pose["orientation_error"] = jsonNumber(error.orientation);
+  }
+  return pose;
 }
 
 Json optimalityJson(const solvers::Optimality& o) {
@@ -138,14 +187,21 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
        {{"position_min", vectorJson(spec.limits.lower)},
         {"position_max", vectorJson(spec.limits.upper)},
         {"velocity", vectorJson(spec.limits.velocity)},
-        {"torque", vectorJson(spec.limits.effort)}}},
+        {"torque", vectorJson(spec.limits.effort)},
+        {"acceleration", vectorJson(spec.limits.acceleration)},
+        {"jerk", vectorJson(spec.limits.jerk)}}},
       {"max_violation",
        {{"position", violationJson(result.verification.position, joints)},
         {"velocity", violationJson(result.verification.velocity, joints)},
         {"torque", violationJson(result.verification.torque, joints)},
+        {"acceleration", violationJson(result.verification.acceleration, joints)},
+        {"jerk", violationJson(result.verification.jerk, joints)},
+        {"workspace", workspaceJson(result.verification.workspace, task.spec)},
         {"worst", jsonNumber(result.verification.worst())},
         {"grid_points", result.verification.gridPoints},
         {"tolerance", jsonNumber(spec.verify.tolerance)}}},
+      {"goal_pose", goalPoseJson(task, result)},
+      {"via_points", viaPointsJson(task, result)},
       {"optimality", optimalityJson(solve.optimality)},
       {"continuations", continuationsJson(result.continuations)},
       {"cost", cost},
@@ -154,7 +210,10 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
       {"gravity", vectorJson(task.model.gravity)},
       {"actuators", actuators},
       {"start", vectorJson(spec.start)},
-      {"goal", vectorJson(spec.goal)},
+      // A pose goal leaves q(t_f) to the solve: the summary holds the one reached.
+      {"goal",
+       vectorJson(spec.hasGoalPose ? Eigen::VectorXd(trajectory.position(trajectory.finalTime()))
+                                   : spec.goal)},
       {"degree", trajectory.basis().degree()},
       {"control_points", trajectory.basis().numControlPoints()},
       {"samples", spec.trajectory.samples},

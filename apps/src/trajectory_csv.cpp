@@ -17,18 +17,22 @@ void appendNumber(std::string& out, double value) {
 
 }  // namespace
 
-std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints) {
+std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints,
+                                           const std::vector<LinkPath>& links) {
   std::vector<std::string> columns{"t"};
   for (const char* prefix : {"q.", "qd.", "qdd.", "tau."})
     for (const auto& joint : joints) columns.push_back(prefix + joint);
   for (const auto& joint : joints)
     for (const char* component : kWrenchComponents)
       columns.push_back("wrench." + joint + "." + component);
+  for (const auto& link : links)
+    for (const char* axis : {"x", "y", "z"}) columns.push_back("link." + link.name + "." + axis);
   return columns;
 }
 
 std::string trajectoryCsv(const tasks::SolutionSamples& samples,
-                          const std::vector<std::string>& joints) {
+                          const std::vector<std::string>& joints,
+                          const std::vector<LinkPath>& links) {
   const int nj = static_cast<int>(joints.size());
   const int m = samples.numPoints();
   const auto shapeOk = [&](const Eigen::MatrixXd& x) { return x.rows() == nj && x.cols() == m; };
@@ -39,9 +43,12 @@ std::string trajectoryCsv(const tasks::SolutionSamples& samples,
   for (const auto& w : samples.wrench)
     if (w.cols() != m)
       throw Error(ErrorCategory::Internal, "trajectory.csv: wrench samples do not match the grid");
+  for (const auto& link : links)
+    if (link.position.cols() != m)
+      throw Error(ErrorCategory::Internal, "trajectory.csv: link samples do not match the grid");
 
   std::string out;
-  const auto columns = trajectoryColumns(joints);
+  const auto columns = trajectoryColumns(joints, links);
   out.reserve(static_cast<std::size_t>(m + 1) * columns.size() * 24);
   for (std::size_t c = 0; c < columns.size(); ++c) out += (c ? "," : "") + columns[c];
   out += '\n';
@@ -56,6 +63,11 @@ std::string trajectoryCsv(const tasks::SolutionSamples& samples,
       for (int c = 0; c < 6; ++c) {
         out += ',';
         appendNumber(out, samples.wrench[static_cast<std::size_t>(j)](c, k));
+      }
+    for (const auto& link : links)
+      for (int c = 0; c < 3; ++c) {
+        out += ',';
+        appendNumber(out, link.position(c, k));
       }
     out += '\n';
   }

@@ -8,16 +8,27 @@
 
 #include "pemo/tasks/solution_samples.hpp"
 
+#include <Eigen/Core>
+
 namespace pemo::app {
 
+/// The root-frame path of a link point the task names [m], 3 x grid points.
+struct LinkPath {
+  std::string name;
+  Eigen::Matrix3Xd position;
+};
+
 /// Column names in file order: t, q.<j>..., qd.<j>..., qdd.<j>..., tau.<j>..., then
-/// wrench.<j>.fx, .fy, .fz, .mx, .my, .mz for every joint.
-std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints);
+/// wrench.<j>.fx, .fy, .fz, .mx, .my, .mz for every joint, then link.<l>.x, .y, .z for every
+/// link path.
+std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints,
+                                           const std::vector<LinkPath>& links = {});
 
 /// The whole file: one header row, one row per sample time, SI units, every number with 17
 /// significant digits so that reading it back gives the same doubles.
 /// @throws pemo::InputError if `joints` does not match the sample matrices.
 std::string trajectoryCsv(const tasks::SolutionSamples& samples,
-                          const std::vector<std::string>& joints);
+                          const std::vector<std::string>& joints,
+                          const std::vector<LinkPath>& links = {});
 
 }  // namespace pemo::app

@@ -8,11 +8,12 @@
 namespace pemo::spline {
 
 BoundaryMap::BoundaryMap(int numControlPoints, Eigen::VectorXd q0, Eigen::VectorXd qf,
-                         bool zeroEndAcceleration)
+                         bool zeroEndAcceleration, bool freeGoal)
     : numControlPoints_(numControlPoints),
       q0_(std::move(q0)),
       qf_(std::move(qf)),
-      zeroEndAcceleration_(zeroEndAcceleration) {
+      zeroEndAcceleration_(zeroEndAcceleration),
+      freeGoal_(freeGoal) {
   if (q0_.size() == 0 || q0_.size() != qf_.size()) {
     throw InputError("spline: start has " + std::to_string(q0_.size()) + " joints, goal " +
                      std::to_string(qf_.size()) + " (need the same number, at least one)");
@@ -20,7 +21,7 @@ BoundaryMap::BoundaryMap(int numControlPoints, Eigen::VectorXd q0, Eigen::Vector
   if (!q0_.allFinite() || !qf_.allFinite()) {
     throw InputError("spline: start or goal is not finite");
   }
-  if (numFreePerJoint() < 1) {
+  if (numControlPoints - 2 * numFixedPerEnd() < 1) {
     throw InputError("spline: " + std::to_string(numControlPoints) +
                      " control points leave none free: the boundary conditions fix " +
                      std::to_string(2 * numFixedPerEnd()) + " per joint" +
@@ -45,7 +46,7 @@ void BoundaryMap::expand(const Eigen::Ref<const Eigen::VectorXd>& x,
   for (int joint = 0; joint < numJoints(); ++joint) {
     D.row(joint).head(fixed).setConstant(q0_[joint]);
     D.row(joint).segment(fixed, free) = x.segment(joint * free, free).transpose();
-    D.row(joint).tail(fixed).setConstant(qf_[joint]);
+    D.row(joint).tail(numFixedAtGoal()).setConstant(qf_[joint]);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "pemo/spline/hodograph.hpp"
 
 #include <string>
+#include <utility>
 
 #include "pemo/core/error.hpp"
 
@@ -30,8 +31,9 @@ Hodograph differentiate(const BSplineBasis& basis) {
 }  // namespace
 
 Hodograph derivativeControlPoints(const BSplineBasis& basis, int order) {
-  if (order != 1 && order != 2) {
-    throw InputError("spline: hodograph order " + std::to_string(order) + " is not 1 or 2");
+  if (order < 1 || order > kMaxDerivativeOrder) {
+    throw InputError("spline: hodograph order " + std::to_string(order) + " is not 1 to " +
+                     std::to_string(kMaxDerivativeOrder));
   }
   if (order > basis.degree()) {
     throw InputError("spline: a degree " + std::to_string(basis.degree()) +
@@ -45,13 +47,15 @@ Hodograph derivativeControlPoints(const BSplineBasis& basis, int order) {
                      " times, too often for a derivative of order " + std::to_string(order) +
                      " of degree " + std::to_string(basis.degree()));
   }
-  Hodograph first = differentiate(basis);
-  if (order == 1) return first;
-  Hodograph second = differentiate(first.basis);
-  second.order = 2;
-  second.map = second.map * first.map;
-  second.map.makeCompressed();
-  return second;
+  Hodograph result = differentiate(basis);
+  for (int r = 2; r <= order; ++r) {
+    Hodograph next = differentiate(result.basis);
+    next.order = r;
+    next.map = next.map * result.map;
+    next.map.makeCompressed();
+    result = std::move(next);
+  }
+  return result;
 }
 
 }  // namespace pemo::spline

@@ -13,19 +13,21 @@ namespace pemo::tasks {
 namespace detail {
 
 LimitSet readLimitsSection(const multibody::Model& model, const YamlView* section,
-                           const std::string& path, CheckedLimits* extra) {
+                           const std::string& path, bool check) {
   const int n = model.nq();
-  LimitSet limits{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  const double inf = std::numeric_limits<double>::infinity();
+  LimitSet limits{Eigen::VectorXd(n),
+                  Eigen::VectorXd(n),
+                  Eigen::VectorXd(n),
+                  Eigen::VectorXd(n),
+                  Eigen::VectorXd::Constant(n, inf),
+                  Eigen::VectorXd::Constant(n, inf)};
   for (int i = 0; i < n; ++i) {
     const auto& l = model.joints[i].limits;
     limits.lower[i] = l.lower;
     limits.upper[i] = l.upper;
     limits.velocity[i] = l.velocity;
     limits.effort[i] = l.effort;
-  }
-  if (extra != nullptr) {
-    extra->acceleration.setConstant(n, std::numeric_limits<double>::infinity());
-    extra->jerk.setConstant(n, std::numeric_limits<double>::infinity());
   }
   if (section != nullptr) {
     section->expectMap();
@@ -37,13 +39,9 @@ LimitSet readLimitsSection(const multibody::Model& model, const YamlView* sectio
       } catch (const Error&) {
         o.fail("unknown joint '" + joint + "'");
       }
-      if (extra != nullptr) {
-        o.expectMap({"lower", "upper", "velocity", "effort", "acceleration", "jerk"});
-        if (o.has("acceleration")) extra->acceleration[i] = o["acceleration"].positive();
-        if (o.has("jerk")) extra->jerk[i] = o["jerk"].positive();
-      } else {
-        o.expectMap({"lower", "upper", "velocity", "effort"});
-      }
+      o.expectMap({"lower", "upper", "velocity", "effort", "acceleration", "jerk"});
+      if (o.has("acceleration")) limits.acceleration[i] = o["acceleration"].positive();
+      if (o.has("jerk")) limits.jerk[i] = o["jerk"].positive();
       // A continuous joint has no position limits (pemo reads it as unbounded and keeps no
       // position rows for it); bounding it silently would contradict the URDF.
       for (const char* bound : {"lower", "upper"})
@@ -59,7 +57,7 @@ LimitSet readLimitsSection(const multibody::Model& model, const YamlView* sectio
         o.fail("lower limit above upper limit: the feasible set is empty");
     }
   }
-  if (extra != nullptr) return limits;  // a check skips what is not limited
+  if (!check) return limits;  // a trajectory check skips what is not limited
   for (int i = 0; i < n; ++i) {
     const std::string& name = model.joints[i].name;
     if (!std::isfinite(limits.velocity[i]) || !std::isfinite(limits.effort[i]))
@@ -74,7 +72,7 @@ LimitSet readLimitsSection(const multibody::Model& model, const YamlView* sectio
 
 CheckedLimits modelLimits(const multibody::Model& model) {
   CheckedLimits out;
-  out.limits = detail::readLimitsSection(model, nullptr, model.source, &out);
+  out.limits = detail::readLimitsSection(model, nullptr, model.source, false);
   return out;
 }
 
@@ -85,7 +83,7 @@ CheckedLimits readLimitsFile(const std::string& path, const multibody::Model& mo
   top.expectMap({"limits"});
   CheckedLimits out;
   const YamlView section = top["limits"];
-  out.limits = detail::readLimitsSection(model, &section, path, &out);
+  out.limits = detail::readLimitsSection(model, &section, path, false);
   return out;
 }
 

@@ -9,10 +9,10 @@
 
 namespace pemo::tasks::detail {
 
-/// URDF limits of @p model replaced by @p section (may be null). With @p extra null (a problem
-/// file) every joint needs finite velocity and effort limits and acceleration/jerk keys are
-/// unknown; otherwise those keys fill @p extra and infinite limits are left unchecked.
+/// URDF limits of @p model replaced by @p section (may be null); acceleration and jerk limits
+/// only from the section (+inf otherwise). With @p check (a problem file) every joint needs
+/// finite velocity and effort limits; otherwise infinite limits are left unchecked.
 LimitSet readLimitsSection(const multibody::Model& model, const YamlView* section,
-                           const std::string& path, CheckedLimits* extra);
+                           const std::string& path, bool check);
 
 }  // namespace pemo::tasks::detail

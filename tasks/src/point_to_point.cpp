@@ -35,7 +35,7 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
       std::make_unique<detail::SampleDynamics>(model, *variables_, cost.wrenchJointIndices());
   state_ = std::make_unique<detail::SampleState>(dynamics_->makeState());
   cost_ = std::make_unique<detail::CostTerm>(*variables_, spec, cost);
-  for (auto& set : detail::makeConstraintSets({*variables_, spec, refinement}))
+  for (auto& set : detail::makeConstraintSets({*variables_, spec, refinement, model}))
     sets_.push_back({std::move(set), {}, {}});
   placeRows();
   // The elements learn from exact gradients; a finite-difference run (kept to show what exact

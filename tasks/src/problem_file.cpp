@@ -14,6 +14,7 @@
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/urdf.hpp"
 #include "pemo/solvers/registry.hpp"
+#include "task_space_file.hpp"
 #include "yaml_view.hpp"
 
 namespace fs = std::filesystem;
@@ -319,7 +320,7 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   if (!root.IsMap())
     top.fail("a problem file is a mapping with keys model, trajectory, start, goal, cost");
   top.expectMap({"name", "model", "trajectory", "start", "goal", "support_points", "limits",
-                 "constraints", "cost", "solver", "verify"});
+                 "constraints", "cost", "solver", "verify", "workspace", "via_points"});
 
   ParsedProblem out;
   TaskSpec& spec = out.spec;
@@ -357,14 +358,34 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
               std::to_string(static_cast<long long>(kMaxJacobianEntries)));
   if (top.has("limits")) {
     const auto l = top["limits"];
-    spec.limits = detail::readLimitsSection(model, &l, path, nullptr);
+    spec.limits = detail::readLimitsSection(model, &l, path, true);
   } else {
-    spec.limits = detail::readLimitsSection(model, nullptr, path, nullptr);
+    spec.limits = detail::readLimitsSection(model, nullptr, path, true);
   }
+  // The jerk hull lives on the third hodograph, which a degree-2 spline does not have.
+  for (int i = 0; i < model.nq(); ++i)
+    if (std::isfinite(spec.limits.jerk[i]) && spec.trajectory.degree < 3)
+      top["limits"][model.joints[i].name]["jerk"].fail(
+          "a jerk limit needs trajectory.degree 3 or more (it is " +
+          std::to_string(spec.trajectory.degree) + ")");
   spec.start = jointVector(top["start"], model);
-  spec.goal = jointVector(top["goal"], model);
   checkInside(top["start"], spec.start, spec.limits, model);
-  checkInside(top["goal"], spec.goal, spec.limits, model);
+  if (const YamlView g = top["goal"]; detail::isPoseTarget(g)) {
+    spec.hasGoalPose = true;
+    spec.goalPose = detail::readPoseTarget(g, model);
+    Eigen::VectorXd guess = spec.start;
+    if (g.has("guess")) {
+      guess = jointVector(g["guess"], model);
+      checkInside(g["guess"], guess, spec.limits, model);
+    }
+    spec.goal = detail::reachPoseTarget(g["position"], model, spec.goalPose, guess, spec.limits);
+  } else {
+    spec.goal = jointVector(g, model);
+    checkInside(g, spec.goal, spec.limits, model);
+  }
+
+  if (top.has("workspace"))
+    spec.workspace = detail::readWorkspace(top["workspace"], model, spec.start);
 
   if (top.has("support_points")) {
     const auto sp = top["support_points"];
@@ -382,11 +403,17 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
       checkInside(p["q"], point.q, spec.limits, model);
       spec.supports.push_back(point);
     }
+  }
+  if (top.has("via_points"))
+    spec.viaPoints = detail::readViaPoints(top["via_points"], model, spec.start, spec.goal,
+                                           spec.limits, spec.supports);
+  {
     const int room = spec.trajectory.controlPoints - 6;
     if (static_cast<int>(spec.supports.size()) > room)
-      sp.fail(std::to_string(spec.supports.size()) + " support points, but " +
-              std::to_string(spec.trajectory.controlPoints) + " control points take at most " +
-              std::to_string(room));
+      top[top.has("via_points") ? "via_points" : "support_points"].fail(
+          std::to_string(spec.supports.size()) + " support points, but " +
+          std::to_string(spec.trajectory.controlPoints) + " control points take at most " +
+          std::to_string(room));
   }
 
   if (top.has("constraints")) {

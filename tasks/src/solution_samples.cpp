@@ -25,13 +25,16 @@ SolutionSamples sampleSolutionAt(const multibody::Model& model,
     throw InputError("trajectory has " + std::to_string(trajectory.numJoints()) +
                      " joints, model '" + model.source + "' has " + std::to_string(J));
   const auto points = t.size();
-  Eigen::MatrixXd q(J, points), qd(J, points), qdd(J, points);
+  Eigen::MatrixXd q(J, points), qd(J, points), qdd(J, points), jerk(J, points);
   for (Eigen::Index m = 0; m < points; ++m) {
     if (!(t[m] >= 0.0 && t[m] <= trajectory.finalTime()))
       throw InputError("sample time " + std::to_string(t[m]) + " s is outside [0, t_f]");
     trajectory.evaluate(t[m], q.col(m), qd.col(m), qdd.col(m));
+    trajectory.derivative(t[m], 3, jerk.col(m));
   }
-  return samplesWithDynamics(model, t, std::move(q), std::move(qd), std::move(qdd));
+  SolutionSamples s = samplesWithDynamics(model, t, std::move(q), std::move(qd), std::move(qdd));
+  s.jerk = std::move(jerk);
+  return s;
 }
 
 SolutionSamples samplesWithDynamics(const multibody::Model& model, Eigen::VectorXd t,

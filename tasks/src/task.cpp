@@ -140,8 +140,9 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     result.evaluationTime += problem.evaluationTime();
     result.cost = result.solve.objective / problem.objectiveScale();
     result.trajectory = problem.trajectory(result.solve.x);
-    result.verification = verify(sampleSolution(task.model, result.trajectory, densePoints),
-                                 spec.limits, spec.verify.tolerance);
+    const SolutionSamples dense = sampleSolution(task.model, result.trajectory, densePoints);
+    result.verification = verify(dense, spec.limits, spec.verify.tolerance);
+    verifyWorkspace(task.model, spec, dense, spec.verify.tolerance, result.verification);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violations.empty())

@@ -7,7 +7,8 @@
 namespace pemo::tasks {
 
 double Verification::worst() const {
-  return std::max({0.0, position.value, velocity.value, torque.value});
+  return std::max({0.0, position.value, velocity.value, torque.value, acceleration.value,
+                   jerk.value, workspace.value});
 }
 
 Verification verify(const SolutionSamples& s, const LimitSet& limits, double tolerance) {
@@ -39,7 +40,10 @@ Verification verify(const SolutionSamples& s, const LimitSet& limits, double tol
                j);
       consider(v.torque, LimitKind::Torque, std::abs(s.tau(j, m)) / limits.effort[j] - 1.0, m, j);
     }
-  for (Violation* kind : {&v.position, &v.velocity, &v.torque})
+  // Acceleration and jerk limits hold through the hodograph hulls: reported, never refined.
+  v.acceleration = worstOverLimit("acceleration", s.qdd, limits.acceleration, s.t);
+  if (s.jerk.cols() == M) v.jerk = worstOverLimit("jerk", s.jerk, limits.jerk, s.t);
+  for (Violation* kind : {&v.position, &v.velocity, &v.torque, &v.acceleration, &v.jerk})
     if (kind->joint < 0) kind->value = 0.0;
   const double tf = s.t[M - 1];
   for (int r = 0; r < 3 * J; ++r)
@@ -49,6 +53,19 @@ Verification verify(const SolutionSamples& s, const LimitSet& limits, double tol
         v.violations.push_back({s.t[m] / tf, static_cast<LimitKind>(r / J), r % J});
     }
   return v;
+}
+
+Violation worstOverLimit(const char* kind, const Eigen::MatrixXd& x, const Eigen::VectorXd& limit,
+                         const Eigen::VectorXd& t) {
+  Violation worst{kind, -std::numeric_limits<double>::infinity(), 0.0, -1};
+  for (Eigen::Index j = 0; j < std::min(x.rows(), limit.size()); ++j) {
+    if (!std::isfinite(limit[j])) continue;
+    for (Eigen::Index m = 0; m < x.cols(); ++m) {
+      const double value = std::abs(x(j, m)) / limit[j] - 1.0;
+      if (value > worst.value) worst = {kind, value, t[m], static_cast<int>(j)};
+    }
+  }
+  return worst;
 }
 
 }  // namespace pemo::tasks

@@ -84,6 +84,30 @@ TEST(SplineBoundary, ExpandedTrajectorySatisfiesEquations8To11) {
   }
 }
 
+// A free goal (a goal pose): only the start's points are fixed; every point of the goal end is
+// a variable, in joint-major order, and expand/restrict/index/freeIndex agree.
+TEST(SplineBoundary, FreeGoalLeavesTheGoalPointsToTheVariables) {
+  for (const bool zeroAcc : {false, true}) {
+    const BoundaryMap map(12, kStart, kGoal, zeroAcc, true);
+    const int fixed = zeroAcc ? 3 : 2;
+    EXPECT_TRUE(map.freeGoal());
+    EXPECT_EQ(map.numFixedAtGoal(), 0);
+    EXPECT_EQ(map.numFreePerJoint(), 12 - fixed);
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(map.numFree(), 1.0, 2.0);
+    const Eigen::MatrixXd D = map.expand(x);
+    for (int j = 0; j < 3; ++j) {
+      for (int p = 0; p < fixed; ++p) EXPECT_EQ(D(j, p), kStart[j]);
+      EXPECT_EQ(map.freeIndex(j, 11), (j + 1) * map.numFreePerJoint() - 1);
+      EXPECT_EQ(D(j, 11), x[map.freeIndex(j, 11)]);
+    }
+    EXPECT_EQ(map.restrict(D), x);
+    for (int k = 0; k < map.numFree(); ++k) {
+      const auto idx = map.index(k);
+      EXPECT_EQ(map.freeIndex(idx.joint, idx.point), k);
+    }
+  }
+}
+
 TEST(SplineBoundary, RejectsImpossibleRequests) {
   EXPECT_THROW(BoundaryMap(4, kStart, kGoal), InputError);
   EXPECT_NO_THROW(BoundaryMap(5, kStart, kGoal));

@@ -24,11 +24,15 @@ TEST(SplineHodograph, ShapesAndBases) {
   EXPECT_EQ(second.basis.numControlPoints(), 18);
   EXPECT_EQ(second.map.nonZeros(), 3 * 18);
   EXPECT_EQ(second.basis.knots(), basis.knots().segment(2, basis.knots().size() - 4));
+  const Hodograph third = derivativeControlPoints(basis, 3);
+  EXPECT_EQ(third.map.rows(), 17);
+  EXPECT_EQ(third.basis.degree(), 1);
+  EXPECT_EQ(third.map.nonZeros(), 4 * 17);
 }
 
 TEST(SplineHodograph, HodographCurveIsTheDerivative) {
   for (const BSplineBasis& basis : test::testBases()) {
-    for (int order = 1; order <= 2; ++order) {
+    for (int order = 1; order <= 3; ++order) {
       if (order > basis.degree() || basis.maxInteriorMultiplicity() > basis.degree() - order + 1) {
         continue;
       }
@@ -51,7 +55,7 @@ TEST(SplineHodograph, HodographCurveIsTheDerivative) {
 
 TEST(SplineHodograph, ControlPointBoundsEncloseDenselySampledDerivative) {
   for (const BSplineBasis& basis : test::testBases()) {
-    for (int order = 1; order <= 2; ++order) {
+    for (int order = 1; order <= 3; ++order) {
       if (order > basis.degree() || basis.maxInteriorMultiplicity() > basis.degree() - order + 1) {
         continue;
       }
@@ -64,7 +68,7 @@ TEST(SplineHodograph, ControlPointBoundsEncloseDenselySampledDerivative) {
           D * Eigen::MatrixXd(hodograph.map).transpose() / std::pow(finalTime, order);
       const Eigen::VectorXd lower = C.rowwise().minCoeff();
       const Eigen::VectorXd upper = C.rowwise().maxCoeff();
-      const SampledBasis dense = sampleBasis(basis, Eigen::VectorXd::LinSpaced(5001, 0.0, 1.0), 2);
+      const SampledBasis dense = sampleBasis(basis, Eigen::VectorXd::LinSpaced(5001, 0.0, 1.0), 3);
       Eigen::MatrixXd values(3, 5001);
       trajectory.derivative(dense, order, values);
       for (int i = 0; i < 3; ++i) {
@@ -76,7 +80,8 @@ TEST(SplineHodograph, ControlPointBoundsEncloseDenselySampledDerivative) {
 }
 
 TEST(SplineHodograph, RejectsImpossibleOrders) {
-  EXPECT_THROW(derivativeControlPoints(BSplineBasis(4, 20), 3), InputError);
+  EXPECT_THROW(derivativeControlPoints(BSplineBasis(4, 20), 4), InputError);
+  EXPECT_THROW(derivativeControlPoints(BSplineBasis(2, 8), 3), InputError);
   EXPECT_THROW(derivativeControlPoints(BSplineBasis(4, 20), 0), InputError);
   EXPECT_THROW(derivativeControlPoints(BSplineBasis(1, 5), 2), InputError);
   // C0 at 0.6 (multiplicity p): q̇ exists as a spline, q̈ does not.

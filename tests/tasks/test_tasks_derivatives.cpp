@@ -62,10 +62,13 @@ class TasksDerivatives : public ::testing::TestWithParam<Case> {};
 TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoints) {
   const auto& c = GetParam();
   const bool shared = c.problem.rfind("panda", 0) == 0;
+  const bool testFile = c.problem.rfind("tests/", 0) == 0;
   auto task =
       shared ? pemo::test::taskFromFile(
                    std::string(PEMO_SOURCE_DIR) + "/tests/tasks/panda_problem.yaml", c.overrides)
-             : pemo::test::exampleTask(c.problem, c.overrides);
+      : testFile
+          ? pemo::test::taskFromFile(std::string(PEMO_SOURCE_DIR) + "/" + c.problem, c.overrides)
+          : pemo::test::exampleTask(c.problem, c.overrides);
   PointToPointProblem problem(task.model, task.spec, *task.cost,
                               {{0.123, LimitKind::Torque, 0},
                                {0.5005, LimitKind::Torque, 1},
@@ -84,6 +87,11 @@ TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoint
 const std::vector<std::string> kHull = {"constraints.position_hull=true",
                                         "constraints.velocity_hull=true"};
 
+// Acceleration and jerk limits on some joints: their hodograph hull rows.
+const std::vector<std::string> kHigherOrderHulls = {
+    "limits.shoulder_flexion.acceleration=60", "limits.elbow.acceleration=80",
+    "limits.shoulder_flexion.jerk=900", "limits.shoulder_abduction.jerk=700"};
+
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
@@ -100,10 +108,26 @@ INSTANTIATE_TEST_SUITE_P(
                            with(kHull, {"trajectory.final_time={free: true, initial: 1.0}"}),
                            "joint_load_free_tf"},
                       Case{"humanoid_arm/vertical_torque.yaml", {}, "vertical_torque_fixed_tf"},
+                      Case{"humanoid_arm/time_optimal.yaml", kHigherOrderHulls,
+                           "time_optimal_free_tf_acceleration_jerk_hulls"},
+                      Case{"humanoid_arm/joint_load.yaml", kHigherOrderHulls,
+                           "joint_load_fixed_tf_acceleration_jerk_hulls"},
                       Case{"humanoid_arm/vertical_torque.yaml",
                            {"trajectory.final_time={free: true, initial: 1.0}",
                             "trajectory.samples=30"},
                            "vertical_torque_free_tf"}),
+    [](const auto& info) { return info.param.label; });
+
+// A goal pose frees q(t_f): the pose rows (position and orientation, or a tolerance box on a
+// point) and the rest rows that keep q̇(t_f) = 0.
+INSTANTIATE_TEST_SUITE_P(
+    GoalPose, TasksDerivatives,
+    ::testing::Values(Case{"robots/ur5_pose.yaml", {}, "ur5_pose_fixed_tf"},
+                      Case{"robots/ur5_pose.yaml",
+                           {"trajectory.final_time={free: true, initial: 2.0}",
+                            "trajectory.zero_end_acceleration=true", "trajectory.samples=30"},
+                           "ur5_pose_free_tf_zero_end_acceleration"},
+                      Case{"tests/tasks/ur5_position_problem.yaml", {}, "ur5_point_box_free_tf"}),
     [](const auto& info) { return info.param.label; });
 
 INSTANTIATE_TEST_SUITE_P(

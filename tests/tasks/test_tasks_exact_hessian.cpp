@@ -90,6 +90,12 @@ std::vector<Case> cases() {
                    task + "_free_refined_hull"});
     all.push_back({file, {"trajectory.final_time=1.5"}, true, task + "_fixed_refined"});
   }
+  // The acceleration and jerk hulls: curved in t_f like the velocity hull.
+  all.push_back({"humanoid_arm/time_optimal.yaml",
+                 {"limits.shoulder_flexion.acceleration=60", "limits.elbow.jerk=900",
+                  "limits.shoulder_abduction.jerk=700"},
+                 false,
+                 "time_optimal_acceleration_jerk_hulls"});
   // A cost without second derivatives of its own: pemo differentiates its gradient.
   const std::string v1 = std::string("cost.plugin=") + PEMO_TEST_V1_PLUGIN;
   all.push_back({"humanoid_arm/joint_load.yaml", {v1}, false, "v1_cost"});
@@ -107,6 +113,30 @@ std::vector<Case> cases() {
 
 INSTANTIATE_TEST_SUITE_P(Problems, TasksExactHessian, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return info.param.label; });
+
+// The pose rows alone carry curvature when the cost is t_f, t_f is fixed and no torque rows
+// are kept, so their second derivatives cannot hide behind the dynamics'.
+TEST(TasksExactHessianGoalPose, PoseRowsMatchDifferences) {
+  for (const std::string file :
+       {"examples/robots/ur5_pose.yaml", "tests/tasks/ur5_position_problem.yaml"}) {
+    for (const bool alone : {true, false}) {
+      std::vector<std::string> overrides{"solver.hessian=exact"};
+      if (alone)
+        overrides.insert(overrides.end(), {"cost.plugin=time_optimal", "cost.parameters={}",
+                                           "constraints.torque=false", "trajectory.final_time=2"});
+      auto task = pemo::test::taskFromFile(std::string(PEMO_SOURCE_DIR) + "/" + file, overrides);
+      PointToPointProblem problem(task.model, task.spec, *task.cost, kRefinement);
+      std::mt19937 rng(23);
+      const Point p = randomPoint(problem, rng);
+      const Eigen::MatrixXd H = denseHessian(problem, p.x, p.objFactor, p.lambda);
+      const Eigen::MatrixXd fd = differencedHessian(problem, p.x, p.objFactor, p.lambda);
+      if (alone) {
+        EXPECT_GT(fd.cwiseAbs().maxCoeff(), 1e-3) << "the pose rows must be curved";
+      }
+      EXPECT_LE(relativeError(H, fd), kTolerance) << file << (alone ? " alone" : "");
+    }
+  }
+}
 
 // The same problem on a random tree (prismatic joints, rotors) in place of the paper's arm:
 // the spec's limits and the cost's wrench joint (model index) fit any 3-joint model.

@@ -30,7 +30,8 @@ TEST_P(TasksNlpPieces, EverySetKeepsTheContract) {
                                               {0.5005, LimitKind::Velocity, 1},
                                               {0.5005, LimitKind::Position, 2}};
   const pemo::tasks::detail::SplineVariables variables(task.spec, refinement);
-  const auto sets = pemo::tasks::detail::makeConstraintSets({variables, task.spec, refinement});
+  const auto sets =
+      pemo::tasks::detail::makeConstraintSets({variables, task.spec, refinement, task.model});
   const int S = variables.numSamples();
   const int n = variables.size();
   int rows = 0;
@@ -80,7 +81,8 @@ TEST(TasksNlpPieces, RefinementRowsBelongToTheirKind) {
                                        "constraints.velocity_hull=false"});
   const std::vector<RefinementRow> refinement{{0.123, LimitKind::Torque, 0}};
   const pemo::tasks::detail::SplineVariables variables(task.spec, refinement);
-  const auto sets = pemo::tasks::detail::makeConstraintSets({variables, task.spec, refinement});
+  const auto sets =
+      pemo::tasks::detail::makeConstraintSets({variables, task.spec, refinement, task.model});
   const double uniform = variables.samples().taus[5];
   ASSERT_TRUE(variables.uniformSample(5));
   int torque = 0;
@@ -103,7 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{{"trajectory.final_time=1.5", "constraints.velocity_hull=true"},
                            "hull_fixed_tf"},
                       Case{{"constraints.position=true", "constraints.velocity=true",
-                            "constraints.velocity_hull=true"},
+                            "constraints.velocity_hull=true", "limits.elbow.acceleration=80",
+                            "limits.shoulder_flexion.jerk=900"},
                            "every_kind_free_tf"}),
     [](const auto& info) { return info.param.label; });
 

@@ -4,7 +4,12 @@
 #include <filesystem>
 #include <string>
 
+#include <Eigen/Geometry>
+#include <cstdio>
+
 #include "pemo/core/error.hpp"
+#include "pemo/multibody/data.hpp"
+#include "pemo/multibody/frame_kinematics.hpp"
 #include "pemo/tasks/problem_file.hpp"
 #include "task_fixtures.hpp"
 
@@ -83,6 +88,107 @@ TEST(TasksProblemFile, LimitOverridesApplyPerJoint) {
   EXPECT_DOUBLE_EQ(parsed.spec.limits.effort[2], 100.0);
   EXPECT_DOUBLE_EQ(parsed.spec.limits.velocity[2], 5.0);
   EXPECT_DOUBLE_EQ(parsed.spec.limits.effort[0], 415.0);
+}
+
+TEST(TasksProblemFile, AccelerationAndJerkLimitsPerJoint) {
+  const auto parsed =
+      parseProblemText(kValid + "limits:\n  elbow: {acceleration: 40, jerk: 2e3}\n", kPath);
+  EXPECT_DOUBLE_EQ(parsed.spec.limits.acceleration[2], 40.0);
+  EXPECT_DOUBLE_EQ(parsed.spec.limits.jerk[2], 2000.0);
+  EXPECT_TRUE(std::isinf(parsed.spec.limits.acceleration[0]));
+  EXPECT_TRUE(std::isinf(parsed.spec.limits.jerk[1]));
+}
+
+TEST(TasksProblemFile, JerkLimitMustBePositive) {
+  expectInputError(kValid + "limits:\n  elbow: {jerk: -5}\n", {"limits.elbow.jerk"});
+  expectInputError(kValid + "limits:\n  elbow: {acceleration: 0}\n", {"limits.elbow.acceleration"});
+}
+
+TEST(TasksProblemFile, JerkLimitNeedsDegreeThree) {
+  expectInputError(replace(kValid, "samples: 50", "samples: 50\n  degree: 2") +
+                       "limits:\n  elbow: {jerk: 100}\n",
+                   {"limits.elbow.jerk", "degree 3"});
+}
+
+// Goal poses for the paper arm's forearm link.
+constexpr const char* kHandLink = "forearm";
+const std::string kJointGoal = "goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}";
+
+TEST(TasksProblemFile, GoalPoseOfAnUnknownLink) {
+  expectInputError(replace(kValid, kJointGoal, "goal: {link: no_such_link, position: [0, 0, 0]}"),
+                   {"goal.link", "no_such_link"});
+}
+
+TEST(TasksProblemFile, GoalPoseOutOfReach) {
+  expectInputError(replace(kValid, kJointGoal,
+                           "goal: {link: " + std::string(kHandLink) + ", position: [5, 0, 0]}"),
+                   {"goal.position", "cannot reach", kHandLink});
+}
+
+TEST(TasksProblemFile, GoalPoseReachedByInverseKinematics) {
+  // The forearm point's position at q* is reachable; the guess's q(t_f) must reach it.
+  const auto joint = parseProblemText(kValid, kPath);
+  const pemo::multibody::Model& model = joint.model;
+  pemo::multibody::Data data(model);
+  pemo::multibody::FrameKinematics kin(model);
+  pemo::multibody::BodyFrame frame = model.linkFrame(kHandLink);
+  frame.placement = frame.placement * Eigen::Translation3d(0, 0, -0.3);
+  const Eigen::Vector3d qStar(0.5, 0.1, 0.5);
+  pemo::multibody::computeFrameJacobian(model, data, frame, qStar, kin);
+  const Eigen::Vector3d p = kin.pose.translation();
+  char position[128];
+  std::snprintf(position, sizeof position, "[%.17g, %.17g, %.17g]", p.x(), p.y(), p.z());
+  const auto parsed =
+      parseProblemText(replace(kValid, kJointGoal,
+                               "goal: {link: " + std::string(kHandLink) +
+                                   ", point: [0, 0, -0.3], position: " + position + "}"),
+                       kPath);
+  ASSERT_TRUE(parsed.spec.hasGoalPose);
+  EXPECT_EQ(parsed.spec.goalPose.link, kHandLink);
+  pemo::multibody::computeFrameJacobian(model, data, frame, parsed.spec.goal, kin);
+  EXPECT_LT((kin.pose.translation() - p).norm(), 1e-10);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GE(parsed.spec.goal[i], parsed.spec.limits.lower[i]);
+    EXPECT_LE(parsed.spec.goal[i], parsed.spec.limits.upper[i]);
+  }
+}
+
+TEST(TasksProblemFile, WorkspaceBoundsParse) {
+  const auto parsed = parseProblemText(
+      kValid +
+          "workspace:\n  - {link: forearm, point: [0, 0, -0.3], plane: {point: [0, 0, -2], "
+          "normal: [0, 0, 2]}}\n  - {link: forearm, box: {min: [~, -3, ~], max: [3, 3, 3]}}\n",
+      kPath);
+  ASSERT_EQ(parsed.spec.workspace.size(), 2u);
+  EXPECT_FALSE(parsed.spec.workspace[0].box);
+  EXPECT_DOUBLE_EQ(parsed.spec.workspace[0].normal.z(), 1.0);
+  EXPECT_DOUBLE_EQ(parsed.spec.workspace[0].offset, -2.0);
+  EXPECT_TRUE(parsed.spec.workspace[1].box);
+  EXPECT_TRUE(std::isinf(parsed.spec.workspace[1].lower.x()));
+  EXPECT_DOUBLE_EQ(parsed.spec.workspace[1].lower.y(), -3.0);
+}
+
+TEST(TasksProblemFile, WorkspaceBadEntries) {
+  expectInputError(
+      kValid + "workspace:\n  - {link: nope, plane: {point: [0, 0, 0], normal: [0, 0, 1]}}\n",
+      {"workspace[0].link", "nope"});
+  // The start's hand is below z = 0 (the shoulder is at 0.4 m, the arm 0.6 m long and hanging).
+  expectInputError(kValid +
+                       "workspace:\n  - {link: forearm, point: [0, 0, -0.3], plane: {point: "
+                       "[0, 0, 0.5], normal: [0, 0, 1]}}\n",
+                   {"workspace[0]", "outside"});
+  expectInputError(
+      kValid + "workspace:\n  - {link: forearm, plane: {point: [0, 0, 0], normal: [0, 0, 0]}}\n",
+      {"workspace[0].plane.normal"});
+  expectInputError(kValid + "workspace:\n  - {link: forearm}\n", {"workspace[0]", "plane"});
+}
+
+TEST(TasksProblemFile, GoalPoseOrientationNeedsOneForm) {
+  expectInputError(replace(kValid, kJointGoal,
+                           "goal: {link: " + std::string(kHandLink) +
+                               ", position: [0, 0, 0], orientation: {rpy: [0, 0, 0], "
+                               "quaternion: [1, 0, 0, 0]}}"),
+                   {"goal.orientation"});
 }
 
 TEST(TasksProblemFile, NotYamlNamesTheLine) {

@@ -45,6 +45,44 @@ TEST_P(TasksSolve, ExampleSolvesAndSatisfiesLimitsOnTheDenseGrid) {
   RecordProperty("solve_time_ms", static_cast<int>(1000 * result.solveTime));
 }
 
+// Acceleration and jerk limits that bind on the time-optimal motion: both backends certify a
+// solution whose q̈ and jerk, recomputed from the spline on a fine grid, stay within them, and
+// t_f grows against the unlimited motion.
+TEST(TasksSolveHodographHulls, AccelerationAndJerkLimitsHoldEverywhereWithBothBackends) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  auto free = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml");
+  const double unlimited =
+      pemo::tasks::solveTask(free, free.spec.solverOptions, log).trajectory.finalTime();
+  for (const std::string backend : {"slsqp", "ipopt"}) {
+    SCOPED_TRACE(backend);
+    auto task = pemo::test::exampleTask(
+        "humanoid_arm/time_optimal.yaml",
+        {"solver.backend=" + backend, "limits.shoulder_flexion.acceleration=25",
+         "limits.shoulder_flexion.jerk=150", "limits.elbow.jerk=150"});
+    const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+    ASSERT_TRUE(result.solve.success()) << result.solve.message;
+    EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
+    EXPECT_LE(result.verification.worst(), 1e-6);
+    EXPECT_LE(result.verification.jerk.value, 1e-6);
+    const auto& traj = result.trajectory;
+    const double tf = traj.finalTime();
+    EXPECT_GT(tf, 1.05 * unlimited) << "the limits must bind";
+    double acceleration = 0.0, jerk = 0.0;
+    Eigen::VectorXd d(3);
+    for (int m = 0; m <= 4000; ++m) {
+      traj.derivative(tf * m / 4000.0, 2, d);
+      acceleration = std::max(acceleration, std::abs(d[0]) / 25.0);
+      traj.derivative(tf * m / 4000.0, 3, d);
+      jerk = std::max({jerk, std::abs(d[0]) / 150.0, std::abs(d[2]) / 150.0});
+    }
+    EXPECT_LE(acceleration, 1.0 + 1e-6);
+    EXPECT_LE(jerk, 1.0 + 1e-6);
+    EXPECT_GT(std::max(acceleration, jerk), 0.98) << "one of them is active";
+    EXPECT_NEAR(result.verification.jerk.value, jerk - 1.0, 1e-3);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Examples, TasksSolve,
     ::testing::Values(Case{"time_optimal", "slsqp"}, Case{"joint_load", "slsqp"},

@@ -8,6 +8,12 @@ std::vector<std::unique_ptr<ConstraintSet>> makeConstraintSets(const ConstraintC
   sets.push_back(makeVelocityRows(context));
   sets.push_back(makeTorqueRows(context));
   sets.push_back(makeVelocityHullRows(context));
+  sets.push_back(makeAccelerationHullRows(context));
+  sets.push_back(makeJerkHullRows(context));
+  sets.push_back(makeGoalPoseRows(context));
+  sets.push_back(makeGoalRestRows(context));
+  sets.push_back(makeWorkspaceRows(context));
+  sets.push_back(makeViaPointRows(context));
   return sets;
 }
 

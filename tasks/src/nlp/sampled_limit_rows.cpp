@@ -16,6 +16,8 @@ bool specSamplesLimit(const TaskSpec& spec, LimitKind kind, int joint) {
       return c.velocity;
     case LimitKind::Torque:
       return c.torque;
+    case LimitKind::Workspace:
+      return false;  // workspace_rows.cpp has its own
   }
   return false;
 }

@@ -11,9 +11,11 @@
 namespace pemo::tasks::detail {
 namespace {
 
-Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra) {
+Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra,
+                           const std::vector<ViaPoint>& vias) {
   std::vector<double> taus;
   for (int k = 0; k < samples; ++k) taus.push_back(static_cast<double>(k) / (samples - 1));
+  for (const auto& via : vias) taus.push_back(via.time);
   for (const auto& row : extra) {
     if (!(row.tau > 0.0 && row.tau < 1.0))
       throw InputError("refinement sample time outside (0, 1)");
@@ -32,8 +34,9 @@ SplineVariables::SplineVariables(const TaskSpec& spec, const std::vector<Refinem
     : spec_(spec),
       basis_(spec.trajectory.degree, spec.trajectory.controlPoints),
       boundary_(spec.trajectory.controlPoints, spec.start, spec.goal,
-                spec.trajectory.zeroEndAcceleration),
-      samples_(spline::sampleBasis(basis_, sampleGrid(spec.trajectory.samples, refinement), 2)) {
+                spec.trajectory.zeroEndAcceleration, spec.hasGoalPose),
+      samples_(spline::sampleBasis(
+          basis_, sampleGrid(spec.trajectory.samples, refinement, spec.viaPoints), 2)) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const bool freeTime = spec.trajectory.finalTime.free;
   size_ = boundary_.numFree() + (freeTime ? 1 : 0);
@@ -46,6 +49,13 @@ SplineVariables::SplineVariables(const TaskSpec& spec, const std::vector<Refinem
       const int joint = boundary_.index(v).joint;
       lower_[v] = spec.limits.lower[joint];
       upper_[v] = spec.limits.upper[joint];
+    }
+  // A free goal q(t_f) = d_{n-1} stays inside the limits with or without the hull.
+  if (boundary_.freeGoal())
+    for (int i = 0; i < numJoints(); ++i) {
+      const int v = boundary_.freeIndex(i, spec.trajectory.controlPoints - 1);
+      lower_[v] = spec.limits.lower[i];
+      upper_[v] = spec.limits.upper[i];
     }
   if (freeTime) {
     lower_[finalTimeIndex_] = spec.trajectory.finalTime.lower;

@@ -16,9 +16,12 @@ namespace pemo::spline {
 /// for every clamped knot vector and degree ≥ 1 (≥ 2 for the acceleration), so the conditions
 /// become fixed control points, not constraints.
 ///
-/// x is joint-major: joint 0's free points d_{0,f}..d_{0,n-1-f}, then joint 1's, ... where f =
-/// numFixedPerEnd(). Since D(i, j) = x[k] or a constant, ∂D/∂x is a 0/1 selection given by
-/// index(k).
+/// With a free goal (a goal given as a link pose) the goal's control points are free too, and
+/// the conditions d_{n-2} = d_{n-1} (and d_{n-3}) become rows of the problem.
+///
+/// x is joint-major: joint 0's free points d_{0,f}..d_{0,n-1-g}, then joint 1's, ... where f =
+/// numFixedPerEnd() and g = numFixedAtGoal(). Since D(i, j) = x[k] or a constant, ∂D/∂x is a 0/1
+/// selection given by index(k).
 class BoundaryMap {
  public:
   struct Index {
@@ -29,13 +32,16 @@ class BoundaryMap {
   /// Throws InputError if q0 and qf differ in size, are empty or not finite, or n leaves no
   /// free control point (n < 5, or n < 7 with zero end acceleration).
   BoundaryMap(int numControlPoints, Eigen::VectorXd q0, Eigen::VectorXd qf,
-              bool zeroEndAcceleration = false);
+              bool zeroEndAcceleration = false, bool freeGoal = false);
 
   int numJoints() const { return static_cast<int>(q0_.size()); }
   int numControlPoints() const { return numControlPoints_; }
   /// Fixed control points at each end per joint: 2, or 3 with zero end acceleration.
   int numFixedPerEnd() const { return zeroEndAcceleration_ ? 3 : 2; }
-  int numFreePerJoint() const { return numControlPoints_ - 2 * numFixedPerEnd(); }
+  /// Fixed control points at the goal end: numFixedPerEnd(), or 0 with a free goal.
+  int numFixedAtGoal() const { return freeGoal_ ? 0 : numFixedPerEnd(); }
+  bool freeGoal() const { return freeGoal_; }
+  int numFreePerJoint() const { return numControlPoints_ - numFixedPerEnd() - numFixedAtGoal(); }
   int numFree() const { return numJoints() * numFreePerJoint(); }
   bool zeroEndAcceleration() const { return zeroEndAcceleration_; }
   const Eigen::VectorXd& start() const { return q0_; }
@@ -57,6 +63,7 @@ class BoundaryMap {
   Eigen::VectorXd q0_;
   Eigen::VectorXd qf_;
   bool zeroEndAcceleration_;
+  bool freeGoal_;
 };
 
 }  // namespace pemo::spline

@@ -20,9 +20,10 @@ struct Hodograph {
   Eigen::SparseMatrix<double, Eigen::RowMajor> map;
 };
 
-/// Hodograph of order 1 (q̇: (n−1) x n) or 2 (q̈: (n−2) x n). Throws InputError if order is not
-/// 1 or 2, order > p, or an interior knot repeats more than p − order + 1 times (the lower
-/// derivative would jump there, so this one has no spline form).
+/// Hodograph of order 1 (q̇: (n−1) x n), 2 (q̈: (n−2) x n) or 3 (jerk: (n−3) x n). Throws
+/// InputError if order is not 1 to kMaxDerivativeOrder, order > p, or an interior knot repeats more
+/// than p − order + 1 times (the lower derivative would jump there, so this one has no spline
+/// form).
 Hodograph derivativeControlPoints(const BSplineBasis& basis, int order = 1);
 
 }  // namespace pemo::spline

@@ -1,8 +1,8 @@
 #pragma once
 /// @file limits_file.hpp
 /// Limits a given trajectory is checked against (`pemo verify --limits FILE`): the URDF's, with
-/// the problem file's `limits:` section format on top, plus acceleration and jerk limits that
-/// only such a file can give. docs/cli.md describes the file.
+/// the problem file's `limits:` section format on top (acceleration and jerk limits included).
+/// docs/cli.md describes the file.
 
 #include <string>
 
@@ -16,9 +16,7 @@ namespace pemo::tasks {
 
 /// Model joint order; an infinite entry is a limit not checked.
 struct CheckedLimits {
-  LimitSet limits;               ///< position [rad | m], velocity [/s], effort [N m | N]
-  Eigen::VectorXd acceleration;  ///< [rad/s^2 | m/s^2]
-  Eigen::VectorXd jerk;          ///< [rad/s^3 | m/s^3]
+  LimitSet limits;  ///< position, velocity, effort, acceleration and jerk
 };
 
 /// The URDF `<limit>` values of @p model; no acceleration or jerk limits.

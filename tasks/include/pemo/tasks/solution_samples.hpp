@@ -18,6 +18,9 @@ namespace pemo::tasks {
 struct SolutionSamples {
   Eigen::VectorXd t;                ///< M times [s], uniform, t(0) = 0, t(M-1) = t_f
   Eigen::MatrixXd q, qd, qdd, tau;  ///< J x M
+  /// J x M third derivative [rad/s^3 | m/s^3] where the samples come from a spline (no
+  /// columns from samplesWithDynamics()).
+  Eigen::MatrixXd jerk;
   /// Per joint j: 6 x M, column m = W_j(t_m) = (f [N], m [N m]) in j's pre-motion frame.
   std::vector<Eigen::Matrix<double, 6, Eigen::Dynamic>> wrench;
   int numPoints() const { return static_cast<int>(t.size()); }

@@ -56,12 +56,50 @@ struct LimitSet {
   Eigen::VectorXd lower, upper;  ///< [rad | m]; ±inf for continuous joints
   Eigen::VectorXd velocity;      ///< [rad/s | m/s] > 0
   Eigen::VectorXd effort;        ///< [N m | N] > 0
+  /// [rad/s^2 | m/s^2] and [rad/s^3 | m/s^3], > 0; +inf (or empty: none at all) where the
+  /// joint has no such limit. Held for every t through the hodographs' control points.
+  Eigen::VectorXd acceleration, jerk;
 };
 
 /// A point the initial guess passes through at normalized time `time` in (0, 1).
 struct SupportPoint {
   double time = 0.5;
   Eigen::VectorXd q;  ///< model joint order
+};
+
+/// A pose of a link (or of a point on it) to reach: its position and optionally its orientation,
+/// in the root frame, each within a tolerance (0 = exactly).
+struct PoseTarget {
+  std::string link;                                    ///< URDF link name
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();     ///< [m] the point, in the link frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m] where the point must be
+  bool hasOrientation = false;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< the link frame's, when given
+  double positionTolerance = 0.0;  ///< [m] per axis: |p_i - position_i| <= tolerance
+  /// [rad] per axis of the rotation error: |sin(angle) axis_i| <= sin(tolerance).
+  double orientationTolerance = 0.0;
+};
+
+/// A point on a link kept for every t inside an axis-aligned box or on one side of a plane
+/// (a table, a wall), in the root frame.
+struct WorkspaceBound {
+  std::string link;                                 ///< URDF link name
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< [m] the point, in the link frame
+  bool box = false;  ///< box (lower, upper) or plane (normal, offset)
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero();    ///< [m] box corner; -inf: no bound
+  Eigen::Vector3d upper = Eigen::Vector3d::Zero();    ///< [m] box corner; +inf: no bound
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< plane: unit normal to the kept side
+  double offset = 0.0;                                ///< [m] plane: normal · p >= offset is kept
+};
+
+/// A link point that passes through a position at a normalized time (a via point), within a
+/// tolerance per axis.
+struct ViaPoint {
+  std::string link;                                    ///< URDF link name
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();     ///< [m] the point, in the link frame
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m] root frame
+  double time = 0.5;                                   ///< normalized time in (0, 1)
+  double tolerance = 0.0;                              ///< [m] per axis
 };
 
 /// The cost: a plugin name or path and its parameters (a JSON object).
@@ -102,7 +140,13 @@ struct TaskSpec {
   std::string urdf;             ///< absolute path of the URDF
   multibody::LoadOptions load;  ///< active/locked joints, gravity, actuator overrides
   TrajectorySpec trajectory;
-  Eigen::VectorXd start, goal;  ///< q0, q_tf, model joint order
+  /// q0, q_tf, model joint order; with goalPose, goal is the inverse-kinematics solution the
+  /// initial guess ends at, and q(t_f) is free under the pose rows.
+  Eigen::VectorXd start, goal;
+  bool hasGoalPose = false;
+  PoseTarget goalPose;
+  std::vector<WorkspaceBound> workspace;
+  std::vector<ViaPoint> viaPoints;
   std::vector<SupportPoint> supports;
   LimitSet limits;
   ConstraintSpec constraints;

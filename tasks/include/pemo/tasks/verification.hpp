@@ -13,7 +13,8 @@
 namespace pemo::tasks {
 
 /// The three kinds of limits a solution is checked against.
-enum class LimitKind { Position, Velocity, Torque };
+/// The three kinds of limits, and the workspace bounds (joint = the bound's index).
+enum class LimitKind { Position, Velocity, Torque, Workspace };
 
 /// A grid point where one limit of one joint is violated by more than the tolerance, at a local
 /// peak of that violation over time.
@@ -34,15 +35,30 @@ struct Violation {
   int joint = -1;     ///< model joint index (-1: no limit of this kind is finite)
 };
 
-/// Worst violations of the three kinds on the grid of `samples`.
+/// Worst violations of the three kinds on the grid of `samples`, and of the acceleration and
+/// jerk limits (|x| / limit - 1, joint -1 and value 0 where no joint has one).
 struct Verification {
   Violation position, velocity, torque;
+  Violation acceleration{"acceleration"}, jerk{"jerk"};
+  /// Workspace bounds: [m] how far a bound's point leaves it (negative: the smallest margin),
+  /// `joint` the bound's index in TaskSpec::workspace.
+  Violation workspace{"workspace"};
   int gridPoints = 0;
-  /// max(0, largest of the three values).
+  /// max(0, largest of the five values).
   double worst() const;
   /// Interior grid points where a limit is violated by more than `tolerance`, for refinement.
   std::vector<GridViolation> violations;
 };
+
+/// Worst |x| / limit - 1 over the grid (x: joints x times at `t` [s]) of the joints whose
+/// `limit` is finite; value -inf and joint -1 when none is (or `limit` is empty).
+Violation worstOverLimit(const char* kind, const Eigen::MatrixXd& x, const Eigen::VectorXd& limit,
+                         const Eigen::VectorXd& t);
+
+/// Adds the workspace bounds of @p spec on the grid of @p samples to @p v (its `workspace`
+/// entry, and violations above `tolerance` for refinement).
+void verifyWorkspace(const multibody::Model& model, const TaskSpec& spec,
+                     const SolutionSamples& samples, double tolerance, Verification& v);
 
 /// Checks `samples` against `limits`; collects the violations above `tolerance`.
 Verification verify(const SolutionSamples& samples, const LimitSet& limits, double tolerance);

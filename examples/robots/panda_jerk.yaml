@@ -1,0 +1,23 @@
+# Franka Panda (7 joints, fingers locked): the fastest motion of panda_time_optimal under the
+# acceleration and jerk limits of Franka's datasheet (rad/s^2, rad/s^3), held for every t
+# through the control points of q̈'s and the jerk's hodographs.
+name: panda_jerk
+model:
+  urdf: ../../tests/data/robots/panda.urdf
+  locked: {panda_finger_joint1: 0.02, panda_finger_joint2: 0.02}  # the fingers (one mimics the other)
+trajectory:
+  control_points: 20
+  samples: 100
+  final_time: {free: true, initial: 2.0, min: 0.05, max: 10.0}
+start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
+goal: [1.0, -0.3, 0.5, -1.8, 0.6, 2.2, 0.0]
+limits:
+  panda_joint1: {acceleration: 15, jerk: 7500}
+  panda_joint2: {acceleration: 7.5, jerk: 3750}
+  panda_joint3: {acceleration: 10, jerk: 5000}
+  panda_joint4: {acceleration: 12.5, jerk: 6250}
+  panda_joint5: {acceleration: 15, jerk: 7500}
+  panda_joint6: {acceleration: 20, jerk: 10000}
+  panda_joint7: {acceleration: 20, jerk: 10000}
+cost:
+  plugin: time_optimal

@@ -1,0 +1,64 @@
+#include "pemo/tasks/task_links.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+
+#include "pemo/multibody/data.hpp"
+#include "pemo/multibody/frame_kinematics.hpp"
+#include "pose_error.hpp"
+
+namespace pemo::tasks {
+
+std::vector<TaskLink> taskLinks(const multibody::Model& model, const TaskSpec& spec) {
+  std::vector<TaskLink> links;
+  if (spec.hasGoalPose)
+    links.push_back({spec.goalPose.link, detail::targetFrame(model, spec.goalPose)});
+  const auto add = [&](const std::string& link, const Eigen::Vector3d& point) {
+    const bool listed =
+        std::any_of(links.begin(), links.end(), [&](const TaskLink& l) { return l.name == link; });
+    if (!listed) links.push_back({link, detail::linkPointFrame(model, link, point)});
+  };
+  for (const WorkspaceBound& bound : spec.workspace) add(bound.link, bound.point);
+  for (const ViaPoint& via : spec.viaPoints) add(via.link, via.point);
+  return links;
+}
+
+Eigen::Matrix3Xd linkPositions(const multibody::Model& model, const TaskLink& link,
+                               const Eigen::MatrixXd& q) {
+  multibody::Data data(model);
+  multibody::FrameKinematics kin(model);
+  Eigen::Matrix3Xd out(3, q.cols());
+  for (Eigen::Index m = 0; m < q.cols(); ++m) {
+    multibody::computeFrameJacobian(model, data, link.frame, q.col(m), kin);
+    out.col(m) = kin.pose.translation();
+  }
+  return out;
+}
+
+PoseError goalPoseError(const multibody::Model& model, const TaskSpec& spec,
+                        const Eigen::VectorXd& qf) {
+  PoseError error;
+  if (!spec.hasGoalPose) return error;
+  const PoseTarget& target = spec.goalPose;
+  multibody::Data data(model);
+  multibody::FrameKinematics kin(model);
+  multibody::computeFrameJacobian(model, data, detail::targetFrame(model, target), qf, kin);
+  error.position = (kin.pose.translation() - target.position).norm();
+  if (target.hasOrientation)
+    error.orientation = Eigen::AngleAxisd(target.rotation.transpose() * kin.pose.linear()).angle();
+  return error;
+}
+
+std::vector<double> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
+                                   const spline::JointTrajectory& trajectory) {
+  std::vector<double> errors;
+  for (const ViaPoint& via : spec.viaPoints) {
+    const TaskLink link{via.link, detail::linkPointFrame(model, via.link, via.point)};
+    const Eigen::MatrixXd q = trajectory.position(via.time * trajectory.finalTime());
+    errors.push_back((linkPositions(model, link, q).col(0) - via.position).norm());
+  }
+  return errors;
+}
+
+}  // namespace pemo::tasks

@@ -1,0 +1,187 @@
+#include "task_space_file.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+#include "inverse_kinematics.hpp"
+#include "pemo/core/error.hpp"
+#include "pemo/tasks/task_links.hpp"
+#include "workspace_margin.hpp"
+
+namespace pemo::tasks::detail {
+namespace {
+
+Eigen::VectorXd numbers(const YamlView& v, int count) {
+  if (!v.isSequence() || static_cast<int>(v.size()) != count)
+    v.fail("expected a list of " + std::to_string(count) + " numbers");
+  Eigen::VectorXd out(count);
+  for (int i = 0; i < count; ++i) out[i] = v.at(static_cast<std::size_t>(i)).number();
+  return out;
+}
+
+Eigen::Matrix3d readOrientation(const YamlView& o) {
+  o.expectMap({"rpy", "quaternion"});
+  if (o.has("rpy") == o.has("quaternion"))
+    o.fail("give the orientation as one of rpy: [roll, pitch, yaw] or quaternion: [w, x, y, z]");
+  if (o.has("rpy")) {
+    // URDF's convention: R = Rz(yaw) Ry(pitch) Rx(roll), about fixed axes.
+    const Eigen::VectorXd rpy = numbers(o["rpy"], 3);
+    return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+        .toRotationMatrix();
+  }
+  const Eigen::VectorXd w = numbers(o["quaternion"], 4);
+  if (!(w.norm() > 1e-9)) o["quaternion"].fail("the quaternion is zero");
+  return Eigen::Quaterniond(w[0], w[1], w[2], w[3]).normalized().toRotationMatrix();
+}
+
+std::string printed(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
+
+}  // namespace
+
+std::string linkName(const YamlView& v, const multibody::Model& model) {
+  const std::string link = v.string();
+  try {
+    model.linkFrame(link);
+  } catch (const Error&) {
+    v.fail("unknown link '" + link + "' of " + model.source);
+  }
+  return link;
+}
+
+bool isPoseTarget(const YamlView& v) {
+  return v.isMap() && v.has("link");
+}
+
+PoseTarget readPoseTarget(const YamlView& v, const multibody::Model& model) {
+  v.expectMap({"link", "point", "position", "orientation", "tolerance", "guess"});
+  PoseTarget target;
+  target.link = linkName(v["link"], model);
+  if (v.has("point")) target.point = numbers(v["point"], 3);
+  target.position = numbers(v["position"], 3);
+  if (v.has("orientation")) {
+    target.hasOrientation = true;
+    target.rotation = readOrientation(v["orientation"]);
+  }
+  if (v.has("tolerance")) {
+    const YamlView t = v["tolerance"];
+    t.expectMap({"position", "orientation"});
+    if (t.has("position")) {
+      target.positionTolerance = t["position"].number();
+      if (!(target.positionTolerance >= 0.0)) t["position"].fail("must be >= 0 [m]");
+    }
+    if (t.has("orientation")) {
+      target.orientationTolerance = t["orientation"].number();
+      if (!(target.orientationTolerance >= 0.0 && target.orientationTolerance < M_PI / 2))
+        t["orientation"].fail("must lie in [0, pi/2) [rad]");
+    }
+  }
+  return target;
+}
+
+Eigen::VectorXd reachPoseTarget(const YamlView& v, const multibody::Model& model,
+                                const PoseTarget& target, const Eigen::VectorXd& guess,
+                                const LimitSet& limits) {
+  const IkResult ik = solveInverseKinematics(model, target, guess, limits.lower, limits.upper);
+  if (!ik.reached)
+    v.fail("link '" + target.link + "' cannot reach this pose within the joint limits (closest " +
+           printed(ik.positionError) + " m" +
+           (target.hasOrientation ? ", " + printed(ik.orientationError) + " rad" : "") + " away)");
+  return ik.q;
+}
+
+std::vector<ViaPoint> readViaPoints(const YamlView& v, const multibody::Model& model,
+                                    const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                    const LimitSet& limits, std::vector<SupportPoint>& supports) {
+  if (!v.isSequence()) v.fail("expected a list of {link, point, position, time, tolerance}");
+  std::vector<ViaPoint> vias;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const YamlView e = v.at(i);
+    e.expectMap({"link", "point", "position", "time", "tolerance"});
+    ViaPoint via;
+    via.link = linkName(e["link"], model);
+    if (e.has("point")) via.point = numbers(e["point"], 3);
+    via.position = numbers(e["position"], 3);
+    via.time = e["time"].number();
+    if (!(via.time > 0.0 && via.time < 1.0)) e["time"].fail("normalized time must lie in (0, 1)");
+    if (e.has("tolerance")) {
+      via.tolerance = e["tolerance"].number();
+      if (!(via.tolerance >= 0.0)) e["tolerance"].fail("must be >= 0 [m]");
+    }
+    for (const SupportPoint& s : supports)
+      if (std::abs(s.time - via.time) < 1e-9)
+        e["time"].fail("another support or via point is at this time");
+    PoseTarget target;
+    target.link = via.link;
+    target.point = via.point;
+    target.position = via.position;
+    target.positionTolerance = via.tolerance;
+    const Eigen::VectorXd line = start + via.time * (goal - start);
+    supports.push_back({via.time, reachPoseTarget(e["position"], model, target, line, limits)});
+    vias.push_back(via);
+  }
+  std::sort(supports.begin(), supports.end(),
+            [](const SupportPoint& a, const SupportPoint& b) { return a.time < b.time; });
+  return vias;
+}
+
+std::vector<WorkspaceBound> readWorkspace(const YamlView& v, const multibody::Model& model,
+                                          const Eigen::VectorXd& start) {
+  if (!v.isSequence()) v.fail("expected a list of {link, point, plane | box}");
+  std::vector<WorkspaceBound> bounds;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const YamlView e = v.at(i);
+    e.expectMap({"link", "point", "plane", "box"});
+    WorkspaceBound b;
+    b.link = linkName(e["link"], model);
+    if (e.has("point")) b.point = numbers(e["point"], 3);
+    if (e.has("plane") == e.has("box"))
+      e.fail("give one of plane: {point, normal} or box: {min, max}");
+    b.box = e.has("box");
+    if (b.box) {
+      const YamlView box = e["box"];
+      box.expectMap({"min", "max"});
+      const auto corner = [&](const char* key, double none) {
+        Eigen::Vector3d c = Eigen::Vector3d::Constant(none);
+        if (!box.has(key)) return c;
+        const YamlView list = box[key];
+        if (!list.isSequence() || list.size() != 3) list.fail("expected a list of 3 numbers or ~");
+        for (std::size_t a = 0; a < 3; ++a)
+          if (!list.at(a).node().IsNull()) c[static_cast<Eigen::Index>(a)] = list.at(a).number();
+        return c;
+      };
+      const double inf = std::numeric_limits<double>::infinity();
+      b.lower = corner("min", -inf);
+      b.upper = corner("max", inf);
+      if (!(b.lower.array() < b.upper.array()).all())
+        box.fail("min must lie below max on every axis");
+    } else {
+      const YamlView plane = e["plane"];
+      plane.expectMap({"point", "normal"});
+      const Eigen::Vector3d normal = numbers(plane["normal"], 3);
+      if (!(normal.norm() > 1e-9)) plane["normal"].fail("the normal is zero");
+      b.normal = normal.normalized();
+      b.offset = b.normal.dot(Eigen::Vector3d(numbers(plane["point"], 3)));
+    }
+    const Eigen::MatrixXd q = start;
+    const double margin = workspaceMargin(
+        b, tasks::linkPositions(model, {b.link, workspaceFrame(model, b)}, q).col(0));
+    if (margin < 0.0)
+      e.fail("the start puts link '" + b.link + "' " + printed(-margin) +
+             " m outside this bound, which no motion can undo");
+    bounds.push_back(b);
+  }
+  return bounds;
+}
+
+}  // namespace pemo::tasks::detail
