@@ -4,7 +4,10 @@
 #include <sstream>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "pemo/tasks/task.hpp"
+#include "pemo/tasks/task_links.hpp"
 #include "task_fixtures.hpp"
 
 namespace {
@@ -80,6 +83,43 @@ TEST(TasksSolveHodographHulls, AccelerationAndJerkLimitsHoldEverywhereWithBothBa
     EXPECT_LE(jerk, 1.0 + 1e-6);
     EXPECT_GT(std::max(acceleration, jerk), 0.98) << "one of them is active";
     EXPECT_NEAR(result.verification.jerk.value, jerk - 1.0, 1e-3);
+  }
+}
+
+// The ur5 task-space example (goal pose, via point, table plane), smaller: both backends
+// certify a solution whose goal pose and via point, recomputed from the spline, are met to
+// 1e-6 and whose tool tip stays above the table on a grid finer than the dense one.
+TEST(TasksSolveTaskSpace, Ur5PoseViaPointAndTableHoldWithBothBackends) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  for (const std::string backend : {"ipopt", "slsqp"}) {
+    SCOPED_TRACE(backend);
+    auto task = pemo::test::exampleTask(
+        "robots/ur5_pose.yaml",
+        {"solver.backend=" + backend, "trajectory.samples=40", "trajectory.control_points=12"});
+    const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+    ASSERT_TRUE(result.success(task.spec.verify.tolerance))
+        << result.solve.message << " worst " << result.verification.worst();
+    EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
+    const auto& traj = result.trajectory;
+    const double tf = traj.finalTime();
+    const auto error = pemo::tasks::goalPoseError(task.model, task.spec, traj.position(tf));
+    EXPECT_LE(error.position, 1e-6);
+    EXPECT_LE(error.orientation, 1e-6);
+    EXPECT_LT(traj.velocity(tf).norm(), 1e-8) << "the goal is a rest";
+    const auto via = pemo::tasks::viaPointErrors(task.model, task.spec, traj);
+    ASSERT_EQ(via.size(), 1u);
+    EXPECT_LE(via[0], 1e-6);
+    const auto& plane = task.spec.workspace.at(0);
+    const pemo::tasks::TaskLink tip{
+        plane.link, pemo::multibody::BodyFrame{task.model.linkFrame(plane.link).body,
+                                               task.model.linkFrame(plane.link).placement *
+                                                   Eigen::Translation3d(plane.point)}};
+    Eigen::MatrixXd q(task.model.nq(), 5001);
+    for (int m = 0; m <= 5000; ++m) q.col(m) = traj.position(tf * m / 5000.0);
+    const Eigen::Matrix3Xd p = pemo::tasks::linkPositions(task.model, tip, q);
+    EXPECT_GE(p.row(2).minCoeff(), plane.offset - 1e-6);
+    EXPECT_LT(p.row(2).minCoeff(), plane.offset + 1e-3) << "the table must be touched";
   }
 }
 

@@ -108,6 +108,11 @@ class LinkPointRows final : public ConstraintSet {
     return {3 * w.bound + w.row, variables_.samples().taus[w.sample]};
   }
 
+  bool samplesLimit(LimitKind kind, int joint) const override {
+    return kind == LimitKind::Workspace && joint >= 0 && joint < static_cast<int>(times_.size()) &&
+           times_[static_cast<std::size_t>(joint)] < 0.0;
+  }
+
   bool constrains(double tau, LimitKind kind, int joint) const override {
     if (kind != LimitKind::Workspace) return false;
     const auto& taus = variables_.samples().taus;
