@@ -54,6 +54,31 @@ TEST_F(CliSolveErrors, BadYaml) {
   expectInvalid({"solve", "problem.yaml"}, "problem.yaml");
 }
 
+// The task-space keys of examples/robots/ur5_pose.yaml broken one at a time.
+std::string ur5Pose() {
+  return (fs::path(PEMO_SOURCE_DIR) / "examples" / "robots" / "ur5_pose.yaml").string();
+}
+
+TEST_F(CliSolveErrors, GoalPoseOfAnUnknownLink) {
+  expectInvalid({"solve", ur5Pose(), "--set", "goal.link=no_such_link"}, "goal.link");
+}
+
+TEST_F(CliSolveErrors, GoalPoseOutOfReach) {
+  expectInvalid({"solve", ur5Pose(), "--set", "goal.position=[3, 0, 0.4]"}, "goal.position");
+}
+
+TEST_F(CliSolveErrors, ViaTimeOutsideTheOpenInterval) {
+  expectInvalid({"solve", ur5Pose(), "--set",
+                 "via_points=[{link: tool0, position: [0.5, 0.52, 0.55], time: 1.0}]"},
+                "via_points[0].time");
+}
+
+TEST_F(CliSolveErrors, WorkspaceStartOutside) {
+  expectInvalid({"solve", ur5Pose(), "--set",
+                 "workspace=[{link: tool0, plane: {point: [0, 0, 0.6], normal: [0, 0, 1]}}]"},
+                "workspace[0]");
+}
+
 TEST_F(CliSolveErrors, UnknownBackend) {
   expectInvalid({"solve", example("joint_load"), "--solver", "no_such_backend"}, "no_such_backend");
 }
