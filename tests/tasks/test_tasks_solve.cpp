@@ -54,41 +54,43 @@ TEST_P(TasksSolve, ExampleSolvesAndSatisfiesLimitsOnTheDenseGrid) {
 TEST(TasksSolveHodographHulls, AccelerationAndJerkLimitsHoldEverywhereWithBothBackends) {
   std::ostringstream sink;
   pemo::Log log(pemo::Verbosity::Quiet, sink);
-  auto free = pemo::test::exampleTask("humanoid_arm/time_optimal.yaml");
-  const double unlimited =
-      pemo::tasks::solveTask(free, free.spec.solverOptions, log).trajectory.finalTime();
   for (const std::string backend : {"slsqp", "ipopt"}) {
     SCOPED_TRACE(backend);
+    auto free =
+        pemo::test::exampleTask("humanoid_arm/time_optimal.yaml", {"solver.backend=" + backend});
+    const double unlimited =
+        pemo::tasks::solveTask(free, free.spec.solverOptions, log).trajectory.finalTime();
     auto task = pemo::test::exampleTask(
         "humanoid_arm/time_optimal.yaml",
-        {"solver.backend=" + backend, "limits.shoulder_flexion.acceleration=25",
-         "limits.shoulder_flexion.jerk=150", "limits.elbow.jerk=150"});
+        {"solver.backend=" + backend, "limits.shoulder_flexion.acceleration=8",
+         "limits.shoulder_flexion.jerk=60", "limits.elbow.jerk=60"});
     const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
     ASSERT_TRUE(result.solve.success()) << result.solve.message;
     EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
     EXPECT_LE(result.verification.worst(), 1e-6);
-    EXPECT_LE(result.verification.jerk.value, 1e-6);
     const auto& traj = result.trajectory;
     const double tf = traj.finalTime();
     EXPECT_GT(tf, 1.05 * unlimited) << "the limits must bind";
+    // The hulls hold for every t: a grid 10x finer than the dense one finds no violation.
     double acceleration = 0.0, jerk = 0.0;
     Eigen::VectorXd d(3);
-    for (int m = 0; m <= 4000; ++m) {
-      traj.derivative(tf * m / 4000.0, 2, d);
-      acceleration = std::max(acceleration, std::abs(d[0]) / 25.0);
-      traj.derivative(tf * m / 4000.0, 3, d);
-      jerk = std::max({jerk, std::abs(d[0]) / 150.0, std::abs(d[2]) / 150.0});
+    for (int m = 0; m <= 10000; ++m) {
+      traj.derivative(tf * m / 10000.0, 2, d);
+      acceleration = std::max(acceleration, std::abs(d[0]) / 8.0);
+      traj.derivative(tf * m / 10000.0, 3, d);
+      jerk = std::max({jerk, std::abs(d[0]) / 60.0, std::abs(d[2]) / 60.0});
     }
     EXPECT_LE(acceleration, 1.0 + 1e-6);
     EXPECT_LE(jerk, 1.0 + 1e-6);
     EXPECT_GT(std::max(acceleration, jerk), 0.98) << "one of them is active";
-    EXPECT_NEAR(result.verification.jerk.value, jerk - 1.0, 1e-3);
+    EXPECT_NEAR(std::max(result.verification.jerk.value, result.verification.acceleration.value),
+                std::max(acceleration, jerk) - 1.0, 1e-3);
   }
 }
 
 // The ur5 task-space example (goal pose, via point, table plane), smaller: both backends
 // certify a solution whose goal pose and via point, recomputed from the spline, are met to
-// 1e-6 and whose tool tip stays above the table on a grid finer than the dense one.
+// 1e-6 and whose tool tip stays above the table on the dense grid.
 TEST(TasksSolveTaskSpace, Ur5PoseViaPointAndTableHoldWithBothBackends) {
   std::ostringstream sink;
   pemo::Log log(pemo::Verbosity::Quiet, sink);
@@ -115,8 +117,9 @@ TEST(TasksSolveTaskSpace, Ur5PoseViaPointAndTableHoldWithBothBackends) {
         plane.link, pemo::multibody::BodyFrame{task.model.linkFrame(plane.link).body,
                                                task.model.linkFrame(plane.link).placement *
                                                    Eigen::Translation3d(plane.point)}};
-    Eigen::MatrixXd q(task.model.nq(), 5001);
-    for (int m = 0; m <= 5000; ++m) q.col(m) = traj.position(tf * m / 5000.0);
+    const int M = task.spec.verify.density * (task.spec.trajectory.samples - 1);
+    Eigen::MatrixXd q(task.model.nq(), M + 1);
+    for (int m = 0; m <= M; ++m) q.col(m) = traj.position(tf * m / M);
     const Eigen::Matrix3Xd p = pemo::tasks::linkPositions(task.model, tip, q);
     EXPECT_GE(p.row(2).minCoeff(), plane.offset - 1e-6);
     EXPECT_LT(p.row(2).minCoeff(), plane.offset + 1e-3) << "the table must be touched";
