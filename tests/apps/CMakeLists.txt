@@ -44,3 +44,9 @@ add_dependencies(test_cli_result_faults pemo_cost_plugins)
 if(PEMO_SANITIZED)
   target_compile_definitions(test_cli_result_faults PRIVATE PEMO_SANITIZED)
 endif()
+
+# The task-space example end to end, its targets recomputed from trajectory.csv with Orocos KDL.
+pemo_add_cli_test(test_cli_task_space SOURCES test_cli_task_space.cpp
+                  LIBS ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+target_include_directories(test_cli_task_space PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+add_dependencies(test_cli_task_space pemo_cost_plugins)

@@ -1,0 +1,118 @@
+// `pemo solve` on the ur5 task-space example, checked from the written trajectory.csv with
+// Orocos KDL (an independent forward kinematics, its chain built from urdfdom's parse): the
+// goal pose at t_f, the via point, the tool tip above the table, and the link columns.
+
+#include <gtest/gtest.h>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+KDL::Frame toKdl(const urdf::Pose& p) {
+  return KDL::Frame(
+      KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+      KDL::Vector(p.position.x, p.position.y, p.position.z));
+}
+
+// The chain from the root to `tip`, and the name of each of its movable joints in order.
+KDL::Chain chainTo(const urdf::ModelInterface& model, const std::string& tip,
+                   std::vector<std::string>& joints) {
+  std::vector<urdf::JointConstSharedPtr> path;
+  for (auto link = model.getLink(tip); link && link->parent_joint; link = link->getParent())
+    path.insert(path.begin(), link->parent_joint);
+  KDL::Chain chain;
+  for (const auto& j : path) {
+    const KDL::Frame origin = toKdl(j->parent_to_joint_origin_transform);
+    KDL::Joint joint(j->name, KDL::Joint::None);
+    if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
+      joint = KDL::Joint(j->name, origin.p, origin.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z),
+                         KDL::Joint::RotAxis);
+      joints.push_back(j->name);
+    }
+    chain.addSegment(KDL::Segment(j->child_link_name, joint, origin));
+  }
+  return chain;
+}
+
+TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pemo_cli_task_space_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string problem =
+      (fs::path(PEMO_SOURCE_DIR) / "examples" / "robots" / "ur5_pose.yaml").string();
+  const auto r =
+      pemo::test::runPemo({"-q", "solve", problem, "--solver", "ipopt", "--out", dir.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+
+  const auto urdf =
+      urdf::parseURDFFile(std::string(PEMO_SOURCE_DIR) + "/tests/data/robots/ur5_robot.urdf");
+  ASSERT_TRUE(urdf);
+  std::vector<std::string> joints;
+  const KDL::Chain chain = chainTo(*urdf, "tool0", joints);
+  ASSERT_EQ(joints.size(), 6u);
+  KDL::ChainFkSolverPos_recursive fk(chain);
+
+  std::ifstream in(dir / "trajectory.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, std::size_t> column;
+  {
+    std::stringstream header(line);
+    std::size_t c = 0;
+    for (std::string name; std::getline(header, name, ',');) column[name] = c++;
+  }
+  for (const char* axis : {"x", "y", "z"})
+    ASSERT_EQ(column.count(std::string("link.tool0.") + axis), 1u);
+  const Eigen::Vector3d goal(0.15, 0.83, 0.41), via(0.5, 0.52, 0.55);
+  const Eigen::Quaterniond goalRotation =
+      Eigen::Quaterniond(-0.0816, 0.8528, -0.3493, -0.3795).normalized();
+  double lowestTip = 1e300, viaError = 1e300, columnError = 0.0;
+  Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> x;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) x.push_back(std::stod(cell));
+    KDL::JntArray q(6);
+    for (std::size_t j = 0; j < 6; ++j)
+      q(static_cast<unsigned>(j)) = x[column.at("q." + joints[j])];
+    KDL::Frame f;
+    ASSERT_GE(fk.JntToCart(q, f), 0);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    for (int a = 0; a < 3; ++a) {
+      pose.translation()[a] = f.p[a];
+      for (int b = 0; b < 3; ++b) pose.linear()(a, b) = f.M(a, b);
+    }
+    const Eigen::Vector3d written(x[column.at("link.tool0.x")], x[column.at("link.tool0.y")],
+                                  x[column.at("link.tool0.z")]);
+    columnError = std::max(columnError, (written - pose.translation()).norm());
+    lowestTip = std::min(lowestTip, (pose * Eigen::Vector3d(0, 0, 0.05)).z());
+    if (std::abs(x[0] - 1.0) < 1e-12) viaError = (pose.translation() - via).norm();
+    last = pose;
+    ++rows;
+  }
+  EXPECT_GT(rows, 900);
+  EXPECT_LT(columnError, 1e-9) << "the link columns are the tool0 origin";
+  EXPECT_LT((last.translation() - goal).norm(), 1e-6);
+  EXPECT_LT(Eigen::AngleAxisd(goalRotation.toRotationMatrix().transpose() * last.linear()).angle(),
+            1e-6);
+  EXPECT_LT(viaError, 1e-6);
+  EXPECT_GE(lowestTip, 0.35 - 1e-6);
+  EXPECT_TRUE(fs::exists(dir / "figures" / "link_tool0.svg"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
