@@ -115,4 +115,24 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   fs::remove_all(dir);
 }
 
+// |jerk| <= 0.5 rad/s^3 cannot move the elbow by pi/4 in 2 s: both backends end infeasible,
+// exit 1, with the results written and the status saying why.
+TEST(CliTaskSpace, JerkLimitThatTheFixedFinalTimeCannotMeetExitsOne) {
+  const std::string problem =
+      (fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm" / "joint_load.yaml").string();
+  for (const std::string backend : {"ipopt", "slsqp"}) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("pemo_cli_jerk_" + backend + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const auto r = pemo::test::runPemo({"-q", "solve", problem, "--solver", backend, "--set",
+                                        "limits.elbow.jerk=0.5", "--out", dir.string()});
+    EXPECT_EQ(r.exitStatus, 1) << backend << ": " << r.err;
+    std::ifstream in(dir / "summary.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("\"status\": \"infeasible\""), std::string::npos) << backend;
+    fs::remove_all(dir);
+  }
+}
+
 }  // namespace
