@@ -15,12 +15,10 @@ namespace {
 class GoalPoseRows final : public ConstraintSet {
  public:
   explicit GoalPoseRows(const ConstraintContext& c)
-      : model_(c.model),
-        variables_(c.variables),
-        target_(c.spec.goalPose),
-        data_(c.model),
-        kin_(c.model) {
+      : model_(c.model), variables_(c.variables), target_(c.spec.goalPose) {
     if (!c.spec.hasGoalPose) return;
+    data_ = std::make_unique<multibody::Data>(c.model);
+    kin_ = std::make_unique<multibody::FrameKinematics>(c.model);
     frame_ = targetFrame(c.model, target_);
     const int J = variables_.numJoints();
     const int last = variables_.basis().numControlPoints() - 1;
@@ -43,14 +41,14 @@ class GoalPoseRows final : public ConstraintSet {
   void values(const SampleState& state, const Scatter& c) const override {
     if (numRows() == 0) return;
     evaluate(state);
-    poseResidual(target_, kin_.pose, r_);
+    poseResidual(target_, kin_->pose, r_);
     for (int row = 0; row < numRows(); ++row) c[static_cast<std::size_t>(row)] = r_[row];
   }
 
   void jacobian(const SampleState& state, const Scatter& values) const override {
     if (numRows() == 0) return;
     evaluate(state);
-    poseResidualJacobian(target_, kin_, G_);
+    poseResidualJacobian(target_, *kin_, G_);
     const int J = variables_.numJoints();
     for (int row = 0; row < numRows(); ++row)
       for (int i = 0; i < J; ++i) values[static_cast<std::size_t>(row * J + i)] = G_(row, i);
@@ -63,7 +61,7 @@ class GoalPoseRows final : public ConstraintSet {
     if (numRows() == 0) return;
     evaluate(state);
     H_.setZero();
-    addPoseResidualHessian(model_, target_, kin_, lambda, H_, scratch_);
+    addPoseResidualHessian(model_, target_, *kin_, lambda, H_, scratch_);
     std::size_t e = 0;
     for (int i = 0; i < variables_.numJoints(); ++i)
       for (int j = 0; j <= i; ++j) values[e++] += H_(i, j);
@@ -72,16 +70,17 @@ class GoalPoseRows final : public ConstraintSet {
  private:
   void evaluate(const SampleState& state) const {
     q_ = state.D.col(state.D.cols() - 1);
-    multibody::computeFrameJacobian(model_, data_, frame_, q_, kin_);
+    multibody::computeFrameJacobian(model_, *data_, frame_, q_, *kin_);
   }
 
   const multibody::Model& model_;
   const SplineVariables& variables_;
   const PoseTarget& target_;
   multibody::BodyFrame frame_;
-  // Evaluation buffers: the sets are const to the problem, their kinematics is not.
-  mutable multibody::Data data_;
-  mutable multibody::FrameKinematics kin_;
+  // Evaluation buffers (made only with a goal pose): the sets are const to the problem, their
+  // kinematics is not.
+  std::unique_ptr<multibody::Data> data_;
+  std::unique_ptr<multibody::FrameKinematics> kin_;
   mutable Eigen::VectorXd q_, r_;
   mutable Eigen::MatrixXd G_, H_, scratch_;
 };

@@ -25,11 +25,16 @@ struct PointBound {
 class LinkPointRows final : public ConstraintSet {
  public:
   LinkPointRows(const ConstraintContext& c, std::vector<PointBound> bounds)
-      : model_(c.model), variables_(c.variables), data_(c.model), kin_(c.model) {
+      : model_(c.model), variables_(c.variables) {
     const int J = variables_.numJoints();
     const int S = variables_.numSamples();
     const int p = variables_.basis().degree();
     const auto& taus = variables_.samples().taus;
+    if (bounds.empty()) return;
+    data_ = std::make_unique<multibody::Data>(c.model);
+    kin_ = std::make_unique<multibody::FrameKinematics>(c.model);
+    H_.resize(J, J);
+    scratch_.resize(J, J);
     for (PointBound& b : bounds) {
       frames_.push_back(b.frame);
       rowsOf_.push_back(std::move(b.rows));
@@ -74,7 +79,6 @@ class LinkPointRows final : public ConstraintSet {
               }
             }
     }
-    H_.resize(J, J);
   }
 
   void values(const SampleState& state, const Scatter& c) const override {
@@ -82,7 +86,7 @@ class LinkPointRows final : public ConstraintSet {
       const Row& w = rows_[row];
       evaluate(state, w.sample, w.bound);
       c[row] = rowsOf_[static_cast<std::size_t>(w.bound)][static_cast<std::size_t>(w.row)].w.dot(
-          kin_.pose.translation());
+          kin_->pose.translation());
     }
   }
 
@@ -95,7 +99,7 @@ class LinkPointRows final : public ConstraintSet {
       const Eigen::Vector3d& dir =
           rowsOf_[static_cast<std::size_t>(w.bound)][static_cast<std::size_t>(w.row)].w;
       for (int j = 0; j < J; ++j) {
-        const double dq = dir.dot(kin_.jacobian.col(j).head<3>());
+        const double dq = dir.dot(kin_->jacobian.col(j).head<3>());
         for (int r = 0; r <= p; ++r)
           if (variables_.column(j, w.sample, r) >= 0)
             values[e++] = dq * variables_.basisAt(0, w.sample, r);
@@ -138,7 +142,7 @@ class LinkPointRows final : public ConstraintSet {
         const Eigen::Vector3d weight =
             lambda[static_cast<Eigen::Index>(row)] *
             rowsOf_[static_cast<std::size_t>(w.bound)][static_cast<std::size_t>(w.row)].w;
-        multibody::computeFramePositionHessian(model_, kin_, weight, scratch());
+        multibody::computeFramePositionHessian(model_, *kin_, weight, scratch_);
         H_ += scratch_;
       }
       for (; e < hessian_.size() && hessian_[e].sample == k; ++e) {
@@ -157,12 +161,8 @@ class LinkPointRows final : public ConstraintSet {
   };
 
   void evaluate(const SampleState& state, int k, int bound) const {
-    multibody::computeFrameJacobian(model_, data_, frames_[static_cast<std::size_t>(bound)],
-                                    state.q.col(k), kin_);
-  }
-  Eigen::MatrixXd& scratch() const {
-    scratch_.resize(H_.rows(), H_.cols());
-    return scratch_;
+    multibody::computeFrameJacobian(model_, *data_, frames_[static_cast<std::size_t>(bound)],
+                                    state.q.col(k), *kin_);
   }
 
   const multibody::Model& model_;
@@ -172,9 +172,10 @@ class LinkPointRows final : public ConstraintSet {
   std::vector<double> times_;
   std::vector<Row> rows_;
   std::vector<HessianTerm> hessian_;  ///< parallel to hessianEntries()
-  // Evaluation buffers: the sets are const to the problem, their kinematics is not.
-  mutable multibody::Data data_;
-  mutable multibody::FrameKinematics kin_;
+  // Evaluation buffers (made only with bounds): the sets are const to the problem, their
+  // kinematics is not.
+  std::unique_ptr<multibody::Data> data_;
+  std::unique_ptr<multibody::FrameKinematics> kin_;
   mutable Eigen::MatrixXd H_, scratch_;
 };
 
