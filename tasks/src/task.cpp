@@ -148,8 +148,9 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     const MotionAt motionAt = [&task, &result](const Eigen::VectorXd& t) {
       return sampleSolutionAt(task.model, result.trajectory, t);
     };
-    result.verification = verify(sampleSolution(task.model, result.trajectory, densePoints),
-                                 spec.limits, spec.verify.tolerance, motionAt);
+    const SolutionSamples dense = sampleSolution(task.model, result.trajectory, densePoints);
+    result.verification = verify(dense, spec.limits, spec.verify.tolerance, motionAt);
+    verifyWorkspace(task.model, spec, dense, spec.verify.tolerance, result.verification);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violations.empty())

@@ -21,16 +21,11 @@ bool limited(LimitKind kind, int j, const LimitSet& limits) {
 
 double normalized(const SolutionSamples& s, Eigen::Index m, LimitKind kind, int j,
                   const LimitSet& limits) {
-  switch (kind) {
-    case LimitKind::Position: {
-      const double lo = limits.lower[j], up = limits.upper[j];
-      return std::max(s.q(j, m) - up, lo - s.q(j, m)) / std::max(up - lo, 1e-12);
-    }
-    case LimitKind::Velocity:
-      return std::abs(s.qd(j, m)) / limits.velocity[j] - 1.0;
-    case LimitKind::Torque:
-      break;
+  if (kind == LimitKind::Position) {
+    const double lo = limits.lower[j], up = limits.upper[j];
+    return std::max(s.q(j, m) - up, lo - s.q(j, m)) / std::max(up - lo, 1e-12);
   }
+  if (kind == LimitKind::Velocity) return std::abs(s.qd(j, m)) / limits.velocity[j] - 1.0;
   return std::abs(s.tau(j, m)) / limits.effort[j] - 1.0;
 }
 
@@ -108,7 +103,8 @@ void searchPeaks(std::vector<Peak>& peaks, const LimitSet& limits, const MotionA
 }  // namespace
 
 double Verification::worst() const {
-  return std::max({0.0, position.value, velocity.value, torque.value});
+  return std::max({0.0, position.value, velocity.value, torque.value, acceleration.value,
+                   jerk.value, workspace.value});
 }
 
 Verification verify(const SolutionSamples& s, const LimitSet& limits, double tolerance,
@@ -158,9 +154,25 @@ Verification verify(const SolutionSamples& s, const LimitSet& limits, double tol
     if (p.best > tolerance && tau > 0.0 && tau < 1.0)
       v.violations.push_back({tau, p.kind, p.joint});
   }
-  for (Violation* kind : {&v.position, &v.velocity, &v.torque})
+  // Acceleration and jerk limits hold through the hodograph hulls: reported, never refined.
+  v.acceleration = worstOverLimit("acceleration", s.qdd, limits.acceleration, s.t);
+  if (s.jerk.cols() == M) v.jerk = worstOverLimit("jerk", s.jerk, limits.jerk, s.t);
+  for (Violation* kind : {&v.position, &v.velocity, &v.torque, &v.acceleration, &v.jerk})
     if (kind->joint < 0) kind->value = 0.0;
   return v;
+}
+
+Violation worstOverLimit(const char* kind, const Eigen::MatrixXd& x, const Eigen::VectorXd& limit,
+                         const Eigen::VectorXd& t) {
+  Violation worst{kind, -std::numeric_limits<double>::infinity(), 0.0, -1};
+  for (Eigen::Index j = 0; j < std::min(x.rows(), limit.size()); ++j) {
+    if (!std::isfinite(limit[j])) continue;
+    for (Eigen::Index m = 0; m < x.cols(); ++m) {
+      const double value = std::abs(x(j, m)) / limit[j] - 1.0;
+      if (value > worst.value) worst = {kind, value, t[m], static_cast<int>(j)};
+    }
+  }
+  return worst;
 }
 
 }  // namespace pemo::tasks

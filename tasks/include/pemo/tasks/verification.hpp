@@ -17,7 +17,8 @@
 namespace pemo::tasks {
 
 /// The three kinds of limits a solution is checked against.
-enum class LimitKind { Position, Velocity, Torque };
+/// The three kinds of limits, and the workspace bounds (joint = the bound's index).
+enum class LimitKind { Position, Velocity, Torque, Workspace };
 
 /// A time where one limit of one joint is violated by more than the tolerance, at a local
 /// maximum of that violation over time.
@@ -38,13 +39,19 @@ struct Violation {
   int joint = -1;     ///< model joint index (-1: no limit of this kind is finite)
 };
 
-/// Worst violations of the three kinds on the grid of `samples` and between its points.
+/// Worst violations of the three kinds on the grid of `samples` and between its points, and of
+/// the acceleration and jerk limits on the grid (|x| / limit - 1, joint -1 and value 0 where no
+/// joint has one).
 struct Verification {
   Violation position, velocity, torque;
+  Violation acceleration{"acceleration"}, jerk{"jerk"};
+  /// Workspace bounds: [m] how far a bound's point leaves it (negative: the smallest margin),
+  /// `joint` the bound's index in TaskSpec::workspace.
+  Violation workspace{"workspace"};
   int gridPoints = 0;
   /// Local maxima near a limit that were searched between their neighbouring grid points.
   int peaksSearched = 0;
-  /// max(0, largest of the three values).
+  /// max(0, largest of the six values).
   double worst() const;
   /// Interior times where a limit is violated by more than `tolerance`, for refinement.
   std::vector<GridViolation> violations;
@@ -61,6 +68,16 @@ using MotionAt = std::function<SolutionSamples(const Eigen::VectorXd& t)>;
 /// are those of the maxima found.
 Verification verify(const SolutionSamples& samples, const LimitSet& limits, double tolerance,
                     const MotionAt& at = {});
+
+/// Worst |x| / limit - 1 over the grid (x: joints x times at `t` [s]) of the joints whose
+/// `limit` is finite; value -inf and joint -1 when none is (or `limit` is empty).
+Violation worstOverLimit(const char* kind, const Eigen::MatrixXd& x, const Eigen::VectorXd& limit,
+                         const Eigen::VectorXd& t);
+
+/// Adds the workspace bounds of @p spec on the grid of @p samples to @p v (its `workspace`
+/// entry, and violations above `tolerance` for refinement).
+void verifyWorkspace(const multibody::Model& model, const TaskSpec& spec,
+                     const SolutionSamples& samples, double tolerance, Verification& v);
 
 /// Normalized distance below a limit within which a grid maximum is searched between grid
 /// points. A maximum sampled further below would need a rise between two grid points over a
