@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <vector>
 
@@ -52,19 +53,31 @@ Eigen::VectorXd controllerTimes(double finalTime, double rate) {
 
 Eigen::VectorXd withKnots(const Eigen::VectorXd& times, const spline::JointTrajectory& trajectory) {
   std::vector<double> all(times.data(), times.data() + times.size());
+  const auto last = static_cast<std::ptrdiff_t>(all.size()) - 1;
   const Eigen::VectorXd& knots = trajectory.basis().knots();
-  const double tf = times[times.size() - 1];
+  // A knot near a regular point takes its place: an interval of a few microseconds beside a
+  // knot would make the quintic through it amplify the points' rounding (by 1/h², up to a few
+  // 1e-6 of a torque limit at 4 µs). Beside t = 0 or t_f it is added.
+  const double period = last > 0 ? all[1] - all[0] : 0.0;
+  std::vector<double> added;
   for (Eigen::Index i = 0; i < knots.size(); ++i) {
     const double t = std::floor(knots[i] * trajectory.finalTime() * 1e9) * 1e-9;
-    if (t > 0.0 && t < tf) all.push_back(t);
+    if (!(t > 0.0 && t < all[static_cast<std::size_t>(last)])) continue;
+    const auto above = std::lower_bound(all.begin(), all.end(), t) - all.begin();
+    const auto near = above > 0 && t - all[static_cast<std::size_t>(above - 1)] <
+                                       all[static_cast<std::size_t>(above)] - t
+                          ? above - 1
+                          : above;
+    if (near > 0 && near < last &&
+        std::abs(all[static_cast<std::size_t>(near)] - t) < 0.25 * period)
+      all[static_cast<std::size_t>(near)] = t;
+    else if (std::abs(all[static_cast<std::size_t>(near)] - t) >= 1e-9)
+      added.push_back(t);
   }
+  all.insert(all.end(), added.begin(), added.end());
   std::sort(all.begin(), all.end());
-  // A knot within a microsecond of a point is that point: a shorter interval only adds rounding.
-  std::vector<double> kept;
-  for (double t : all)
-    if (kept.empty() || t - kept.back() >= 1e-6) kept.push_back(t);
-  if (tf - kept.back() < 1e-6) kept.back() = tf;
-  return Eigen::Map<const Eigen::VectorXd>(kept.data(), static_cast<Eigen::Index>(kept.size()));
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return Eigen::Map<const Eigen::VectorXd>(all.data(), static_cast<Eigen::Index>(all.size()));
 }
 
 std::string jointTrajectoryYaml(const tasks::SolutionSamples& samples,

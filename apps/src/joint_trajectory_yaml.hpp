@@ -19,9 +19,10 @@ namespace pemo::app {
 /// unless rate > 0 is finite and gives at most 10^7 points.
 Eigen::VectorXd controllerTimes(double finalTime, double rate);
 
-/// @p times (ascending, from controllerTimes) with the spline's interior knots added, rounded
-/// down to nanoseconds [s]. Between knots the spline is one polynomial of degree ≤ 5 per joint,
-/// so a quintic through positions, velocities and accelerations at these times (what a
+/// @p times (ascending, from controllerTimes) with the spline's interior knots, rounded down to
+/// nanoseconds [s]: a knot within a quarter period of a regular point other than t = 0 and t_f
+/// replaces that point, any other is added. Between knots the spline is one polynomial of degree ≤
+/// 5 per joint, so a quintic through positions, velocities and accelerations at these times (what a
 /// JointTrajectory controller and `pemo verify` interpolate) is the spline itself; without the
 /// knots it differs by O(1/rate²) wherever a knot falls between two points.
 Eigen::VectorXd withKnots(const Eigen::VectorXd& times, const spline::JointTrajectory& trajectory);

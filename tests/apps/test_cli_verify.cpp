@@ -188,9 +188,10 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
 // and verify's worst torque is pemo's own, both having searched between their grid points.
 TEST_F(CliVerify, ExportedRobotExamplesHoldTheirLimits) {
   const fs::path robots = fs::path(PEMO_SOURCE_DIR) / "examples" / "robots";
-  int checked = 0;
+  int checked = 0, problems = 0;
   for (const auto& entry : fs::directory_iterator(robots)) {
     const auto file = entry.path();
+    problems += file.extension() == ".yaml";
     if (file.extension() != ".yaml" || file.stem() == "panda_joint_load_fine") continue;
     SCOPED_TRACE(file.stem().string());
     const auto out = dir / file.stem();
@@ -213,7 +214,8 @@ TEST_F(CliVerify, ExportedRobotExamplesHoldTheirLimits) {
     }
     ++checked;
   }
-  EXPECT_EQ(checked, 8);
+  EXPECT_GE(checked, 8);
+  EXPECT_EQ(checked, problems - 1);
 }
 
 // A strict 1 kHz grid (`--uniform`) leaves the spline's knots between points, where a quintic
