@@ -1,5 +1,6 @@
 // `pemo plugins`: every cost plugin file on the search path, whether it loads, and which one a
-// bare name in a problem file would pick.
+// bare name in a problem file would pick; `pemo plugins check`: a plugin's derivatives
+// against central differences at random samples of a problem.
 
 #include <algorithm>
 #include <iomanip>
@@ -7,15 +8,26 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "cost_check_report.hpp"
+#include "pemo/core/exit_status.hpp"
 #include "pemo/tasks/cost_plugin.hpp"
+#include "solve_session.hpp"
 
 namespace pemo::app {
 namespace {
 
 struct PluginsArgs {
   bool json = false;
+};
+
+struct CheckArgs {
+  std::string plugin;
+  std::string problem;
+  std::vector<std::string> sets;
+  tasks::CostCheckOptions options;
 };
 
 // "ok" for the plugin a bare name loads, "shadowed" for a good one hidden by an earlier
@@ -76,6 +88,18 @@ void runPlugins(const PluginsArgs& args, Context& ctx) {
   ctx.exitStatus = 0;
 }
 
+// The problem's parameters belong to its own cost; another plugin is checked with none unless
+// --set gives them.
+void runCheck(const CheckArgs& args, Context& ctx) {
+  std::vector<std::string> overrides = {"cost.plugin=" + args.plugin};
+  const auto problemCost = loadProblem(args.problem, {}, ctx).spec.cost.plugin;
+  if (problemCost != args.plugin) overrides.push_back("cost.parameters={}");
+  overrides.insert(overrides.end(), args.sets.begin(), args.sets.end());
+  auto task = loadProblem(args.problem, overrides, ctx);
+  const bool passed = reportCostCheck(task, args.options, std::cout, ctx.log);
+  ctx.exitStatus = static_cast<int>(passed ? ExitStatus::Solved : ExitStatus::NotSolved);
+}
+
 }  // namespace
 
 void register_plugins(CLI::App& app, Context& ctx) {
@@ -86,7 +110,32 @@ void register_plugins(CLI::App& app, Context& ctx) {
   cmd->footer(
       "Search order for a bare cost name: the problem file's folder, --plugin-path, "
       "PEMO_PLUGIN_PATH, the build tree, <prefix>/lib/pemo/plugins.");
-  cmd->callback([args, &ctx] { runPlugins(*args, ctx); });
+  auto check = std::make_shared<CheckArgs>();
+  auto* sub = cmd->add_subcommand(
+      "check", "Compare a cost plugin's derivatives with central differences of its values");
+  sub->add_option("name", check->plugin, "Cost plugin (name or path)")
+      ->required()
+      ->type_name("NAME");
+  sub->add_option("--problem", check->problem, "Problem file whose model and limits to sample")
+      ->required()
+      ->type_name("FILE");
+  sub->add_option("--samples", check->options.samples, "Random samples (default 20)")
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--seed", check->options.seed, "Seed of the samples (default 1)");
+  sub->add_option("--tolerance", check->options.tolerance,
+                  "Worst relative error accepted per quantity (default 1e-4)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--set", check->sets,
+                  "Override a key of the problem file, e.g. cost.parameters.joint=elbow")
+      ->type_name("KEY=VALUE")
+      ->take_all();
+  sub->footer(
+      "Exit status 0: every quantity within the tolerance; 1: a mismatch (named on "
+      "stderr); 2: invalid input.");
+  sub->callback([check, &ctx] { runCheck(*check, ctx); });
+  cmd->callback([args, sub, &ctx] {
+    if (!sub->parsed()) runPlugins(*args, ctx);
+  });
 }
 
 }  // namespace pemo::app

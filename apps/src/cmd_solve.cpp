@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "cost_check_report.hpp"
 #include "heap_policy.hpp"
 #include "pemo/core/exit_status.hpp"
 #include "pemo/tasks/multi_start.hpp"
@@ -35,6 +37,10 @@ void runSolve(const SolveArgs& args, Context& ctx) {
   setActivity("loading " + args.problem);
   auto task = loadProblem(args.problem, overrides, ctx);
   testSignalAt("load");
+  if (task.spec.checkCostDerivatives && !reportCostCheck(task, {}, std::cout, ctx.log)) {
+    ctx.exitStatus = static_cast<int>(ExitStatus::NotSolved);
+    return;
+  }
   const auto footprint = estimateSolveFootprint(task);
   checkFitsAddressSpace(footprint);
   ctx.log.info("solving " + task.spec.name + " (" + task.spec.file + ") with " + task.spec.solver);

@@ -245,9 +245,10 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
   }
   if (s.has("derivatives")) {
     const std::string d = s["derivatives"].string();
-    if (d != "exact" && d != "finite_difference")
-      s["derivatives"].fail("expected 'exact' or 'finite_difference'");
+    if (d != "exact" && d != "finite_difference" && d != "check")
+      s["derivatives"].fail("expected 'exact', 'finite_difference' or 'check'");
     spec.finiteDifferences = d == "finite_difference";
+    spec.checkCostDerivatives = d == "check";
   }
   if (s.has("hessian")) {
     const std::string h = s["hessian"].string();

@@ -169,10 +169,14 @@ YAML::Node loadYaml(const std::string& text, const std::string& file) {
   return root;
 }
 
-void YamlView::fail(const std::string& what) const {
+std::string YamlView::where() const {
   const auto mark = node_.Mark();
   const std::string line = mark.line >= 0 ? ":" + std::to_string(mark.line + 1) : "";
-  throw InputError(file_ + line + ": " + (path_.empty() ? "" : path_ + ": ") + what);
+  return file_ + line + (path_.empty() ? "" : ": " + path_);
+}
+
+void YamlView::fail(const std::string& what) const {
+  throw InputError(where() + ": " + what);
 }
 
 void applyOverride(YAML::Node& root, const std::string& assignment, const std::string& file) {

@@ -41,6 +41,8 @@ class YamlView {
   bool boolean() const;
   std::string string() const;
 
+  /// "file:line: path", the prefix of fail()'s message.
+  std::string where() const;
   /// "file:line: path: what" as a pemo::InputError.
   [[noreturn]] void fail(const std::string& what) const;
 

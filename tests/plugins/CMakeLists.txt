@@ -2,7 +2,7 @@
 # discovery and `pemo plugins` in the build tree do not see them; they are never installed.
 set(bad_dir "${CMAKE_CURRENT_BINARY_DIR}/bad")
 foreach(bad abi_version struct_size no_entry null_descriptor missing_function misbehaving
-            terminal_cost)
+            terminal_cost flipped_sign)
   pemo_add_cost_plugin(test_${bad} SOURCES bad/${bad}.cpp OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
   list(APPEND bad_targets pemo_cost_test_${bad})
 endforeach()
@@ -21,9 +21,9 @@ target_compile_definitions(test_plugin_loader PRIVATE ${plugin_defs})
 add_dependencies(test_plugin_loader ${bad_targets} pemo_cost_plugins)
 
 pemo_add_gtest(test_plugin_costs SOURCES test_plugin_costs.cpp test_plugin_model_info.cpp
-               LIBS pemo::tasks pemo::multibody)
+               test_plugin_check.cpp LIBS pemo::tasks pemo::multibody)
 target_compile_definitions(test_plugin_costs PRIVATE ${plugin_defs})
-add_dependencies(test_plugin_costs pemo_cost_plugins)
+add_dependencies(test_plugin_costs pemo_cost_plugins ${bad_targets})
 
 pemo_add_gtest(test_plugin_discovery SOURCES test_plugin_discovery.cpp LIBS pemo::tasks)
 target_compile_definitions(test_plugin_discovery PRIVATE ${plugin_defs})

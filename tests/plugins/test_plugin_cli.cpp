@@ -1,5 +1,5 @@
 // `pemo plugins` as a user runs it: lists the bundled costs from the build tree and a broken
-// plugin with its reason, and exits 0.
+// plugin with its reason, and exits 0; `pemo plugins check` and `solver.derivatives: check`.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -53,6 +53,37 @@ TEST(PluginCli, JsonListing) {
   }
   EXPECT_TRUE(sawBroken) << r.out;
   EXPECT_TRUE(sawJointLoad) << r.out;
+}
+
+const std::string kPaperProblem =
+    std::string(PEMO_SOURCE_DIR) + "/examples/humanoid_arm/joint_load.yaml";
+
+TEST(PluginCli, CheckNamesTheFlippedQuantity) {
+  const auto r = runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "plugins", "check",
+                          "test_flipped_sign", "--problem", kPaperProblem});
+  EXPECT_EQ(r.exitStatus, 1) << r.out << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("dL/dqd +2\\.000e\\+00 .* MISMATCH"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("dL/dtau +[0-9.e+-]+ .* ok"))) << r.out;
+  EXPECT_NE(r.err.find("dL/dqd does not match central differences"), std::string::npos) << r.err;
+}
+
+TEST(PluginCli, CheckPassesTheBundledPlugins) {
+  for (const char* name : {"time_optimal", "joint_load", "vertical_torque"}) {
+    const auto r = runPemo({"plugins", "check", name, "--problem", kPaperProblem});
+    EXPECT_EQ(r.exitStatus, 0) << name << "\n" << r.out << r.err;
+    EXPECT_EQ(r.out.find("MISMATCH"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("dL/dtau"), std::string::npos) << r.out;
+  }
+}
+
+TEST(PluginCli, SolveWithDerivativeCheckStopsOnAMismatch) {
+  const auto r =
+      runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "solve", kPaperProblem, "--out",
+               ::testing::TempDir() + "/flipped_solve", "--set", "cost.plugin=test_flipped_sign",
+               "cost.parameters={}", "solver.derivatives=check"});
+  EXPECT_EQ(r.exitStatus, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("dL/dqd does not match"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("solving"), std::string::npos) << "solved after a failed check:\n" << r.err;
 }
 
 }  // namespace

@@ -20,28 +20,8 @@ CostCurvature::CostCurvature(CostInstance& cost)
       plus_(size_),
       minus_(size_) {}
 
-double& CostCurvature::entry(CostSample& sample, int m, int nq) {
-  if (m == 0) return sample.t;
-  --m;
-  if (m < nq) return sample.q[m];
-  if (m < 2 * nq) return sample.qd[m - nq];
-  if (m < 3 * nq) return sample.qdd[m - 2 * nq];
-  if (m < 4 * nq) return sample.tau[m - 3 * nq];
-  return sample.wrench.data()[m - 4 * nq];
-}
-
-double CostCurvature::entry(const CostGradient& gradient, int m, int nq) {
-  if (m == 0) return gradient.t;
-  --m;
-  if (m < nq) return gradient.q[m];
-  if (m < 2 * nq) return gradient.qd[m - nq];
-  if (m < 3 * nq) return gradient.qdd[m - 2 * nq];
-  if (m < 4 * nq) return gradient.tau[m - 3 * nq];
-  return gradient.wrench.data()[m - 4 * nq];
-}
-
 void CostCurvature::read(const CostGradient& gradient, Eigen::Ref<Eigen::VectorXd> out) const {
-  for (int m = 0; m < size_; ++m) out[m] = entry(gradient, m, nq_);
+  for (int m = 0; m < size_; ++m) out[m] = gradientEntry(gradient, m);
 }
 
 void CostCurvature::call(bool running, const CostSample& sample) {
@@ -63,7 +43,7 @@ void CostCurvature::evaluate(bool running, const CostSample& sample, Eigen::Vect
   shifted_.tau = sample.tau;
   shifted_.wrench = sample.wrench;
   for (int m = 0; m < size_; ++m) {
-    double& z = entry(shifted_, m, nq_);
+    double& z = sampleEntry(shifted_, m);
     const double z0 = z;
     const double h = kRelativeStep * std::max(1.0, std::abs(z0));
     z = z0 + h;

@@ -30,8 +30,6 @@ class CostCurvature {
                 Eigen::MatrixXd& hessian);
 
  private:
-  static double& entry(CostSample& sample, int m, int nq);
-  static double entry(const CostGradient& gradient, int m, int nq);
   void read(const CostGradient& gradient, Eigen::Ref<Eigen::VectorXd> out) const;
   void call(bool running, const CostSample& sample);
 

@@ -69,6 +69,13 @@ struct CostGradient {
   WrenchMatrix wrench;
 };
 
+/// The sample quantities as one vector z = (t, q, qd, qdd, tau, wrench columns), the order of
+/// the cost Hessian: entry m of @p sample (a reference, to perturb it in place) and of
+/// @p gradient, and n_z = 1 + 4 nq + 6 wrench columns.
+double& sampleEntry(CostSample& sample, int m);
+double gradientEntry(const CostGradient& gradient, int m);
+int sampleDimension(const CostSample& sample);
+
 /// A cost object created by a plugin. It keeps its library loaded while it lives. Calls go
 /// through a preallocated error buffer: use one instance from one thread at a time.
 class CostInstance {

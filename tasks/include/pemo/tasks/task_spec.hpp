@@ -112,6 +112,9 @@ struct TaskSpec {
   /// Central finite differences instead of the exact derivatives; kept only so `pemo bench`
   /// can show what exact derivatives buy.
   bool finiteDifferences = false;
+  /// `solver.derivatives: check`: before solving, compare the cost plugin's derivatives with
+  /// central differences (cost_check.hpp) and stop on a mismatch; the solve uses exact ones.
+  bool checkCostDerivatives = false;
   HessianApproximation hessian = HessianApproximation::Exact;
   StartsSpec starts;
   VerifySpec verify;
