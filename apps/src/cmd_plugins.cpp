@@ -56,6 +56,19 @@ void printTable(const std::vector<tasks::CostPluginListing>& list) {
   }
 }
 
+// Declared parameters with their defaults as JSON values; null when the plugin declares none.
+nlohmann::json parametersJson(const tasks::CostPluginListing& item) {
+  if (!item.declaresParameters) return nullptr;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : item.parameters)
+    out.push_back({{"name", p.name},
+                   {"type", tasks::toString(p.type)},
+                   {"required", !p.defaultJson},
+                   {"default", p.defaultJson ? nlohmann::json::parse(*p.defaultJson) : nullptr},
+                   {"doc", p.doc}});
+  return out;
+}
+
 void printJson(const std::vector<tasks::CostPluginListing>& list) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& item : list)
@@ -63,10 +76,12 @@ void printJson(const std::vector<tasks::CostPluginListing>& list) {
                    {"version", item.version},
                    {"path", item.path},
                    {"abi", abiStatus(item)},
+                   {"abi_version", item.abiVersion},
                    {"ok", item.ok},
                    {"status", item.status},
                    {"shadowed", item.shadowed},
-                   {"build_fingerprint", item.fingerprint}});
+                   {"build_fingerprint", item.fingerprint},
+                   {"parameters", parametersJson(item)}});
   std::cout << out.dump(2) << "\n";
 }
 

@@ -1,8 +1,7 @@
 // Joint load, eq. (16) of the paper: L = Qc^T W Qc with Qc = (f, m, tau) of one joint, the
 // seven-vector of its constraint wrench and joint force. W is diagonal: the entries mix newtons
 // and newton metres, and a user weighs each kind, not their products.
-//
-// Parameters: joint (name, default the first joint), weights (7 numbers >= 0, default all 1).
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -15,8 +14,14 @@ using pemo::sdk::ParamError;
 
 class JointLoad : public pemo::sdk::Cost {
  public:
+  static constexpr std::array parameters{
+      pemo::sdk::Parameter{"joint", PEMO_COST_PARAM_STRING, "null",
+                           "joint whose load Qc = (f, m, tau) is minimized (default: the first)"},
+      pemo::sdk::Parameter{"weights", PEMO_COST_PARAM_NUMBERS, "[1, 1, 1, 1, 1, 1, 1]",
+                           "diagonal of W, 7 numbers >= 0 for fx fy fz [1/N^2] mx my mz tau "
+                           "[1/(N m)^2]"}};
+
   JointLoad(const pemo::sdk::Params& params, const pemo::sdk::ModelInfo& model) {
-    params.rejectUnknown({"joint", "weights"});
     if (model.nq() == 0) throw ParamError("the model has no joints");
     joint_ = params.string("joint", model.jointNames().front());
     index_ = model.jointIndex(joint_);

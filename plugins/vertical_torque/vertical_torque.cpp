@@ -2,8 +2,9 @@
 // one joint's parent exerts on the arm, written as the minimization of L = -(m . up)^2.
 // up = -g/|g|, expressed in the joint's pre-motion frame, where the wrench is resolved.
 //
-// Parameter: joint (name, default the first joint). Its frame must be fixed to the root,
-// because only then is "up" a constant direction in it.
+// The joint's frame must be fixed to the root, because only then is "up" a constant direction
+// in it.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,11 @@ using pemo::sdk::ParamError;
 
 class VerticalTorque : public pemo::sdk::Cost {
  public:
+  static constexpr std::array parameters{pemo::sdk::Parameter{
+      "joint", PEMO_COST_PARAM_STRING, "null",
+      "joint whose vertical moment is maximized, mounted on the root (default: the first)"}};
+
   VerticalTorque(const pemo::sdk::Params& params, const pemo::sdk::ModelInfo& model) {
-    params.rejectUnknown({"joint"});
     if (model.nq() == 0) throw ParamError("the model has no joints");
     joint_ = params.string("joint", model.jointNames().front());
     const int index = model.jointIndex(joint_);

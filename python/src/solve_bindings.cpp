@@ -4,14 +4,12 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <filesystem>
 #include <optional>
 
 #include "bindings.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/core/log.hpp"
 #include "pemo/multibody/dynamics.hpp"
-#include "pemo/tasks/cost_plugin_model.hpp"
 #include "pemo/tasks/multi_start.hpp"
 #include "pemo/tasks/problem_file.hpp"
 #include "pemo/tasks/task.hpp"
@@ -38,17 +36,7 @@ tasks::Task loadTask(const Problem& p, const std::vector<std::string>& extra) {
   std::vector<std::string> overrides = p.overrides;
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   if (!p.text) return tasks::loadTask(p.path, overrides);
-  tasks::ParsedProblem parsed = tasks::parseProblemText(*p.text, p.path, overrides);
-  tasks::PluginSearchPaths plugins;
-  plugins.problemDir = std::filesystem::absolute(p.path).parent_path().string();
-  tasks::Task task{std::move(parsed.model), std::move(parsed.spec), nullptr};
-  try {
-    task.cost = tasks::loadCost(task.spec.cost.plugin, plugins, task.spec.cost.parametersJson,
-                                tasks::costModelInfo(task.model));
-  } catch (const PluginError& e) {
-    throw PluginError(p.path + ": cost.plugin: " + e.what());
-  }
-  return task;
+  return tasks::loadParsedTask(tasks::parseProblemText(*p.text, p.path, overrides), p.path, {});
 }
 
 Problem makeProblem(std::string path, std::optional<std::string> text,

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "pemo/core/error.hpp"
@@ -38,6 +39,11 @@ std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLib
     throw InputError("cost model info: " + std::to_string(nq) + " joints but " +
                      std::to_string(model.jointRotation.size()) + " rotations and " +
                      std::to_string(model.jointFrameFixed.size()) + " frame flags");
+  for (const auto* limit :
+       {&model.positionLower, &model.positionUpper, &model.velocity, &model.effort})
+    if (limit->size() != 0 && limit->size() != nq)
+      throw InputError("cost model info: " + std::to_string(nq) + " joints but " +
+                       std::to_string(limit->size()) + " limits of one kind");
 
   // C views of the model info, alive only for the create call (the plugin copies them).
   std::vector<const char*> names;
@@ -64,6 +70,7 @@ std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLib
   if (!object) throw PluginError(library->label() + ": create returned no object");
   // From here the instance owns the object, so every later throw destroys it.
   std::unique_ptr<CostInstance> self(new CostInstance(library, object, nq));
+  self->setLimits(model);
 
   uint32_t count = 0;
   const char* const* wrenchNames = nullptr;
@@ -90,6 +97,19 @@ std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLib
 
 CostInstance::CostInstance(std::shared_ptr<const CostLibrary> library, void* object, int nq)
     : library_(std::move(library)), object_(object), nq_(nq) {}
+
+void CostInstance::setLimits(const CostModelInfo& model) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Absent limits are none at all, as in a URDF without <limit>.
+  const auto orNone = [&](const Eigen::VectorXd& v, double none) {
+    return v.size() == 0 ? Eigen::VectorXd::Constant(nq_, none) : v;
+  };
+  positionLower_ = orNone(model.positionLower, -inf);
+  positionUpper_ = orNone(model.positionUpper, inf);
+  velocity_ = orNone(model.velocity, inf);
+  effort_ = orNone(model.effort, inf);
+  limits_ = {positionLower_.data(), positionUpper_.data(), velocity_.data(), effort_.data()};
+}
 
 CostInstance::~CostInstance() {
   library_->descriptor().destroy(object_);
@@ -155,6 +175,7 @@ pemo_cost_sample CostInstance::view(const CostSample& sample) const {
   s.tau = sample.tau.data();
   s.n_wrench = static_cast<uint32_t>(wrenchJoints_.size());
   s.wrench = sample.wrench.data();
+  s.limits = &limits_;
   return s;
 }
 
@@ -226,20 +247,23 @@ double CostInstance::evaluate(Function function, const char* what, const CostSam
   return value;
 }
 
+std::string findCostPluginOrThrow(const std::string& nameOrPath, const PluginSearchPaths& paths) {
+  const auto file = findCostPlugin(nameOrPath, paths);
+  if (file) return *file;
+  std::string searched;
+  for (const auto& dir : costPluginSearchDirs(paths))
+    searched += (searched.empty() ? "" : ", ") + dir;
+  throw PluginError("cost plugin '" + nameOrPath + "' not found: no " +
+                    costPluginFileName(nameOrPath) + " in " +
+                    (searched.empty() ? std::string("any search folder") : searched) +
+                    " (add a folder with --plugin-path or PEMO_PLUGIN_PATH)");
+}
+
 std::unique_ptr<CostInstance> loadCost(const std::string& nameOrPath,
                                        const PluginSearchPaths& paths,
                                        const std::string& paramsJson, const CostModelInfo& model) {
-  const auto file = findCostPlugin(nameOrPath, paths);
-  if (!file) {
-    std::string searched;
-    for (const auto& dir : costPluginSearchDirs(paths))
-      searched += (searched.empty() ? "" : ", ") + dir;
-    throw PluginError("cost plugin '" + nameOrPath + "' not found: no " +
-                      costPluginFileName(nameOrPath) + " in " +
-                      (searched.empty() ? std::string("any search folder") : searched) +
-                      " (add a folder with --plugin-path or PEMO_PLUGIN_PATH)");
-  }
-  return CostInstance::create(CostLibrary::load(*file), paramsJson, model);
+  return CostInstance::create(CostLibrary::load(findCostPluginOrThrow(nameOrPath, paths)),
+                              paramsJson, model);
 }
 
 }  // namespace pemo::tasks

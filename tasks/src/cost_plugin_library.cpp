@@ -3,6 +3,7 @@
 
 #include "pemo/core/error.hpp"
 #include "pemo/core/shared_library.hpp"
+#include "pemo/tasks/cost_parameter.hpp"
 #include "pemo/tasks/cost_plugin.hpp"
 
 namespace pemo::tasks {
@@ -17,19 +18,28 @@ struct DescriptorHead {
 static_assert(offsetof(pemo_cost_descriptor, abi_version) == offsetof(DescriptorHead, abi_version));
 static_assert(offsetof(pemo_cost_descriptor, struct_size) == offsetof(DescriptorHead, struct_size));
 
+// ABI 1 descriptors end before the declared parameters, with or without the second
+// derivatives before them; ABI 2 ones are pemo's own.
+bool knownLayout(uint32_t abi, uint32_t size) {
+  if (abi == 1)
+    return size == PEMO_COST_DESCRIPTOR_V1_SIZE || size == PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE;
+  return abi == PEMO_COST_ABI_VERSION && size == sizeof(pemo_cost_descriptor);
+}
+
 void checkDescriptor(const std::string& path, const pemo_cost_descriptor* d) {
   auto fail = [&](const std::string& why) { throw PluginError(path + ": " + why); };
   if (!d) fail(std::string(PEMO_COST_ENTRY_SYMBOL) + "() returned no descriptor");
   const auto* head = reinterpret_cast<const DescriptorHead*>(d);
-  if (head->abi_version != PEMO_COST_ABI_VERSION)
+  if (head->abi_version != 1 && head->abi_version != PEMO_COST_ABI_VERSION)
     fail("cost plugin ABI version " + std::to_string(head->abi_version) + ", pemo uses " +
-         std::to_string(PEMO_COST_ABI_VERSION) + " (rebuild the plugin against this pemo)");
-  if (head->struct_size != sizeof(pemo_cost_descriptor) &&
-      head->struct_size != PEMO_COST_DESCRIPTOR_V1_SIZE)
+         std::to_string(PEMO_COST_ABI_VERSION) + " and loads 1" +
+         " (rebuild the plugin against this pemo)");
+  if (!knownLayout(head->abi_version, head->struct_size))
     fail("cost plugin descriptor is " + std::to_string(head->struct_size) + " bytes, pemo's is " +
-         std::to_string(sizeof(pemo_cost_descriptor)) + " (or " +
-         std::to_string(PEMO_COST_DESCRIPTOR_V1_SIZE) +
-         " without second derivatives; built against a different cost_abi.h)");
+         std::to_string(sizeof(pemo_cost_descriptor)) +
+         " (ABI 1: " + std::to_string(PEMO_COST_DESCRIPTOR_V1_SIZE) + " or " +
+         std::to_string(PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE) +
+         "; built against a different cost_abi.h)");
   if (!d->name || d->name[0] == '\0') fail("cost plugin descriptor has no name");
   if (!d->version) fail("cost plugin descriptor has no version");
   if (!d->create || !d->destroy || !d->wrench_joints || !d->running || !d->has_terminal ||
@@ -64,10 +74,14 @@ CostLibrary::CostLibrary(std::unique_ptr<SharedLibrary> library,
       name_(descriptor->name),
       version_(descriptor->version),
       fingerprint_(descriptor->build_fingerprint ? descriptor->build_fingerprint : "") {
-  // A descriptor of the first layout ends before these: not a byte past its struct_size is read.
-  if (descriptor->struct_size == sizeof(pemo_cost_descriptor)) {
+  // Older layouts end before these: not a byte past a descriptor's struct_size is read.
+  if (descriptor->struct_size >= PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE) {
     runningHessian_ = descriptor->running_hessian;
     terminalHessian_ = descriptor->terminal_hessian;
+  }
+  if (descriptor->struct_size == sizeof(pemo_cost_descriptor) && descriptor->parameters) {
+    declaresParameters_ = true;
+    parameters_ = declaredParameters(label(), descriptor->parameters, descriptor->n_parameters);
   }
 }
 

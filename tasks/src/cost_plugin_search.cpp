@@ -156,6 +156,9 @@ std::vector<CostPluginListing> listCostPlugins(const PluginSearchPaths& paths) {
         const auto library = CostLibrary::load(item.path);
         item.name = library->name();
         item.version = library->version();
+        item.abiVersion = library->abiVersion();
+        item.declaresParameters = library->declaresParameters();
+        item.parameters = library->parameters();
         item.fingerprint = library->buildFingerprint();
         item.ok = true;
         item.status = "ok";

@@ -408,11 +408,15 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   const auto c = top["cost"];
   c.expectMap({"plugin", "parameters"});
   spec.cost.plugin = c["plugin"].string();
+  spec.cost.where.section = c.where();
   if (c.has("parameters")) {
     const auto p = c["parameters"];
     if (!p.isMap() && !p.node().IsNull()) p.fail("expected a mapping of parameter names to values");
     int budget = kMaxParameterNodes;
     spec.cost.parametersJson = p.isMap() ? toJson(p.node(), p, 0, budget) : "{}";
+    spec.cost.where.section = p.where();
+    if (p.isMap())
+      for (const auto& key : p.keys()) spec.cost.where.keys.emplace_back(key, p[key].where());
   }
 
   if (top.has("solver"))

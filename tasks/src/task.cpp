@@ -18,12 +18,27 @@ namespace pemo::tasks {
 
 Task loadTask(const std::string& path, const std::vector<std::string>& overrides,
               PluginSearchPaths plugins) {
-  ParsedProblem parsed = parseProblemFile(path, overrides);
+  return loadParsedTask(parseProblemFile(path, overrides), path, std::move(plugins));
+}
+
+Task loadParsedTask(ParsedProblem&& parsed, const std::string& path, PluginSearchPaths plugins) {
   plugins.problemDir = std::filesystem::absolute(path).parent_path().string();
   Task task{std::move(parsed.model), std::move(parsed.spec), nullptr};
+  std::shared_ptr<const CostLibrary> library;
   try {
-    task.cost = loadCost(task.spec.cost.plugin, plugins, task.spec.cost.parametersJson,
-                         costModelInfo(task.model));
+    library = CostLibrary::load(findCostPluginOrThrow(task.spec.cost.plugin, plugins));
+  } catch (const PluginError& e) {
+    throw PluginError(path + ": cost.plugin: " + e.what());
+  }
+  // A declaring plugin gets its parameters checked here, with the file's lines, and its
+  // defaults filled in; the spec keeps what the plugin was created with.
+  if (library->declaresParameters())
+    task.spec.cost.parametersJson =
+        checkCostParameters(library->name(), library->parameters(), task.spec.cost.parametersJson,
+                            task.spec.cost.where);
+  try {
+    task.cost = CostInstance::create(library, task.spec.cost.parametersJson,
+                                     costModelInfo(task.model, &task.spec.limits));
   } catch (const PluginError& e) {
     throw PluginError(path + ": cost.plugin: " + e.what());
   }
@@ -81,7 +96,8 @@ std::string shortNumber(double value) {
 
 Task copyTask(const Task& task) {
   return {task.model, task.spec,
-          task.cost->recreate(task.spec.cost.parametersJson, costModelInfo(task.model))};
+          task.cost->recreate(task.spec.cost.parametersJson,
+                              costModelInfo(task.model, &task.spec.limits))};
 }
 
 bool TaskResult::success(double tolerance) const {

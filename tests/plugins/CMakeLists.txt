@@ -8,7 +8,14 @@ foreach(bad abi_version struct_size no_entry null_descriptor missing_function mi
 endforeach()
 # A plugin of the first descriptor layout (no second derivatives), built against that header.
 pemo_add_cost_plugin(test_abi_v1 SOURCES abi_v1/v1_cost.cpp OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
-list(APPEND bad_targets pemo_cost_test_abi_v1)
+# ABI 1 with the second derivatives appended: the SDK's layout before ABI 2.
+pemo_add_cost_plugin(test_abi_v1_hessian SOURCES abi_v1/v1_hessian_cost.cpp
+                     OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+list(APPEND bad_targets pemo_cost_test_abi_v1 pemo_cost_test_abi_v1_hessian)
+# Normalized effort and power with hand-written derivatives, beside the example's automatic ones.
+pemo_add_cost_plugin(test_effort_power_hand SOURCES effort_power/effort_power_hand.cpp
+                     OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+list(APPEND bad_targets pemo_cost_test_effort_power_hand)
 # Has the plugin file name, but is text: the dynamic loader must reject it.
 file(WRITE "${bad_dir}/pemo_cost_test_not_a_library.so" "this is not a shared object\n")
 
@@ -21,7 +28,8 @@ target_compile_definitions(test_plugin_loader PRIVATE ${plugin_defs})
 add_dependencies(test_plugin_loader ${bad_targets} pemo_cost_plugins)
 
 pemo_add_gtest(test_plugin_costs SOURCES test_plugin_costs.cpp test_plugin_model_info.cpp
-               test_plugin_check.cpp LIBS pemo::tasks pemo::multibody)
+               test_plugin_check.cpp test_plugin_parameters.cpp
+               LIBS pemo::tasks pemo::multibody)
 target_compile_definitions(test_plugin_costs PRIVATE ${plugin_defs})
 add_dependencies(test_plugin_costs pemo_cost_plugins ${bad_targets})
 

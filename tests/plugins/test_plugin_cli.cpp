@@ -26,7 +26,7 @@ TEST(PluginCli, BrokenPluginIsListedWithItsReason) {
   const auto r = runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "plugins"});
   ASSERT_EQ(r.exitStatus, 0) << r.err;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("test_abi_version +- +error +/"))) << r.out;
-  EXPECT_NE(r.out.find("cost plugin ABI version 2, pemo uses 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cost plugin ABI version 3, pemo uses 2"), std::string::npos) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex("test_misbehaving +0\\.0\\.1 +ok"))) << r.out;
 }
 
@@ -48,7 +48,7 @@ TEST(PluginCli, JsonListing) {
       sawJointLoad = true;
       EXPECT_EQ(item.at("abi"), "ok");
       EXPECT_EQ(item.at("version"), "1.0.0");
-      EXPECT_NE(item.at("build_fingerprint").get<std::string>().find("abi=1"), std::string::npos);
+      EXPECT_NE(item.at("build_fingerprint").get<std::string>().find("abi=2"), std::string::npos);
     }
   }
   EXPECT_TRUE(sawBroken) << r.out;
@@ -84,6 +84,56 @@ TEST(PluginCli, SolveWithDerivativeCheckStopsOnAMismatch) {
   EXPECT_EQ(r.exitStatus, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("dL/dqd does not match"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("solving"), std::string::npos) << "solved after a failed check:\n" << r.err;
+}
+
+TEST(PluginCli, JsonListsDeclaredParameters) {
+  const auto r = runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "plugins", "--json"});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  for (const auto& item : nlohmann::json::parse(r.out)) {
+    if (item.at("name") == "joint_load") {
+      EXPECT_EQ(item.at("abi_version"), 2);
+      const auto& params = item.at("parameters");
+      ASSERT_EQ(params.size(), 2u) << params;
+      EXPECT_EQ(params[0].at("name"), "joint");
+      EXPECT_EQ(params[0].at("type"), "string");
+      EXPECT_EQ(params[0].at("required"), false);
+      EXPECT_TRUE(params[0].at("default").is_null());
+      EXPECT_EQ(params[1].at("name"), "weights");
+      EXPECT_EQ(params[1].at("type"), "numbers");
+      EXPECT_EQ(params[1].at("default"), nlohmann::json({1, 1, 1, 1, 1, 1, 1}));
+      EXPECT_FALSE(params[1].at("doc").get<std::string>().empty());
+    }
+    if (item.at("name") == "time_optimal") {
+      EXPECT_EQ(item.at("parameters"), nlohmann::json::array());
+    }
+    // ABI 1 plugins declare nothing.
+    if (item.at("name") == "test_abi_v1") {
+      EXPECT_EQ(item.at("abi_version"), 1);
+      EXPECT_TRUE(item.at("parameters").is_null());
+    }
+  }
+}
+
+TEST(PluginCli, MisspelledParameterIsInvalidInput) {
+  const auto r = runPemo({"solve", kPaperProblem, "--out", ::testing::TempDir() + "/misspelled",
+                          "--set", "cost.parameters.jiont=elbow"});
+  EXPECT_EQ(r.exitStatus, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(": cost.parameters.jiont: unknown parameter of cost plugin 'joint_load' "
+                       "(known: joint, weights)"),
+            std::string::npos)
+      << r.err;
+}
+
+// ABI 1 plugins, of both layouts, still load and solve, with Ipopt's exact Hessian: from the
+// plugin's own second derivatives or, without them, from differences of its gradient.
+TEST(PluginCli, AbiOnePluginsStillSolve) {
+  for (const char* plugin : {"test_abi_v1", "test_abi_v1_hessian"}) {
+    const auto r =
+        runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "solve", kPaperProblem, "--solver",
+                 "ipopt", "--out", ::testing::TempDir() + "/" + plugin, "--set",
+                 std::string("cost.plugin=") + plugin, "trajectory.samples=30"});
+    EXPECT_EQ(r.exitStatus, 0) << plugin << "\n" << r.out << r.err;
+  }
 }
 
 }  // namespace

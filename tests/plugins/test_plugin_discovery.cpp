@@ -144,7 +144,7 @@ TEST_F(PluginDiscovery, ListingShowsGoodBrokenAndShadowedPlugins) {
   // Sorted by file name within a folder, folders in search order.
   EXPECT_EQ(list[0].name, "test_abi_version");
   EXPECT_FALSE(list[0].ok);
-  EXPECT_NE(list[0].status.find("ABI version 2, pemo uses 1"), std::string::npos) << list[0].status;
+  EXPECT_NE(list[0].status.find("ABI version 3, pemo uses 2"), std::string::npos) << list[0].status;
   EXPECT_EQ(list[0].status.find(list[0].path), std::string::npos) << "path repeated in status";
   EXPECT_EQ(list[1].name, "test_not_a_library");
   EXPECT_FALSE(list[1].ok);

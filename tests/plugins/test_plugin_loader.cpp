@@ -51,7 +51,7 @@ TEST(PluginLoader, LoadsAndChecksAGoodPlugin) {
   const auto library = CostLibrary::load(goodPlugin("time_optimal"));
   EXPECT_EQ(library->name(), "time_optimal");
   EXPECT_EQ(library->version(), "1.0.0");
-  expectContains(library->buildFingerprint(), "abi=1");
+  expectContains(library->buildFingerprint(), "abi=2");
   expectContains(library->label(), goodPlugin("time_optimal"));
 }
 
@@ -111,6 +111,26 @@ TEST(PluginLoader, FirstLayoutLoadsWithoutSecondDerivatives) {
   EXPECT_FALSE(cost->secondDerivatives(true, sample, hess));
   EXPECT_EQ(hess, Eigen::MatrixXd::Constant(hess.rows(), hess.cols(), 7.0));
   EXPECT_NE(CostLibrary::load(goodPlugin("joint_load"))->runningHessian(), nullptr);
+}
+
+// ABI 1 with the second derivatives appended (the SDK's layout before ABI 2) loads with them,
+// and declares no parameters.
+TEST(PluginLoader, AbiOneWithSecondDerivativesLoads) {
+  const auto library = CostLibrary::load(badPlugin("abi_v1_hessian"));
+  EXPECT_EQ(library->abiVersion(), 1u);
+  EXPECT_EQ(library->descriptor().struct_size, PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE);
+  ASSERT_NE(library->runningHessian(), nullptr);
+  EXPECT_EQ(library->terminalHessian(), nullptr);
+  EXPECT_FALSE(library->declaresParameters());
+  auto cost = pemo::tasks::CostInstance::create(library, "", twoJoints());
+  auto sample = cost->makeSample();
+  sample.tau << 1.0, 2.0;
+  Eigen::MatrixXd hess(1 + 4 * 2, 1 + 4 * 2);
+  ASSERT_TRUE(cost->secondDerivatives(true, sample, hess));
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(9, 9);
+  expected(7, 7) = expected(8, 8) = 2.0;
+  EXPECT_EQ(hess, expected);
+  EXPECT_TRUE(CostLibrary::load(goodPlugin("joint_load"))->declaresParameters());
 }
 
 TEST(PluginLoader, MissingFunctionPointer) {

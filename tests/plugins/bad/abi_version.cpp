@@ -15,6 +15,8 @@ extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(v
                                                   nullptr,
                                                   nullptr,
                                                   nullptr,
+                                                  nullptr,
+                                                  0,
                                                   nullptr};
   return &descriptor;
 }

@@ -17,6 +17,11 @@
  *  - An object is used by one thread at a time; different objects may run concurrently.
  *  - All pointers passed in stay valid only for the duration of the call, except the names
  *    returned by wrench_joints, which the object owns until destroy.
+ *
+ * Versions: ABI 2 appends the joint limits to the sample and the declared parameters to the
+ * descriptor. pemo still loads ABI 1 plugins (descriptor of PEMO_COST_DESCRIPTOR_V1_SIZE or
+ * PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE bytes): every struct only grew at its end, so what an
+ * ABI 1 plugin reads and writes is where it always was.
  */
 #ifndef PEMO_TASKS_COST_ABI_H
 #define PEMO_TASKS_COST_ABI_H
@@ -25,7 +30,7 @@
 #include <stdint.h>
 
 /* Bumped on any change of the structs or function signatures below. */
-#define PEMO_COST_ABI_VERSION 1
+#define PEMO_COST_ABI_VERSION 2
 
 #define PEMO_COST_OK 0
 #define PEMO_COST_ERROR 1
@@ -55,6 +60,15 @@ typedef struct pemo_cost_model_info {
   const int32_t* joint_frame_fixed;
 } pemo_cost_model_info;
 
+/* The joint limits in force for the problem (the URDF's <limit> after the problem file's
+ * `limits:`), nq each in model joint order; +-infinity where a joint has none. */
+typedef struct pemo_cost_limits {
+  const double* position_lower; /* [rad | m] */
+  const double* position_upper; /* [rad | m] */
+  const double* velocity;       /* [rad/s | m/s] */
+  const double* effort;         /* [N m | N] */
+} pemo_cost_limits;
+
 /* The quantities at one sample time. */
 typedef struct pemo_cost_sample {
   double t; /* [s] */
@@ -68,6 +82,7 @@ typedef struct pemo_cost_sample {
    * parent exerts on the subtree below J, moment about J's origin, both in J's frame before
    * J moves. */
   const double* wrench;
+  const pemo_cost_limits* limits; /* ABI 2 */
 } pemo_cost_sample;
 
 /* Partial derivatives of L (or Phi); same layout as pemo_cost_sample; zeroed by pemo. */
@@ -79,6 +94,26 @@ typedef struct pemo_cost_sample_grad {
   double* tau;
   double* wrench;
 } pemo_cost_sample_grad;
+
+/* Types of a declared parameter's value. */
+#define PEMO_COST_PARAM_NUMBER 1  /* a number */
+#define PEMO_COST_PARAM_INTEGER 2 /* an integer */
+#define PEMO_COST_PARAM_BOOLEAN 3 /* true or false */
+#define PEMO_COST_PARAM_STRING 4  /* a text */
+#define PEMO_COST_PARAM_NUMBERS 5 /* a list of numbers */
+#define PEMO_COST_PARAM_STRINGS 6 /* a list of texts */
+
+/* One parameter a cost takes. pemo checks a problem file's cost.parameters against the list
+ * (unknown key, wrong type, missing required one) before create, and passes create the
+ * parameters with the defaults of absent ones filled in. */
+typedef struct pemo_cost_parameter {
+  const char* name;
+  int32_t type; /* PEMO_COST_PARAM_* */
+  /* JSON text of the default; NULL: the parameter is required; "null": optional, the plugin
+   * derives its default (from the model, say) as doc says. */
+  const char* default_json;
+  const char* doc; /* one line, with the unit */
+} pemo_cost_parameter;
 
 typedef struct pemo_cost_descriptor {
   uint32_t abi_version;          /* PEMO_COST_ABI_VERSION the plugin was built with */
@@ -113,10 +148,17 @@ typedef struct pemo_cost_descriptor {
                          int32_t* supplied, char* err, size_t err_len);
   int (*terminal_hessian)(void* self, const pemo_cost_sample* final_sample, double* hess,
                           int32_t* supplied, char* err, size_t err_len);
+
+  /* ABI 2: the parameters the cost takes, static data of the plugin. parameters == NULL
+   * declares nothing (the plugin checks its own); n_parameters == 0 with a non-NULL pointer
+   * declares that it takes none. */
+  uint32_t n_parameters;
+  const pemo_cost_parameter* parameters;
 } pemo_cost_descriptor;
 
-/* struct_size of a descriptor without the optional second derivatives. */
+/* struct_size of ABI 1 descriptors: without, and with, the optional second derivatives. */
 #define PEMO_COST_DESCRIPTOR_V1_SIZE offsetof(pemo_cost_descriptor, running_hessian)
+#define PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE offsetof(pemo_cost_descriptor, n_parameters)
 
 typedef const pemo_cost_descriptor* (*pemo_cost_entry_fn)(void);
 

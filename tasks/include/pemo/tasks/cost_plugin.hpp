@@ -10,6 +10,7 @@
 
 #include "pemo/core/eigen_abi.hpp"
 #include "pemo/tasks/cost_abi.h"
+#include "pemo/tasks/cost_parameter.hpp"
 #include "pemo/tasks/cost_plugin_model.hpp"
 #include "pemo/tasks/cost_plugin_search.hpp"
 
@@ -20,7 +21,8 @@ class SharedLibrary;
 namespace pemo::tasks {
 
 /// A loaded cost plugin whose descriptor passed the checks: entry point present, ABI version
-/// and descriptor size equal to pemo's, name, version and every function present.
+/// and descriptor size pemo's (or ABI 1's), name, version and every function present, declared
+/// parameters well formed.
 class CostLibrary {
  public:
   /// Loads @p path; throws pemo::PluginError naming the file when it is missing, not a
@@ -40,6 +42,11 @@ class CostLibrary {
   using HessianFunction = decltype(pemo_cost_descriptor::running_hessian);
   HessianFunction runningHessian() const { return runningHessian_; }
   HessianFunction terminalHessian() const { return terminalHessian_; }
+  /// The ABI version the plugin was built for (1 or PEMO_COST_ABI_VERSION).
+  uint32_t abiVersion() const { return descriptor_->abi_version; }
+  /// True when the plugin declares its parameters (ABI 2); then parameters() lists them.
+  bool declaresParameters() const { return declaresParameters_; }
+  const std::vector<CostParameter>& parameters() const { return parameters_; }
 
  private:
   CostLibrary(std::unique_ptr<SharedLibrary> library, const pemo_cost_descriptor* descriptor);
@@ -49,6 +56,8 @@ class CostLibrary {
   std::string name_, version_, fingerprint_;
   HessianFunction runningHessian_ = nullptr;
   HessianFunction terminalHessian_ = nullptr;
+  bool declaresParameters_ = false;
+  std::vector<CostParameter> parameters_;
 };
 
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
@@ -103,6 +112,8 @@ class CostInstance {
   /// Model indices of wrenchJoints().
   const std::vector<int>& wrenchJointIndices() const { return wrenchIndices_; }
   bool hasTerminal() const { return hasTerminal_; }
+  /// The joint limits every sample carries (the model info's, ±inf where it had none).
+  const pemo_cost_limits& limits() const { return limits_; }
 
   /// Zero sample / gradient of the sizes this cost expects.
   CostSample makeSample() const;
@@ -128,6 +139,7 @@ class CostInstance {
                   CostGradient& grad);
   void checkSample(const CostSample& sample) const;
   pemo_cost_sample view(const CostSample& sample) const;
+  void setLimits(const CostModelInfo& model);
 
   std::shared_ptr<const CostLibrary> library_;
   void* object_;
@@ -135,8 +147,14 @@ class CostInstance {
   std::vector<std::string> wrenchJoints_;
   std::vector<int> wrenchIndices_;
   bool hasTerminal_ = false;
+  Eigen::VectorXd positionLower_, positionUpper_, velocity_, effort_;
+  pemo_cost_limits limits_{};
   std::array<char, 1024> error_{};
 };
+
+/// The file findCostPlugin() finds for @p nameOrPath; throws pemo::PluginError listing the
+/// folders searched when there is none.
+std::string findCostPluginOrThrow(const std::string& nameOrPath, const PluginSearchPaths& paths);
 
 /// Finds (findCostPlugin), loads and creates the cost @p nameOrPath; throws pemo::PluginError
 /// listing the folders searched when a bare name is not found.

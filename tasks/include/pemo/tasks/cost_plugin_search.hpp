@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "pemo/tasks/cost_parameter.hpp"
+
 namespace pemo::tasks {
 
 /// Where a cost named by a bare name (e.g. `joint_load`, file `pemo_cost_joint_load.so`) is
@@ -44,10 +46,13 @@ struct CostPluginListing {
   std::string name;     ///< from the descriptor, or from the file name if it did not load
   std::string version;  ///< empty if it did not load
   std::string path;
-  std::string fingerprint;  ///< build fingerprint; empty if it did not load
-  bool ok = false;          ///< loaded and passed the ABI checks
-  std::string status;       ///< "ok" or why it cannot be used
-  bool shadowed = false;    ///< an earlier folder has a plugin file of the same name
+  std::string fingerprint;                ///< build fingerprint; empty if it did not load
+  bool ok = false;                        ///< loaded and passed the ABI checks
+  std::string status;                     ///< "ok" or why it cannot be used
+  bool shadowed = false;                  ///< an earlier folder has a plugin file of the same name
+  uint32_t abiVersion = 0;                ///< the ABI it was built for; 0 if it did not load
+  bool declaresParameters = false;        ///< ABI 2 plugins may declare their parameters
+  std::vector<CostParameter> parameters;  ///< those declared
 };
 
 /// Every plugin file in costPluginSearchDirs(), in search order. Each is loaded and checked;

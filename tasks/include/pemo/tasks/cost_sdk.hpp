@@ -9,18 +9,28 @@
 /// @code
 /// class MinEffort : public pemo::sdk::Cost {
 ///  public:
-///   MinEffort(const pemo::sdk::Params& p, const pemo::sdk::ModelInfo&) { p.rejectUnknown({}); }
+///   static constexpr std::array parameters{pemo::sdk::Parameter{
+///       "weight", PEMO_COST_PARAM_NUMBER, "1.0", "factor of the squared torques [1/(N m)^2]"}};
+///   MinEffort(const pemo::sdk::Params& p, const pemo::sdk::ModelInfo&)
+///       : weight_(p.number("weight")) {}
 ///   double running(const pemo::sdk::Sample& s, pemo::sdk::Gradient& g) const override {
-///     g.tau = 2.0 * s.tau;
-///     return s.tau.squaredNorm();
+///     g.tau = 2.0 * weight_ * s.tau;
+///     return weight_ * s.tau.squaredNorm();
 ///   }
+///  private:
+///   double weight_;
 /// };
 /// PEMO_COST_PLUGIN(MinEffort, "min_effort", "1.0.0")
 /// @endcode
+///
+/// A class that declares `parameters` (a std::array of Parameter, empty for none) has them
+/// checked by pemo against the problem file, with defaults filled in, and listed by
+/// `pemo plugins --json`; one without checks its own (Params::rejectUnknown).
 #ifndef PEMO_TASKS_COST_SDK_HPP
 #define PEMO_TASKS_COST_SDK_HPP
 
 #include <Eigen/Core>
+#include <array>
 #include <cstring>
 #include <initializer_list>
 #include <memory>
@@ -113,7 +123,10 @@ class Params {
 
   /// Throws ParamError naming the first key not in @p known, so typos in a problem file are
   /// reported instead of silently falling back to a default.
-  void rejectUnknown(std::initializer_list<const char*> known) const {
+  void rejectUnknown(std::initializer_list<const char*> known) const { rejectUnknownIn(known); }
+  /// rejectUnknown() for any range of names (const char*).
+  template <class Names>
+  void rejectUnknownIn(const Names& known) const {
     for (const auto& item : json_.items()) {
       bool found = false;
       for (const char* k : known) found = found || item.key() == k;
@@ -185,14 +198,39 @@ class ModelInfo {
   std::vector<bool> fixed_;
 };
 
+/// A declared parameter: name, type (PEMO_COST_PARAM_*), default as JSON text (nullptr:
+/// required; "null": the cost derives it) and a one-line doc with the unit.
+using Parameter = pemo_cost_parameter;
+
+/// The joint limits in force for the problem (URDF after the problem file's `limits:`), nq
+/// each, ±inf where a joint has none.
+struct Limits {
+  Eigen::Map<const Eigen::VectorXd> positionLower, positionUpper;  ///< [rad | m]
+  Eigen::Map<const Eigen::VectorXd> velocity;                      ///< [rad/s | m/s]
+  Eigen::Map<const Eigen::VectorXd> effort;                        ///< [N m | N]
+
+  Limits(const pemo_cost_limits* l, uint32_t nq)
+      : positionLower(checked(l)->position_lower, nq),
+        positionUpper(l->position_upper, nq),
+        velocity(l->velocity, nq),
+        effort(l->effort, nq) {}
+
+ private:
+  static const pemo_cost_limits* checked(const pemo_cost_limits* l) {
+    if (!l) throw std::invalid_argument("sample without joint limits");
+    return l;
+  }
+};
+
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// One sample: t [s]; q, qd, qdd, tau (nq each, SI); wrenches column k = W (f [N], m [N m])
-/// of wrenchJoints()[k] in that joint's pre-motion frame.
+/// of wrenchJoints()[k] in that joint's pre-motion frame; the joint limits in force.
 struct Sample {
   double t;
   Eigen::Map<const Eigen::VectorXd> q, qd, qdd, tau;
   Eigen::Map<const WrenchMatrix> wrenches;
+  Limits limits;
 
   explicit Sample(const pemo_cost_sample& s)
       : t(s.t),
@@ -200,7 +238,8 @@ struct Sample {
         qd(s.qd, s.nq),
         qdd(s.qdd, s.nq),
         tau(s.tau, s.nq),
-        wrenches(s.wrench, 6, s.n_wrench) {}
+        wrenches(s.wrench, 6, s.n_wrench),
+        limits(s.limits, s.nq) {}
 };
 
 /// Partial derivatives of the value with respect to the Sample's entries, same shapes;
@@ -300,6 +339,29 @@ inline void checkSample(const Instance& in, const pemo_cost_sample* s) {
                                 std::to_string(in.wrenchNames.size()));
 }
 
+// The class's `parameters` array, if it declares one.
+template <class C, class = void>
+struct DeclaredParameters {
+  static constexpr uint32_t count = 0;
+  static const Parameter* table() { return nullptr; }
+  static void rejectUndeclared(const Params&) {}
+};
+template <class C>
+struct DeclaredParameters<C, std::void_t<decltype(C::parameters)>> {
+  static constexpr uint32_t count = static_cast<uint32_t>(C::parameters.size());
+  // A declaration of none still needs a pointer: null means "declares nothing".
+  static const Parameter* table() {
+    static const Parameter none{};
+    return count == 0 ? &none : C::parameters.data();
+  }
+  // pemo checks the problem file before create; this covers a host that calls create directly.
+  static void rejectUndeclared(const Params& params) {
+    std::array<const char*, C::parameters.size()> names{};
+    for (std::size_t i = 0; i < names.size(); ++i) names[i] = C::parameters[i].name;
+    params.rejectUnknownIn(names);
+  }
+};
+
 template <class C>
 struct Adapter {
   static_assert(std::is_base_of<Cost, C>::value,
@@ -313,7 +375,9 @@ struct Adapter {
       if (!model || !out) throw std::invalid_argument("null model info or output");
       *out = nullptr;
       auto in = std::make_unique<Instance>();
-      in->cost = std::make_unique<C>(Params(params), ModelInfo(*model));
+      const Params checked(params);
+      DeclaredParameters<C>::rejectUndeclared(checked);
+      in->cost = std::make_unique<C>(checked, ModelInfo(*model));
       in->nq = model->nq;
       in->wrenchNames = in->cost->wrenchJoints();
       for (const auto& n : in->wrenchNames) in->wrenchNamePtrs.push_back(n.c_str());
@@ -393,7 +457,9 @@ struct Adapter {
         &PemoCostAdapter_::hasTerminal,                                                  \
         &PemoCostAdapter_::terminal,                                                     \
         &PemoCostAdapter_::runningHessian,                                               \
-        &PemoCostAdapter_::terminalHessian};                                             \
+        &PemoCostAdapter_::terminalHessian,                                              \
+        ::pemo::sdk::detail::DeclaredParameters<ClassName>::count,                       \
+        ::pemo::sdk::detail::DeclaredParameters<ClassName>::table()};                    \
     return &descriptor;                                                                  \
   }
 

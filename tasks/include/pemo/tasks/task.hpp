@@ -35,6 +35,11 @@ struct Task {
 Task loadTask(const std::string& path, const std::vector<std::string>& overrides = {},
               PluginSearchPaths plugins = {});
 
+struct ParsedProblem;
+
+/// loadTask() for a problem already parsed (parseProblemText), from the file at `path`.
+Task loadParsedTask(ParsedProblem&& parsed, const std::string& path, PluginSearchPaths plugins);
+
 /// A copy of `task` with a cost instance of its own (same plugin and parameters), so that the
 /// copy can be solved on another thread. @throws pemo::PluginError if the plugin refuses.
 Task copyTask(const Task& task);

@@ -12,6 +12,7 @@
 #include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/load_options.hpp"
 #include "pemo/solvers/solver_options.hpp"
+#include "pemo/tasks/cost_parameter.hpp"
 
 namespace pemo::tasks {
 
@@ -68,6 +69,7 @@ struct SupportPoint {
 struct CostSpec {
   std::string plugin;
   std::string parametersJson = "{}";
+  ParameterLocations where;  ///< of the parameters in the problem file, for messages
 };
 
 /// Dense-grid verification after a solve and optional refinement.
