@@ -1,7 +1,10 @@
 // Cost of one plugin call through the C ABI (size checks, gradient zeroing, finiteness checks
-// included): it runs at every sample of every objective and gradient evaluation.
+// included): it runs at every sample of every objective and gradient evaluation. The
+// effort_power pair is one cost with automatic (examples/plugins) and hand-written derivatives
+// (tests/plugins), the price of the autodiff helper.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <string>
 
 #include "pemo/tasks/cost_plugin.hpp"
@@ -14,18 +17,26 @@ pemo::tasks::CostModelInfo arm(int nq) {
   m.jointRotation.assign(nq, Eigen::Matrix3d::Identity());
   m.jointFrameFixed.assign(nq, false);
   m.jointFrameFixed[0] = true;
+  m.effort = Eigen::VectorXd::Constant(nq, 100.0);
+  m.velocity = Eigen::VectorXd::Constant(nq, 5.0);
   return m;
 }
 
-void BM_PluginRunning(benchmark::State& state, const char* name) {
+std::unique_ptr<pemo::tasks::CostInstance> load(const char* dir, const char* name, int nq) {
+  return pemo::tasks::CostInstance::create(
+      pemo::tasks::CostLibrary::load(std::string(dir) + "/pemo_cost_" + name + ".so"), "", arm(nq));
+}
+
+const char* const kBundled = PEMO_BENCH_PLUGIN_DIR;
+const char* const kTests = PEMO_BENCH_TEST_PLUGIN_DIR;
+
+void BM_PluginRunning(benchmark::State& state, const char* dir, const char* name) {
   const int nq = static_cast<int>(state.range(0));
-  auto cost = pemo::tasks::CostInstance::create(
-      pemo::tasks::CostLibrary::load(std::string(PEMO_BENCH_PLUGIN_DIR) + "/pemo_cost_" + name +
-                                     ".so"),
-      "", arm(nq));
+  auto cost = load(dir, name, nq);
   auto sample = cost->makeSample();
   auto grad = cost->makeGradient();
   sample.tau.setLinSpaced(nq, -3.0, 5.0);
+  sample.qd.setLinSpaced(nq, -1.0, 2.0);
   sample.wrench.setConstant(1.5);
   for (auto _ : state) {
     sample.t += 1e-9;
@@ -34,9 +45,34 @@ void BM_PluginRunning(benchmark::State& state, const char* name) {
   }
 }
 
-BENCHMARK_CAPTURE(BM_PluginRunning, time_optimal, "time_optimal")->Arg(3)->Arg(7);
-BENCHMARK_CAPTURE(BM_PluginRunning, joint_load, "joint_load")->Arg(3)->Arg(7);
-BENCHMARK_CAPTURE(BM_PluginRunning, vertical_torque, "vertical_torque")->Arg(3)->Arg(7);
+BENCHMARK_CAPTURE(BM_PluginRunning, time_optimal, kBundled, "time_optimal")->Arg(3)->Arg(7);
+BENCHMARK_CAPTURE(BM_PluginRunning, joint_load, kBundled, "joint_load")->Arg(3)->Arg(7);
+BENCHMARK_CAPTURE(BM_PluginRunning, vertical_torque, kBundled, "vertical_torque")->Arg(3)->Arg(7);
+BENCHMARK_CAPTURE(BM_PluginRunning, effort_power_hand, kTests, "test_effort_power_hand")
+    ->Arg(3)
+    ->Arg(7);
+BENCHMARK_CAPTURE(BM_PluginRunning, effort_power_autodiff, kTests, "effort_power")->Arg(3)->Arg(7);
+
+// The second derivatives the exact Hessian asks for at every sample.
+void BM_PluginHessian(benchmark::State& state, const char* dir, const char* name) {
+  const int nq = static_cast<int>(state.range(0));
+  auto cost = load(dir, name, nq);
+  auto sample = cost->makeSample();
+  sample.tau.setLinSpaced(nq, -3.0, 5.0);
+  sample.qd.setLinSpaced(nq, -1.0, 2.0);
+  const int nz = pemo::tasks::sampleDimension(sample);
+  Eigen::MatrixXd hess(nz, nz);
+  for (auto _ : state) {
+    sample.t += 1e-9;
+    benchmark::DoNotOptimize(cost->secondDerivatives(true, sample, hess));
+    benchmark::ClobberMemory();
+  }
+}
+
+BENCHMARK_CAPTURE(BM_PluginHessian, effort_power_hand, kTests, "test_effort_power_hand")
+    ->Arg(3)
+    ->Arg(7);
+BENCHMARK_CAPTURE(BM_PluginHessian, effort_power_autodiff, kTests, "effort_power")->Arg(3)->Arg(7);
 
 }  // namespace
 

@@ -15,7 +15,11 @@ list(APPEND bad_targets pemo_cost_test_abi_v1 pemo_cost_test_abi_v1_hessian)
 # Normalized effort and power with hand-written derivatives, beside the example's automatic ones.
 pemo_add_cost_plugin(test_effort_power_hand SOURCES effort_power/effort_power_hand.cpp
                      OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
-list(APPEND bad_targets pemo_cost_test_effort_power_hand)
+# The example's automatic-derivative twin, built from examples/plugins as it ships.
+pemo_add_cost_plugin(effort_power
+                     SOURCES ${PROJECT_SOURCE_DIR}/examples/plugins/effort_power/effort_power.cpp
+                     OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+list(APPEND bad_targets pemo_cost_test_effort_power_hand pemo_cost_effort_power)
 # Has the plugin file name, but is text: the dynamic loader must reject it.
 file(WRITE "${bad_dir}/pemo_cost_test_not_a_library.so" "this is not a shared object\n")
 
@@ -28,7 +32,7 @@ target_compile_definitions(test_plugin_loader PRIVATE ${plugin_defs})
 add_dependencies(test_plugin_loader ${bad_targets} pemo_cost_plugins)
 
 pemo_add_gtest(test_plugin_costs SOURCES test_plugin_costs.cpp test_plugin_model_info.cpp
-               test_plugin_check.cpp test_plugin_parameters.cpp
+               test_plugin_check.cpp test_plugin_parameters.cpp test_plugin_autodiff.cpp
                LIBS pemo::tasks pemo::multibody)
 target_compile_definitions(test_plugin_costs PRIVATE ${plugin_defs})
 add_dependencies(test_plugin_costs pemo_cost_plugins ${bad_targets})
