@@ -9,6 +9,9 @@
 #   OUTPUT_DIRECTORY  where the module is written; default: pemo's plugin folder of the build
 #                     tree in-tree, the current binary dir otherwise
 #   NO_INSTALL        do not install (test-only plugins)
+# Optimized like a Release build unless the project chose a build type (CMAKE_BUILD_TYPE, or
+# the configuration of a multi-config generator): a cost runs at every sample of every
+# evaluation, and an unoptimized one doubles the evaluation time.
 # Installed to ${PEMO_COST_PLUGIN_INSTALL_DIR} (default lib/pemo/plugins under the prefix,
 # where pemo looks).
 
@@ -65,6 +68,12 @@ function(pemo_add_cost_plugin name)
     set(out "${CMAKE_CURRENT_BINARY_DIR}")
   endif()
   set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${out}")
+  # An empty build type compiles without optimization: give the plugin Release's flags then.
+  get_property(multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+  if(NOT multi_config AND NOT CMAKE_BUILD_TYPE)
+    separate_arguments(release_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS_RELEASE}")
+    target_compile_options(${target} PRIVATE ${release_flags})
+  endif()
 
   if(_PEMO_COST_PLUGIN_IN_TREE AND COMMAND pemo_set_warnings)
     pemo_set_warnings(${target})

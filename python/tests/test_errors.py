@@ -110,7 +110,9 @@ def test_dict_errors_carry_the_parser_messages(tmp_path):
 def test_plugin_and_solver_errors():
     with pytest.raises(pemo.PluginError, match="cost.plugin: cost plugin 'no_such_cost' not found"):
         pemo.Problem.from_dict(arm_dict(cost={"plugin": "no_such_cost"}))
-    with pytest.raises(pemo.PluginError, match="unknown parameter 'colour'"):
+    # Checked by pemo against the parameters the plugin declares: invalid input, with the key.
+    with pytest.raises(pemo.InputError,
+                       match="cost.parameters.colour: unknown parameter of cost plugin 'joint_load'"):
         pemo.Problem.from_dict(arm_dict(cost={"plugin": "joint_load",
                                               "parameters": {"colour": 1}}))
     problem = pemo.Problem.from_dict(arm_dict())

@@ -124,11 +124,24 @@ std::string checkCostParameters(const std::string& plugin,
       throw InputError(location(item.key()) + ": expected " + expected(match->type) + " (" +
                        match->doc + ")");
   }
-  for (const auto& p : declared) {
-    if (params.contains(p.name)) continue;
-    if (!p.defaultJson)
+  for (const auto& p : declared)
+    if (!params.contains(p.name) && !p.defaultJson)
       throw InputError(where.section + ": missing parameter '" + p.name + "' of cost plugin '" +
                        plugin + "' (" + p.doc + ")");
+  return withParameterDefaults(declared, params.dump());
+}
+
+std::string withParameterDefaults(const std::vector<CostParameter>& declared,
+                                  const std::string& paramsJson) {
+  // No text, or null, is no parameters (as the SDK reads it); anything else not an object is
+  // left for the plugin's own parsing to report.
+  Json params = paramsJson.find_first_not_of(" \t\r\n") == std::string::npos
+                    ? Json::object()
+                    : Json::parse(paramsJson, nullptr, false);
+  if (params.is_null()) params = Json::object();
+  if (!params.is_object()) return paramsJson;
+  for (const auto& p : declared) {
+    if (params.contains(p.name) || !p.defaultJson) continue;
     const Json value = Json::parse(*p.defaultJson);
     if (!value.is_null()) params[p.name] = value;
   }

@@ -65,7 +65,10 @@ std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLib
   const pemo_cost_descriptor& d = library->descriptor();
   std::array<char, 1024> err{};
   void* object = nullptr;
-  if (d.create(paramsJson.c_str(), &info, &object, err.data(), err.size()) != PEMO_COST_OK)
+  const std::string params = library->declaresParameters()
+                                 ? withParameterDefaults(library->parameters(), paramsJson)
+                                 : paramsJson;
+  if (d.create(params.c_str(), &info, &object, err.data(), err.size()) != PEMO_COST_OK)
     throw PluginError(library->label() + ": create failed: " + err.data());
   if (!object) throw PluginError(library->label() + ": create returned no object");
   // From here the instance owns the object, so every later throw destroys it.

@@ -57,16 +57,18 @@ endif()
 # tests/consumer/ comes later in tests/CMakeLists.txt, so its prefix variable is not set yet;
 # the fixture itself is resolved by ctest at run time.
 if(EXISTS "${PROJECT_SOURCE_DIR}/tests/consumer/CMakeLists.txt")
-  set(example_build "${CMAKE_CURRENT_BINARY_DIR}/min_effort-build")
-  add_test(NAME plugins.example_build
-           COMMAND ${CMAKE_COMMAND}
-                   -DPREFIX=${PROJECT_BINARY_DIR}/test-install
-                   -DSOURCE=${PROJECT_SOURCE_DIR}/examples/plugins/min_effort
-                   -DBINARY=${example_build}
-                   -DGENERATOR=${CMAKE_GENERATOR}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
-  set_tests_properties(plugins.example_build PROPERTIES
-                       FIXTURES_REQUIRED pemo_installed FIXTURES_SETUP plugin_example)
+  foreach(example min_effort effort_power)
+    add_test(NAME plugins.example_build_${example}
+             COMMAND ${CMAKE_COMMAND}
+                     -DPREFIX=${PROJECT_BINARY_DIR}/test-install
+                     -DNAME=${example}
+                     -DSOURCE=${PROJECT_SOURCE_DIR}/examples/plugins/${example}
+                     -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/${example}-build
+                     -DGENERATOR=${CMAKE_GENERATOR}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/build_example.cmake)
+    set_tests_properties(plugins.example_build_${example} PROPERTIES
+                         FIXTURES_REQUIRED pemo_installed FIXTURES_SETUP plugin_example_${example})
+  endforeach()
 
   add_executable(plugin_example_check example_check.cpp)
   target_link_libraries(plugin_example_check PRIVATE pemo::tasks)
@@ -74,7 +76,8 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/tests/consumer/CMakeLists.txt")
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   pemo_set_warnings(plugin_example_check)
   add_test(NAME plugins.example_load
-           COMMAND plugin_example_check "${example_build}/prefix/lib/pemo/plugins/pemo_cost_min_effort.so")
+           COMMAND plugin_example_check
+                   "${CMAKE_CURRENT_BINARY_DIR}/min_effort-build/prefix/lib/pemo/plugins/pemo_cost_min_effort.so")
   set_tests_properties(plugins.example_load PROPERTIES
-                       FIXTURES_REQUIRED plugin_example PASS_REGULAR_EXPRESSION "min_effort ok")
+                       FIXTURES_REQUIRED plugin_example_min_effort PASS_REGULAR_EXPRESSION "min_effort ok")
 endif()

@@ -64,7 +64,8 @@ void loadSample(const Sample& s, SampleOf<S>& x, Seed&& seed) {
   x.limits = &s.limits;
 }
 
-inline void storeGradient(const Eigen::VectorXd& d, Gradient& g) {
+template <class D>
+void storeGradient(const Eigen::MatrixBase<D>& d, Gradient& g) {
   // Constants have no derivative vector: a cost that ignores the sample is flat.
   if (d.size() == 0) return;
   const auto nq = g.q.size();
@@ -84,13 +85,22 @@ inline void storeGradient(const Eigen::VectorXd& d, Gradient& g) {
 template <class Derived>
 class AutoDiffCost : public Cost {
  public:
+  /// Up to this many sample quantities (nq <= 15 without wrenches, 7 with 5 wrenches) the
+  /// gradient's derivative vectors live on the stack: no allocation per operation.
+  static constexpr int kInline = 64;
+  using Inline = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kInline, 1>>;
   using First = Eigen::AutoDiffScalar<Eigen::VectorXd>;
   using Second = Eigen::AutoDiffScalar<Eigen::Matrix<First, Eigen::Dynamic, 1>>;
 
-  double running(const Sample& s, Gradient& g) const final { return first<true>(s, g); }
-  double terminal(const Sample& s, Gradient& g) const final { return first<false>(s, g); }
-  bool runningHessian(const Sample& s, Hessian& h) const final { return second<true>(s, h); }
-  bool terminalHessian(const Sample& s, Hessian& h) const final { return second<false>(s, h); }
+  double running(const Sample& s, Gradient& g) const override {
+    return size(s) <= kInline ? first<true, Inline>(s, g) : first<true, First>(s, g);
+  }
+  double terminal(const Sample& s, Gradient& g) const override {
+    return size(s) <= kInline ? first<false, Inline>(s, g) : first<false, First>(s, g);
+  }
+  // Not final: a derived class may hand-write a Hessian and keep the automatic gradient.
+  bool runningHessian(const Sample& s, Hessian& h) const override { return second<true>(s, h); }
+  bool terminalHessian(const Sample& s, Hessian& h) const override { return second<false>(s, h); }
 
   /// The default terminal term: none.
   template <class S>
@@ -108,26 +118,27 @@ class AutoDiffCost : public Cost {
       return self.template terminalValue<S>(x);
   }
 
-  template <bool Running>
+  static int size(const Sample& s) {
+    return static_cast<int>(1 + 4 * s.q.size() + 6 * s.wrenches.cols());
+  }
+
+  template <bool Running, class AD>
   double first(const Sample& s, Gradient& g) const {
-    const int nz = static_cast<int>(1 + 4 * s.q.size() + 6 * s.wrenches.cols());
-    SampleOf<First> x;
-    detail::loadSample(s, x, [nz](double v, int m) { return First(v, nz, m); });
-    const First y = value<Running>(x);
+    const int nz = size(s);
+    SampleOf<AD> x;
+    detail::loadSample(s, x, [nz](double v, int m) { return AD(v, nz, m); });
+    const AD y = value<Running>(x);
     detail::storeGradient(y.derivatives(), g);
     return y.value();
   }
 
-  // Nested forward mode: the outer derivatives of the inner ones are the Hessian.
+  // Nested forward mode: the outer derivatives of the inner ones are the Hessian. The seeds'
+  // outer derivatives are constants (no inner derivatives), which Eigen widens on use.
   template <bool Running>
   bool second(const Sample& s, Hessian& h) const {
     const int nz = static_cast<int>(h.matrix.rows());
     SampleOf<Second> x;
-    detail::loadSample(s, x, [nz](double v, int m) {
-      Second z(First(v, nz, m), nz, m);
-      for (int r = 0; r < nz; ++r) z.derivatives()[r].derivatives() = Eigen::VectorXd::Zero(nz);
-      return z;
-    });
+    detail::loadSample(s, x, [nz](double v, int m) { return Second(First(v, nz, m), nz, m); });
     const Second y = value<Running>(x);
     if (y.derivatives().size() == 0) return true;
     for (int r = 0; r < nz; ++r) {

@@ -54,4 +54,10 @@ std::string checkCostParameters(const std::string& plugin,
                                 const std::vector<CostParameter>& declared,
                                 const std::string& paramsJson, const ParameterLocations& where);
 
+/// @p paramsJson with the defaults of the absent parameters of @p declared filled in
+/// (CostInstance::create does it for every declaring plugin); unchanged when it is not a JSON
+/// object.
+std::string withParameterDefaults(const std::vector<CostParameter>& declared,
+                                  const std::string& paramsJson);
+
 }  // namespace pemo::tasks

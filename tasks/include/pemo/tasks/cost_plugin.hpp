@@ -89,7 +89,8 @@ int sampleDimension(const CostSample& sample);
 /// through a preallocated error buffer: use one instance from one thread at a time.
 class CostInstance {
  public:
-  /// Creates the cost with parameters @p paramsJson (a JSON object text; empty = none).
+  /// Creates the cost with parameters @p paramsJson (a JSON object text; empty = none), the
+  /// defaults of a declaring plugin's absent parameters filled in.
   /// Throws pemo::PluginError with the plugin's own reason if create fails, or if it asks for
   /// the wrench of a joint the model does not have.
   static std::unique_ptr<CostInstance> create(std::shared_ptr<const CostLibrary> library,
