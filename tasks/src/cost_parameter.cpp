@@ -33,42 +33,35 @@ bool hasType(const Json& v, CostParameterType type) {
   return false;
 }
 
+struct TypeText {
+  CostParameterType type;
+  const char* name;      // as `pemo plugins --json` lists it
+  const char* expected;  // as a message says what the value should be
+};
+
+constexpr TypeText kTypeTexts[] = {
+    {CostParameterType::Number, "number", "a number"},
+    {CostParameterType::Integer, "integer", "an integer"},
+    {CostParameterType::Boolean, "boolean", "true or false"},
+    {CostParameterType::String, "string", "a text"},
+    {CostParameterType::Numbers, "numbers", "a list of numbers"},
+    {CostParameterType::Strings, "strings", "a list of texts"},
+};
+
+const TypeText& textOf(CostParameterType type) {
+  for (const auto& t : kTypeTexts)
+    if (t.type == type) return t;
+  return kTypeTexts[0];  // unreachable: declaredParameters() admits the known types only
+}
+
 const char* expected(CostParameterType type) {
-  switch (type) {
-    case CostParameterType::Number:
-      return "a number";
-    case CostParameterType::Integer:
-      return "an integer";
-    case CostParameterType::Boolean:
-      return "true or false";
-    case CostParameterType::String:
-      return "a text";
-    case CostParameterType::Numbers:
-      return "a list of numbers";
-    case CostParameterType::Strings:
-      return "a list of texts";
-  }
-  return "?";
+  return textOf(type).expected;
 }
 
 }  // namespace
 
 const char* toString(CostParameterType type) {
-  switch (type) {
-    case CostParameterType::Number:
-      return "number";
-    case CostParameterType::Integer:
-      return "integer";
-    case CostParameterType::Boolean:
-      return "boolean";
-    case CostParameterType::String:
-      return "string";
-    case CostParameterType::Numbers:
-      return "numbers";
-    case CostParameterType::Strings:
-      return "strings";
-  }
-  return "?";
+  return textOf(type).name;
 }
 
 std::vector<CostParameter> declaredParameters(const std::string& label,

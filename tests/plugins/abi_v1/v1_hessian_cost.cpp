@@ -1,21 +1,10 @@
 // A cost plugin of ABI 1 with the optional second derivatives appended to the descriptor, the
 // layout the SDK wrote before ABI 2 (declared parameters, joint limits in the sample): pemo
 // must keep loading it, use its Hessian, and solve with it. L = Σ τ_i², ∂²L/∂τ² = 2 I.
-#include "cost_abi_v1.h"
+#include "v1_plumbing.hpp"
 
 namespace {
 
-int create(const char*, const pemo_cost_model_info*, void** out, char*, size_t) {
-  static int object = 0;
-  *out = &object;
-  return PEMO_COST_OK;
-}
-void destroy(void*) {}
-int wrenchJoints(void*, uint32_t* count, const char* const** names, char*, size_t) {
-  *count = 0;
-  *names = nullptr;
-  return PEMO_COST_OK;
-}
 int running(void*, const pemo_cost_sample* s, double* value, pemo_cost_sample_grad* g, char*,
             size_t) {
   *value = 0.0;
@@ -23,14 +12,6 @@ int running(void*, const pemo_cost_sample* s, double* value, pemo_cost_sample_gr
     *value += s->tau[i] * s->tau[i];
     g->tau[i] = 2.0 * s->tau[i];
   }
-  return PEMO_COST_OK;
-}
-int hasTerminal(void*, int32_t* out, char*, size_t) {
-  *out = 0;
-  return PEMO_COST_OK;
-}
-int terminal(void*, const pemo_cost_sample*, double* value, pemo_cost_sample_grad*, char*, size_t) {
-  *value = 0.0;
   return PEMO_COST_OK;
 }
 // z = (t, q, qd, qdd, tau): tau starts at 1 + 3 nq; column-major n_z x n_z.
@@ -59,8 +40,8 @@ struct DescriptorWithHessian {
 extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(void) {
   static const DescriptorWithHessian descriptor = {
       {PEMO_COST_ABI_VERSION, sizeof(DescriptorWithHessian), "test_abi_v1_hessian", "1.0.0",
-       PEMO_COST_BUILD_FINGERPRINT, &create, &destroy, &wrenchJoints, &running, &hasTerminal,
-       &terminal},
+       PEMO_COST_BUILD_FINGERPRINT, &pemo_test_v1::create, &pemo_test_v1::destroy,
+       &pemo_test_v1::wrenchJoints, &running, &pemo_test_v1::hasTerminal, &pemo_test_v1::terminal},
       &runningHessian,
       nullptr};
   return &descriptor.head;
