@@ -115,6 +115,69 @@ TEST_F(CliResultFaults, AResultIsCompleteAndASecondRunReplacesItWhole) {
   expectNoStrays();
 }
 
+// `pemo animate DIR` redraws a file of the result: the manifest follows it (a page of another
+// size, here with another title), the run id stays, nothing is left beside it.
+TEST_F(CliResultFaults, AnimateKeepsTheManifestTrue) {
+  ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
+  const auto id = completeResult();
+  const auto before = fs::file_size(out / "animation.html");
+  auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  summary["problem"] = "a much longer problem name than the example's own, to change the size";
+  const std::string text = summary.dump(2);
+  pemo::replaceResultFile(out.string(), "summary.json", text);
+  EXPECT_EQ(completeResult(), id);
+  const auto animated = runPemo({"-q", "animate", out.string()}, root.string());
+  ASSERT_EQ(animated.exitStatus, 0) << animated.err;
+  EXPECT_NE(fs::file_size(out / "animation.html"), before);
+  EXPECT_EQ(completeResult(), id);
+  expectNoStrays();
+}
+
+// `pemo bench --out D` writes its folder as one result too: a manifest true of D, a new run id
+// for a second run, a failing write leaving the previous folder, nothing stray beside it.
+TEST_F(CliResultFaults, BenchOutputIsOneResult) {
+  const auto problem = root / "cheap.yaml";
+  const auto arm = fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm";
+  std::string yaml = pemo::readTextFile((arm / "joint_load.yaml").string());
+  const std::string urdf = "urdf: humanoid_arm.urdf";
+  ASSERT_NE(yaml.find(urdf), std::string::npos);
+  yaml.replace(yaml.find(urdf), urdf.size(), "urdf: " + (arm / "humanoid_arm.urdf").string());
+  yaml += "\nverify: {refine: false}\n";
+  pemo::writeFileAtomically(problem.string(), yaml);
+  const std::vector<std::string> args{"-q",    "bench", problem.string(), "--solvers",
+                                      "slsqp", "--out", out.string()};
+  const auto manifest = [this](std::string& runId) {
+    std::set<std::string> names;
+    for (const auto& [bytes, name] : pemo::readResultManifest(out.string(), &runId)) {
+      std::error_code ec;
+      EXPECT_EQ(fs::file_size(out / name, ec), bytes) << name;
+      names.insert(name);
+    }
+    for (const auto& entry : fs::directory_iterator(out)) {
+      const auto name = entry.path().filename().string();
+      EXPECT_TRUE(names.count(name) || name == pemo::ResultStage::kManifest) << name;
+    }
+    return names;
+  };
+  ASSERT_LE(runPemo(args, root.string()).exitStatus, 1);
+  std::string first, second, third;
+  const auto names = manifest(first);
+  EXPECT_TRUE(names.count("bench.json") && names.count("performance_profile.csv") &&
+              names.count("performance_profile.gp"));
+  ASSERT_LE(runPemo(args, root.string()).exitStatus, 1);
+  manifest(second);
+  EXPECT_NE(first, second);
+  const auto failed = runPemo(args, root.string(), "PEMO_TEST_FAIL_WRITE=1 ");
+  EXPECT_EQ(failed.exitStatus, 4) << failed.err;
+  manifest(third);
+  EXPECT_EQ(third, second);
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const auto name = entry.path().filename().string();
+    EXPECT_TRUE(name == "result" || name == ".result.lock" || name == "cheap.yaml")
+        << "stray: " << entry.path();
+  }
+}
+
 TEST_F(CliResultFaults, AFailingWriteIsAnIoErrorAndKeepsThePreviousResult) {
   // Into a folder that does not exist: nothing is left.
   const auto fresh = runPemo(solveArgs(), root.string(), "PEMO_TEST_FAIL_WRITE=1 ");

@@ -17,7 +17,9 @@ namespace pemo::solvers::detail {
 /// A row still left out at the end lies strictly inside its range, so its
 /// multiplier is zero and the final point is a KKT point of the full problem too. A run that
 /// ends infeasible after rows joined (SLSQP can stop on ftol there) is not the answer: the solve
-/// then starts again from x0 with every row (shouldRetry).
+/// then starts again from x0 with every row (shouldRetry). Rows are numbered: the m rows of c,
+/// then the n variable bounds, which are rows only in a run whose VariableMap is not the
+/// identity (ConstraintRows); in the others NLopt enforces them itself.
 class RowScreen {
  public:
   /// margin in (0, 1]; 0 switches screening off (every row is carried).
@@ -27,20 +29,24 @@ class RowScreen {
   std::vector<char> start(const double* x);
 
   /// Adds the rows that x brings within the margin (all of them when c(x) cannot be evaluated);
-  /// false when there are none. After a few rounds every row is carried, so a loop over it ends.
-  bool extend(const double* x, std::vector<char>& keep);
+  /// false when there are none among the rows of c, or among the variable bounds when the run
+  /// carried them as rows (boundsCarried). After a few rounds every row is carried, so a loop
+  /// over it ends.
+  bool extend(const double* x, std::vector<char>& keep, bool boundsCarried);
 
   /// True when rows were left out and x violates a row by more than `tolerance` (or c(x) cannot
   /// be evaluated): the solve should start again from x0 with every row carried.
   bool shouldRetry(const double* x, double tolerance);
 
  private:
+  bool evaluate(const double* x);  // values_ at x; false when c(x) cannot be evaluated
   bool screened(int row) const;
   bool near(int row) const;
 
   Evaluator& evaluator_;
   double margin_;
-  Eigen::VectorXd c_;
+  int m_;
+  Eigen::VectorXd values_, lower_, upper_;  // rows of c, then the variables
   int rounds_ = 0;
   bool leftOut_ = false;
 };

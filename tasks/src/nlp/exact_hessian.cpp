@@ -3,7 +3,7 @@
 namespace pemo::tasks::detail {
 
 ExactHessian::ExactHessian(const multibody::Model& model, const SplineVariables& variables,
-                           SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
+                           const SampleDynamics& dynamics, SampleState& state, CostTerm& cost,
                            const std::vector<PlacedSet>& sets)
     : model_(model),
       variables_(variables),
@@ -32,8 +32,9 @@ ExactHessian::ExactHessian(const multibody::Model& model, const SplineVariables&
   hl_.resize(Y, Y);
   hy_.resize(Y, Y);
   hm_.resize(Z, Y);
-  m_ = Eigen::MatrixXd::Zero(Y, E);
-  ym_.resize(Y, E);
+  d_.resize(3 * J);
+  c_ = Eigen::VectorXd::Zero(Y);
+  hc_.resize(Y);
   b_.resize(E, E);
 }
 
@@ -64,44 +65,41 @@ void ExactHessian::sampleHessian(int k, double objFactor) {
   gy_ = sWeights_.col(k);
   tauWeight_ = tauWeights_.col(k);
   wrenchWeight_.setZero();
-  // Sample k's wrenches and their first derivatives (the state keeps only τ's).
-  const multibody::Data& data = dynamics_.evaluate(k, true, state_);
   const double c = objFactor * cost_.scale();
   if (c != 0.0) {
-    if (cost_.weight(k) != 0.0) addCostTerm(k, true, c, data);
-    if (cost_.terminalAt(k)) addCostTerm(k, false, c, data);
+    if (cost_.weight(k) != 0.0) addCostTerm(k, true, c);
+    if (cost_.terminalAt(k)) addCostTerm(k, false, c);
   }
   if (tauWeight_.isZero(0.0) && wrenchWeight_.isZero(0.0)) return;
   multibody::computeInverseDynamicsSecondDerivatives(
-      model_, data, second_, state_.q.col(k), state_.qd.col(k), state_.qdd.col(k), tauWeight_,
-      cost_.cost().wrenchJointIndices(), wrenchWeight_);
+      model_, dynamics_.data(), second_, state_.q.col(k), state_.qd.col(k), state_.qdd.col(k),
+      tauWeight_, cost_.cost().wrenchJointIndices(), wrenchWeight_);
   hy_.topLeftCorner(3 * J, 3 * J) += second_.hessian;
   gy_ += second_.gradient;
 }
 
-void ExactHessian::addCostTerm(int k, bool running, double c, const multibody::Data& data) {
+void ExactHessian::addCostTerm(int k, bool running, double c) {
   const int J = variables_.numJoints();
   const int T = 3 * J;  // index of t_f in y
-  const CostSample& sample = cost_.sampleAt(k, state_, data);
+  const CostSample& sample = cost_.sampleAt(k, state_);
   curvature_.evaluate(running, sample, gz_, hz_);
+  // A cost that does not depend on the sample (time-optimal's L = 1) adds nothing.
+  const bool curved = !hz_.isZero(0.0);
+  if (!curved && gz_.isZero(0.0)) return;
   // z(y): t = τ_k t_f, (q, q̇, q̈) = y's, τ(y), W(y); its Jacobian P (the t_f column only at t).
   pz_(0, T) = variables_.samples().taus[k];
   pz_.block(curvature_.offsetQ(), 0, 3 * J, 3 * J).setIdentity();
   pz_.block(curvature_.offsetTau(), 0, J, 3 * J) = state_.dtau[static_cast<std::size_t>(k)];
-  const auto wrenches = static_cast<int>(cost_.cost().wrenchJointIndices().size());
-  for (int w = 0; w < wrenches; ++w) {
-    const auto row = curvature_.offsetWrench() + 6 * w;
-    const auto index = static_cast<std::size_t>(w);
-    pz_.block(row, 0, 6, J) = data.dwrench_dq[index];
-    pz_.block(row, J, 6, J) = data.dwrench_dqd[index];
-    pz_.block(row, 2 * J, 6, J) = data.dwrench_dqdd[index];
-  }
+  const auto& dwrench = state_.dwrench[static_cast<std::size_t>(k)];
+  pz_.block(curvature_.offsetWrench(), 0, dwrench.rows(), 3 * J) = dwrench;
   gl_.noalias() = pz_.transpose() * gz_;
-  hm_.noalias() = hz_ * pz_;
-  hl_.noalias() = pz_.transpose() * hm_;
   // The running term is c t_f w_k L, the terminal one c Φ.
   const double f = running ? cost_.weight(k) * state_.tf : 1.0;
-  hy_.noalias() += (c * f) * hl_;
+  if (curved) {
+    hm_.noalias() = hz_ * pz_;
+    hl_.noalias() = pz_.transpose() * hm_;
+    hy_.noalias() += (c * f) * hl_;
+  }
   if (running) {
     const double df = c * cost_.weight(k);
     hy_.row(T) += df * gl_.transpose();
@@ -118,20 +116,26 @@ void ExactHessian::toSplineCoordinates(int k) {
   const int T = 3 * J;
   const double tf = state_.tf;
   const bool freeTime = elements_.size() > T;
-  // y = (q, v / t_f, a / t_f², t_f) of u = (q, v, a [, t_f]).
+  // y = (q, v / t_f, a / t_f², t_f) of u = (q, v, a [, t_f]): M = ∂y/∂u is diagonal (d) on
+  // (q, v, a) plus, with t_f free, a column c at t_f, so B = Mᵀ ∇²Ψ M takes O(E²) by entries
+  // instead of two dense products.
   for (int i = 0; i < J; ++i) {
-    m_(i, i) = 1.0;
-    m_(J + i, J + i) = 1.0 / tf;
-    m_(2 * J + i, 2 * J + i) = 1.0 / (tf * tf);
-    if (freeTime) {
-      m_(J + i, T) = -state_.qd(i, k) / tf;
-      m_(2 * J + i, T) = -2.0 * state_.qdd(i, k) / tf;
-    }
+    d_[i] = 1.0;
+    d_[J + i] = 1.0 / tf;
+    d_[2 * J + i] = 1.0 / (tf * tf);
   }
-  if (freeTime) m_(T, T) = 1.0;
-  ym_.noalias() = hy_ * m_;
-  b_.noalias() = m_.transpose() * ym_;
+  for (int b = 0; b < T; ++b)
+    for (int a = 0; a < T; ++a) b_(a, b) = d_[a] * d_[b] * hy_(a, b);
   if (!freeTime) return;
+  c_.segment(J, J) = -state_.qd.col(k) / tf;
+  c_.segment(2 * J, J) = -2.0 * state_.qdd.col(k) / tf;
+  c_[T] = 1.0;
+  hc_.noalias() = hy_.rightCols(2 * J + 1) * c_.tail(2 * J + 1);
+  for (int a = 0; a < T; ++a) {
+    b_(a, T) = d_[a] * hc_[a];
+    b_(T, a) = b_(a, T);
+  }
+  b_(T, T) = c_.dot(hc_);
   // The map's own curvature: ∂²q̇/∂v∂t_f = -1/t_f², ∂²q̇/∂t_f² = 2 q̇/t_f², ∂²q̈/∂a∂t_f =
   // -2/t_f³, ∂²q̈/∂t_f² = 6 q̈/t_f².
   const auto gqd = gy_.segment(J, J);
