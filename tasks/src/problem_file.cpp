@@ -246,9 +246,10 @@ void readSolver(const YamlView& s, TaskSpec& spec) {
   }
   if (s.has("derivatives")) {
     const std::string d = s["derivatives"].string();
-    if (d != "exact" && d != "finite_difference")
-      s["derivatives"].fail("expected 'exact' or 'finite_difference'");
+    if (d != "exact" && d != "finite_difference" && d != "check")
+      s["derivatives"].fail("expected 'exact', 'finite_difference' or 'check'");
     spec.finiteDifferences = d == "finite_difference";
+    spec.checkCostDerivatives = d == "check";
   }
   if (s.has("hessian")) {
     const std::string h = s["hessian"].string();
@@ -434,11 +435,15 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
   const auto c = top["cost"];
   c.expectMap({"plugin", "parameters"});
   spec.cost.plugin = c["plugin"].string();
+  spec.cost.where.section = c.where();
   if (c.has("parameters")) {
     const auto p = c["parameters"];
     if (!p.isMap() && !p.node().IsNull()) p.fail("expected a mapping of parameter names to values");
     int budget = kMaxParameterNodes;
     spec.cost.parametersJson = p.isMap() ? toJson(p.node(), p, 0, budget) : "{}";
+    spec.cost.where.section = p.where();
+    if (p.isMap())
+      for (const auto& key : p.keys()) spec.cost.where.keys.emplace_back(key, p[key].where());
   }
 
   if (top.has("solver"))

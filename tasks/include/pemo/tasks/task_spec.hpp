@@ -12,6 +12,7 @@
 #include "pemo/core/eigen_abi.hpp"
 #include "pemo/multibody/load_options.hpp"
 #include "pemo/solvers/solver_options.hpp"
+#include "pemo/tasks/cost_parameter.hpp"
 
 namespace pemo::tasks {
 
@@ -106,6 +107,7 @@ struct ViaPoint {
 struct CostSpec {
   std::string plugin;
   std::string parametersJson = "{}";
+  ParameterLocations where;  ///< of the parameters in the problem file, for messages
 };
 
 /// Dense-grid verification after a solve and optional refinement.
@@ -156,6 +158,9 @@ struct TaskSpec {
   /// Central finite differences instead of the exact derivatives; kept only so `pemo bench`
   /// can show what exact derivatives buy.
   bool finiteDifferences = false;
+  /// `solver.derivatives: check`: before solving, compare the cost plugin's derivatives with
+  /// central differences (cost_check.hpp) and stop on a mismatch; the solve uses exact ones.
+  bool checkCostDerivatives = false;
   HessianApproximation hessian = HessianApproximation::Exact;
   StartsSpec starts;
   VerifySpec verify;
