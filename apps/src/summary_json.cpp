@@ -98,7 +98,8 @@ Json continuationsJson(const std::vector<tasks::Continuation>& continuations) {
                     {"before", c.restart.before},
                     {"status", c.restart.status},
                     {"after", c.restart.after},
-                    {"iterations", c.restart.iterations}});
+                    {"iterations", c.restart.iterations},
+                    {"variant", c.restart.variant}});
   return list;
 }
 

@@ -160,7 +160,47 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,
     }
   }
 
+  const Eigen::VectorXd start = evaluator.initialGuess();
   run(evaluator, options, dual, result);
+  continueAfterEarlyStop(evaluator, options, result);
+  // A backend may know another way in when it stalled through every restart: it gets one
+  // attempt from the initial guess, kept only if pemo certifies it.
+  SolverOptions other = options;
+  const bool stalled = result.status == SolveStatus::NotOptimal && options.restarts > 0;
+  const std::string variant = stalled ? doFallback(evaluator, other) : std::string();
+  if (!variant.empty()) {
+    Restart record;
+    record.tolerance = other.tolerance;
+    record.before = result.optimality.failure();
+    record.variant = variant;
+    evaluator.restartFrom(start);
+    SolveResult again;
+    again.solver = name_;
+    again.x = start;
+    run(evaluator, other, dual, again);
+    continueAfterEarlyStop(evaluator, other, again);
+    record.status = toString(again.status);
+    record.after = again.optimality.describe();
+    record.iterations = again.iterations;
+    again.iterations += result.iterations;
+    if (again.success()) {
+      auto restarts = std::move(result.restarts);
+      restarts.push_back(std::move(record));
+      restarts.insert(restarts.end(), again.restarts.begin(), again.restarts.end());
+      result = std::move(again);
+      result.restarts = std::move(restarts);
+    } else {
+      result.iterations = again.iterations;
+      result.evaluations = again.evaluations;
+      result.wallTime = again.wallTime;
+      result.restarts.push_back(std::move(record));
+    }
+  }
+  return result;
+}
+
+void Solver::continueAfterEarlyStop(Evaluator& evaluator, const SolverOptions& options,
+                                    SolveResult& result) {
   SolverOptions tighter = options;
   for (int restart = 0; restart < options.restarts && result.status == SolveStatus::NotOptimal;
        ++restart) {
@@ -196,7 +236,6 @@ SolveResult Solver::solve(NlpProblem& problem, const SolverOptions& options,
     result.restarts.push_back(std::move(record));
     if (!usable) break;
   }
-  return result;
 }
 
 void Solver::run(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,

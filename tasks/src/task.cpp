@@ -147,9 +147,12 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     result.solve = solver->solve(problem, roundOptions, dual);
     for (const auto& restart : result.solve.restarts) {
       log.info("continue: round " + std::to_string(round + 1) + " stopped at a point not shown " +
-               "optimal (" + restart.before + "); restarted " + spec.solver + " from it with " +
-               "tolerance " + shortNumber(restart.tolerance) + ": " + restart.status + " after " +
-               std::to_string(restart.iterations) + " iterations, " + restart.after);
+               "optimal (" + restart.before + "); " +
+               (restart.variant.empty()
+                    ? "restarted " + spec.solver + " from it"
+                    : "solved again with " + spec.solver + " " + restart.variant) +
+               " with tolerance " + shortNumber(restart.tolerance) + ": " + restart.status +
+               " after " + std::to_string(restart.iterations) + " iterations, " + restart.after);
       result.continuations.push_back({round + 1, restart});
     }
     result.rounds = round + 1;

@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <filesystem>
+
+#include <algorithm>
 
 #include <cmath>
 #include <sstream>
@@ -6,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "pemo/core/atomic_file.hpp"
 #include "pemo/tasks/task.hpp"
 #include "pemo/tasks/task_links.hpp"
 #include "task_fixtures.hpp"
@@ -183,6 +188,30 @@ TEST(TasksSolveOptimality, AnEarlyStopOnTimeOptimalIsNotOptimal) {
     EXPECT_GT(result.trajectory.finalTime(), (1 + 1e-3) * reference) << "the optimum is shorter";
     EXPECT_TRUE(result.continuations.empty());
   }
+}
+
+// ur5 time-optimal from a 3 s guess on 30 samples: preconditioned SLSQP stalls at stationarity
+// 1.5e-3, and every restart from there stalls too (scaled or not). The backend's fallback, one
+// unscaled solve from the guess, reaches a certified optimum, and the summary says so.
+TEST(TasksSolveOptimality, AStalledPreconditionedSlsqpSolveIsSolvedAgainFromTheGuess) {
+  pemo::Log log;
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("pemo_ur5_stall_" + std::to_string(::getpid()) + ".yaml");
+  pemo::writeFileAtomically(
+      file.string(), "model: {urdf: " + std::string(PEMO_ROBOTS_DIR) + "/ur5_robot.urdf" +
+                         "}\ntrajectory: {samples: 30, final_time: {free: true, initial: 3.0}}\n"
+                         "start: [0, 0, 0, 0, 0, 0]\ngoal: [1.0, -1.0, 1.0, 0.5, 0.5, 0.5]\n"
+                         "cost: {plugin: time_optimal}\nsolver: {backend: slsqp}\n");
+  auto task = pemo::test::taskFromFile(file.string());
+  std::filesystem::remove(file);
+  const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+  ASSERT_TRUE(result.success(task.spec.verify.tolerance)) << result.solve.message;
+  const auto fallback = std::find_if(
+      result.continuations.begin(), result.continuations.end(),
+      [](const auto& c) { return c.restart.variant == "from the initial guess, unscaled"; });
+  ASSERT_NE(fallback, result.continuations.end()) << "the preconditioned solve no longer stalls";
+  EXPECT_EQ(fallback->round, 1);
+  EXPECT_EQ(fallback->restart.status, "solved") << fallback->restart.after;
 }
 
 // The same early stop with one restart: pemo restarts the backend from that point with the

@@ -197,6 +197,15 @@ class NloptSolver final : public Solver {
                              : parseNumber(kScreenMarginKey, *margin, false);
   }
 
+  // A preconditioned SLSQP run can stall where every restart stalls too (ur5 time-optimal
+  // from some guesses: stationarity 1.5e-3 through three restarts, scaled or not); from the
+  // guess in the problem's own variables, BFGS from the identity takes another path.
+  std::string doFallback(const Evaluator& evaluator, SolverOptions& options) const override {
+    if (!precondition(options) || !evaluator.hasHessian()) return {};
+    options.backendOptions[std::string(options::kNloptPrefix) + kPreconditionKey] = "0";
+    return "from the initial guess, unscaled";
+  }
+
   bool precondition(const SolverOptions& options) const {
     const std::string* on = options.backendOption(options::kNloptPrefix, kPreconditionKey);
     return on == nullptr ? defaults_.precondition : parseNumber(kPreconditionKey, *on, true) != 0.0;

@@ -50,6 +50,9 @@ struct Restart {
   std::string status;      ///< toString() of the restart's status
   std::string after;       ///< Optimality::describe() at its end
   int iterations = 0;      ///< of the restart alone
+  /// What else it changed: "" for a restart from the stop, else the backend's fallback from
+  /// the initial guess (Solver::doFallback), e.g. "from the initial guess, unscaled".
+  std::string variant;
 };
 
 /// Outcome of Solver::solve().

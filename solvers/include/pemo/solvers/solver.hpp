@@ -78,11 +78,22 @@ class Solver {
   /// as it can.
   virtual void doSolve(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
                        SolveResult& result) = 0;
+  /// Called when the backend stopped at a point pemo does not certify and every restart
+  /// (options.restarts > 0) stalled there too: may change `options` to another way from the
+  /// initial guess and return what it changed in a few words; "" (the default) for none.
+  virtual std::string doFallback(const Evaluator& evaluator, SolverOptions& options) const {
+    (void)evaluator;
+    (void)options;
+    return {};
+  }
 
   /// doSolve() and pemo's own account of its end: hook exceptions, the final point's values
   /// (or the last finite ones), the status, the certificate, counts and time.
   void run(Evaluator& evaluator, const SolverOptions& options, const DualStart& dual,
            SolveResult& result);
+  /// Up to options.restarts restarts from a NotOptimal stop, each with a tighter tolerance.
+  void continueAfterEarlyStop(Evaluator& evaluator, const SolverOptions& options,
+                              SolveResult& result);
 
   std::string name_;
 };
