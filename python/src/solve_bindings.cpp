@@ -262,8 +262,9 @@ a number). Units: q [rad | m], qd [/s], qdd [/s^2], tau [N m | N], wrench rows
       .def_readonly("solver", &Result::solver, "Backend name.")
       .def_readonly("objective", &Result::objective, "Cost J at the solution (its units).")
       .def_readonly("final_time", &Result::finalTime, "t_f [s].")
-      .def_readonly("max_violation", &Result::maxViolation,
-                    "Worst normalized violation on the dense grid (0 = none).")
+      .def_readonly(
+          "max_violation", &Result::maxViolation,
+          "Worst normalized violation on the dense grid and between its points (0 = none).")
       .def_readonly("iterations", &Result::iterations, "Backend iterations, all rounds.")
       .def_readonly("evaluations", &Result::evaluations, "Problem evaluations, all rounds.")
       .def_readonly("rounds", &Result::rounds, "Solves run (1 + refinement rounds).")
