@@ -28,8 +28,12 @@ pemo::tasks::SolutionSamples quietSamples() {
 }
 
 pemo::tasks::LimitSet unitLimits() {
-  return {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 1),
-          Eigen::Vector2d(10, 10), {}, {}};
+  return {Eigen::Vector2d(-1, -1),
+          Eigen::Vector2d(1, 1),
+          Eigen::Vector2d(1, 1),
+          Eigen::Vector2d(10, 10),
+          {},
+          {}};
 }
 
 bool has(const std::vector<GridViolation>& list, double tau, LimitKind kind, int joint) {
