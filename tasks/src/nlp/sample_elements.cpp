@@ -1,7 +1,6 @@
 #include "nlp/sample_elements.hpp"
 
 #include <algorithm>
-#include <map>
 #include <utility>
 
 namespace pemo::tasks::detail {
@@ -15,7 +14,9 @@ SampleElements::SampleElements(const SplineVariables& variables, const std::vect
   const int spans = variables.basis().numControlPoints() - p;
   spanLocals_.assign(static_cast<std::size_t>(spans), {});
   std::vector<std::vector<int>> spanColumns(static_cast<std::size_t>(spans));
-  std::map<std::pair<int, int>, int> position;  // (row, col) of the lower triangle
+  // The lower triangle's (row, col) pairs, sorted: a sorted vector and binary searches, not a
+  // map, since a chain of 160 joints has 2.5 million of them (the map took 1.5 s to build).
+  std::vector<std::pair<int, int>> entries;
   for (int span = 0; span < spans; ++span) {
     auto& locals = spanLocals_[static_cast<std::size_t>(span)];
     auto& columns = spanColumns[static_cast<std::size_t>(span)];
@@ -32,30 +33,33 @@ SampleElements::SampleElements(const SplineVariables& variables, const std::vect
     }
     for (const int a : columns)
       for (const int b : columns)
-        if (a >= b) position.emplace(std::make_pair(a, b), 0);
+        if (a >= b) entries.emplace_back(a, b);
   }
   for (const auto& placed : sets)
     for (const auto& e : placed.set->hessianEntries())
-      position.emplace(std::make_pair(e.row, e.col), 0);
+      entries.emplace_back(std::max(e.row, e.col), std::min(e.row, e.col));
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
   structure_.clear();
-  for (auto& [entry, index] : position) {
-    index = static_cast<int>(structure_.size());
-    structure_.push_back({entry.first, entry.second});
-  }
+  structure_.reserve(entries.size());
+  for (const auto& [row, col] : entries) structure_.push_back({row, col});
+  const auto position = [&entries](int row, int col) {
+    const std::pair<int, int> lower{std::max(row, col), std::min(row, col)};
+    return static_cast<int>(std::lower_bound(entries.begin(), entries.end(), lower) -
+                            entries.begin());
+  };
   std::size_t widest = 0;
   spanPositions_.assign(static_cast<std::size_t>(spans), {});
   for (int span = 0; span < spans; ++span) {
     const auto& columns = spanColumns[static_cast<std::size_t>(span)];
     auto& positions = spanPositions_[static_cast<std::size_t>(span)];
     for (const int a : columns)
-      for (const int b : columns)
-        positions.push_back(position.count({a, b}) ? position.at({a, b}) : position.at({b, a}));
+      for (const int b : columns) positions.push_back(position(a, b));
     widest = std::max(widest, columns.size());
   }
   for (const auto& placed : sets) {
     std::vector<int> positions;
-    for (const auto& e : placed.set->hessianEntries())
-      positions.push_back(position.at({e.row, e.col}));
+    for (const auto& e : placed.set->hessianEntries()) positions.push_back(position(e.row, e.col));
     setPositions_.push_back(std::move(positions));
   }
   taps_.assign(widest, Tap{});
