@@ -22,3 +22,6 @@ limits:
   panda_joint7: {acceleration: 20, jerk: 300}
 cost:
   plugin: time_optimal
+# Ipopt with the exact Hessian is the faster backend on real arms (docs/benchmarks.md, Real
+# robots); `--solver slsqp` or `pemo bench --solvers slsqp,ipopt` runs the other.
+solver: {backend: ipopt}

@@ -11,3 +11,6 @@ start: [0, -0.785, 0, -2.356, 0, 1.571, 0.785]
 goal: [1.0, -0.3, 0.5, -1.8, 0.6, 2.2, 0.0]
 cost:
   plugin: time_optimal
+# Ipopt with the exact Hessian is the faster backend on real arms (docs/benchmarks.md, Real
+# robots); `--solver slsqp` or `pemo bench --solvers slsqp,ipopt` runs the other.
+solver: {backend: ipopt}

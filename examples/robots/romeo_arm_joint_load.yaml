@@ -11,3 +11,6 @@ start: [1.2, 0.2, -0.5, -1.0, -1.0, 0, 0]
 goal: [0.2, 0.8, 0.5, -0.3, -1.8, 0.3, 0.5]
 cost:
   plugin: joint_load
+# Ipopt with the exact Hessian is the faster backend on real arms (docs/benchmarks.md, Real
+# robots); `--solver slsqp` or `pemo bench --solvers slsqp,ipopt` runs the other.
+solver: {backend: ipopt}

@@ -11,3 +11,6 @@ start: [0.3, 0.0, -0.5, 0.0, 0.0, 0.0]
 goal: [1.3, 0.8, -1.5, 0.6, -0.5, 0.4]
 cost:
   plugin: time_optimal
+# Ipopt with the exact Hessian is the faster backend on real arms (docs/benchmarks.md, Real
+# robots); `--solver slsqp` or `pemo bench --solvers slsqp,ipopt` runs the other.
+solver: {backend: ipopt}

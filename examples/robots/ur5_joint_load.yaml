@@ -10,3 +10,6 @@ start: [0, -1.2, 1.0, -1.0, -1.57, 0]
 goal: [1.2, -0.6, 0.3, -1.5, -0.8, 0.5]
 cost:
   plugin: joint_load
+# Ipopt with the exact Hessian is the faster backend on real arms (docs/benchmarks.md, Real
+# robots); `--solver slsqp` or `pemo bench --solvers slsqp,ipopt` runs the other.
+solver: {backend: ipopt}

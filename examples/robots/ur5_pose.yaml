@@ -21,3 +21,6 @@ workspace:
   - {link: tool0, point: [0, 0, 0.05], plane: {point: [0, 0, 0.35], normal: [0, 0, 1]}}
 cost:
   plugin: joint_load
+# Ipopt with the exact Hessian is the faster backend on real arms (docs/benchmarks.md, Real
+# robots); `--solver slsqp` or `pemo bench --solvers slsqp,ipopt` runs the other.
+solver: {backend: ipopt}
