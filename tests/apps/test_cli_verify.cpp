@@ -183,8 +183,8 @@ TEST_F(CliVerify, ExportedJointTrajectoryOfEveryExampleIsJudgedAsItsSpline) {
   }
 }
 
-// The real robots' examples (Ipopt, the fast backend on them; the 40 / 400 panda left out for
-// time): each solved, exported at 1 kHz and verified from the file with the summary's locks,
+// The real robots' examples as shipped (with Ipopt, their backend; the 40 / 400 panda left out
+// for time): each solved, exported at 1 kHz and verified from the file with the summary's locks,
 // and verify's worst torque is pemo's own, both having searched between their grid points.
 TEST_F(CliVerify, ExportedRobotExamplesHoldTheirLimits) {
   const fs::path robots = fs::path(PEMO_SOURCE_DIR) / "examples" / "robots";
@@ -195,8 +195,7 @@ TEST_F(CliVerify, ExportedRobotExamplesHoldTheirLimits) {
     if (file.extension() != ".yaml" || file.stem() == "panda_joint_load_fine") continue;
     SCOPED_TRACE(file.stem().string());
     const auto out = dir / file.stem();
-    const auto solved = runPemo(
-        {"solve", file.string(), "--solver", "ipopt", "--out", out.string(), "--every", "0"});
+    const auto solved = runPemo({"solve", file.string(), "--out", out.string(), "--every", "0"});
     ASSERT_EQ(solved.exitStatus, 0) << solved.err;
     ASSERT_EQ(runPemo({"export", out.string()}).exitStatus, 0);
     const json summary = json::parse(pemo::readTextFile((out / "summary.json").string()));
