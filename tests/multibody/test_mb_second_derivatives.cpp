@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "central_differences.hpp"
 #include "mb_random_model.hpp"
 #include "mb_test_util.hpp"
 #include "pemo/multibody/derivatives.hpp"
@@ -59,18 +60,10 @@ Eigen::VectorXd contractedFirstDerivatives(const Model& model, Data& data, const
 
 /// Central differences of the exact contracted first derivatives, column by column.
 Eigen::MatrixXd numericHessian(const Model& model, const Eigen::VectorXd& x, const Weights& w) {
-  const int m = static_cast<int>(x.size());
   Data data(model);
-  Eigen::MatrixXd h(m, m);
-  for (int i = 0; i < m; ++i) {
-    Eigen::VectorXd plus = x, minus = x;
-    plus[i] += kStep;
-    minus[i] -= kStep;
-    h.col(i) = (contractedFirstDerivatives(model, data, plus, w) -
-                contractedFirstDerivatives(model, data, minus, w)) /
-               (2 * kStep);
-  }
-  return h;
+  return pemo::test::centralDifferences(
+      [&](const Eigen::VectorXd& at) { return contractedFirstDerivatives(model, data, at, w); }, x,
+      [](double) { return kStep; });
 }
 
 struct Result {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "central_differences.hpp"
 #include "pemo/tasks/point_to_point.hpp"
 
 namespace pemo::test {
@@ -49,18 +50,9 @@ Eigen::VectorXd lagrangianGradient(tasks::PointToPointProblem& problem, const Ei
 
 Eigen::MatrixXd differencedHessian(tasks::PointToPointProblem& problem, const Eigen::VectorXd& x,
                                    double objFactor, const Eigen::VectorXd& lambda) {
-  const int n = problem.numVariables();
-  Eigen::MatrixXd fd(n, n);
-  for (int v = 0; v < n; ++v) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[v]));
-    Eigen::VectorXd xp = x, xm = x;
-    xp[v] += h;
-    xm[v] -= h;
-    fd.col(v) = (lagrangianGradient(problem, xp, objFactor, lambda) -
-                 lagrangianGradient(problem, xm, objFactor, lambda)) /
-                (2 * h);
-  }
-  return fd;
+  return centralDifferences(
+      [&](const Eigen::VectorXd& at) { return lagrangianGradient(problem, at, objFactor, lambda); },
+      x, [](double xi) { return 1e-6 * std::max(1.0, std::abs(xi)); });
 }
 
 }  // namespace pemo::test
