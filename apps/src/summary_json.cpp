@@ -87,7 +87,8 @@ Json optimalityJson(const solvers::Optimality& o) {
             {"complementarity", jsonNumber(t.complementarity)},
             {"sign", jsonNumber(t.sign)},
             {"active", jsonNumber(t.active)}}},
-          {"failure", o.failure()}};
+          {"failure", o.failure()},
+          {"not_checked", o.notChecked.empty() ? Json() : Json(o.notChecked)}};
 }
 
 Json continuationsJson(const std::vector<tasks::Continuation>& continuations) {

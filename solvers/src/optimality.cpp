@@ -72,6 +72,7 @@ const char* toString(MultiplierSource source) {
 }
 
 std::string Optimality::describe() const {
+  if (!notChecked.empty()) return "not checked: " + notChecked;
   if (multipliers == MultiplierSource::None) return "not computed";
   std::string text = condition("stationarity", stationarity, tolerances.stationarity) + ", " +
                      condition("complementarity", complementarity, tolerances.complementarity) +
@@ -84,6 +85,7 @@ std::string Optimality::describe() const {
 
 std::string Optimality::failure() const {
   if (certified) return {};
+  if (!notChecked.empty()) return "optimality not checked: " + notChecked;
   if (multipliers == MultiplierSource::None) return "optimality not computed";
   std::string text;
   if (stationarity > tolerances.stationarity) {

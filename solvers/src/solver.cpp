@@ -75,6 +75,13 @@ void settle(const Evaluator& evaluator, const SolverOptions& options, SolveResul
 // pemo's KKT check at the final point. A backend's success that it does not certify becomes
 // NotOptimal, saying which condition fails and by how much.
 void certify(Evaluator& evaluator, const SolverOptions& options, SolveResult& result) {
+  if (result.maxViolation > options.constraintTolerance) {
+    std::ostringstream why;
+    why << "the point is infeasible (max violation " << result.maxViolation << " > "
+        << options.constraintTolerance << ")";
+    result.optimality.notChecked = why.str();
+    return;
+  }
   KktPoint point;
   try {
     if (!evaluator.finalPoint(result.x, point)) return;

@@ -50,6 +50,12 @@ TEST_P(SolversEveryBackend, InfeasibleProblemIsNotReportedSolved) {
       << toString(result.status) << " " << result.backendMessage;
   // The two constraints are at least 3/sqrt(2) - 1 apart along x0 = x1; pemo measures it.
   EXPECT_GT(result.maxViolation, 0.5);
+  // KKT conditions at an infeasible point say nothing: no certificate, and the reason why.
+  EXPECT_FALSE(result.optimality.certified);
+  EXPECT_EQ(result.optimality.multipliers, MultiplierSource::None);
+  EXPECT_NE(result.optimality.describe().find("not checked: the point is infeasible"),
+            std::string::npos)
+      << result.optimality.describe();
 }
 
 TEST_P(SolversEveryBackend, NanObjectiveGivesNumericalError) {

@@ -55,12 +55,16 @@ struct Optimality {
   /// exists). Negative when not computed.
   double freeSignStationarity = -1.0;
   OptimalityTolerances tolerances;
-  bool certified = false;                 ///< all three measures within their tolerances
+  bool certified = false;  ///< all three measures within their tolerances
+  /// Why no certificate was computed, e.g. "the point is infeasible (...)": KKT conditions at a
+  /// point that violates its constraints say nothing. Empty when computed.
+  std::string notChecked;
   Eigen::VectorXd constraintMultipliers;  ///< λ used, size m (SolveResult's convention)
   Eigen::VectorXd boundMultipliers;       ///< z used, size n
 
   /// One line, e.g. "stationarity 3.1e-09 <= 1e-06, complementarity 0 <= 1e-06, signs 0 <= 1e-06
-  /// (backend multipliers)"; "not computed" when multipliers is None.
+  /// (backend multipliers)"; "not computed" when multipliers is None, "not checked: <why>"
+  /// when notChecked is set.
   std::string describe() const;
   /// The first condition that fails with its value and tolerance, e.g. "stationarity 2.3e-02 >
   /// 1e-06 (least-squares multipliers on 3 rows, 0 bounds)"; empty when certified.
