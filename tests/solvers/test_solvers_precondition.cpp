@@ -103,6 +103,52 @@ TEST(SolversSlsqpPrecondition, WithoutAHessianTheRunIsTheUnscaledOne) {
   EXPECT_EQ(scaled.x, plain.x);
 }
 
+// f = 50 x² + y⁴ / 4 - y from (0, 0), one inactive row x + y in [-1000, 1000]: x starts at its
+// optimum and H = diag(100, 3y²) vanishes in y there, so the map knows no curvature in y.
+SolveResult solveFlatInY(const char* precondition) {
+  test::ProblemSpec s;
+  s.n = 2;
+  s.m = 1;
+  s.xLower = Eigen::VectorXd::Constant(2, -1e3);
+  s.xUpper = Eigen::VectorXd::Constant(2, 1e3);
+  s.cLower = Eigen::VectorXd::Constant(1, -1e3);
+  s.cUpper = Eigen::VectorXd::Constant(1, 1e3);
+  s.x0 = Eigen::VectorXd::Zero(2);
+  s.jacobian = {{0, 0}, {0, 1}};
+  s.values = [](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    f = 50 * x[0] * x[0] + std::pow(x[1], 4) / 4 - x[1];
+    c[0] = x[0] + x[1];
+  };
+  s.derivatives = [](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                     Eigen::Ref<Eigen::VectorXd> jac) {
+    g << 100 * x[0], std::pow(x[1], 3) - 1;
+    jac << 1, 1;
+  };
+  s.hessian = {{0, 0}, {1, 1}};
+  s.hessianValues = [](const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd&,
+                       Eigen::Ref<Eigen::VectorXd> values) {
+    values << objFactor * 100, objFactor * 3 * x[1] * x[1];
+  };
+  test::SpecProblem problem(s);
+  problem.useHessian = true;
+  SolverOptions options;
+  options.backendOptions["nlopt.precondition"] = precondition;
+  return makeSolver("slsqp")->solve(problem, options);
+}
+
+// Where H vanishes the map keeps the problem's own metric: scaled like the curved x, or raised to
+// a floor far below it, the flat y would look nearly free and the first step would overshoot by
+// orders of magnitude. Here the runs take the same steps (x stays at 0, y's BFGS starts from 1).
+TEST(SolversSlsqpPrecondition, WhereTheHessianVanishesTheRunKeepsTheProblemsMetric) {
+  const SolveResult plain = solveFlatInY("0");
+  const SolveResult scaled = solveFlatInY("1");
+  ASSERT_TRUE(plain.success()) << toString(plain.status) << " " << plain.message;
+  ASSERT_TRUE(scaled.success()) << toString(scaled.status) << " " << scaled.message;
+  EXPECT_NEAR(scaled.x[1], 1.0, 1e-6);
+  EXPECT_EQ(scaled.iterations, plain.iterations);
+  EXPECT_LT((scaled.x - plain.x).lpNorm<Eigen::Infinity>(), 1e-12);
+}
+
 TEST(SolversSlsqpPrecondition, OnlyZeroOrOneIsAccepted) {
   for (const char* value : {"2", "-1", "0.5", "yes"}) {
     test::SpecProblem problem(illConditioned());

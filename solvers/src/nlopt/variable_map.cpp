@@ -12,6 +12,15 @@ namespace {
 // 1e-6 of the largest took 8 evaluations, a floor of 1e-3 (absolute) the same, 1e-2 17, 1e-1 31
 // and 1 (what SLSQP assumes without a map, in these units) 75.
 constexpr double kFloor = 1e-6;
+// Eigenvalue magnitudes at or below this fraction of the largest are zero to the rounding of H
+// (summed over the samples, then decomposed): H knows no curvature there, and those directions
+// keep the problem's own metric, as the unscaled run has in every direction. Raised to the floor
+// instead, they looked nearly free to SLSQP: a time-optimal Lagrangian (f = t_f, curvature only
+// from its few active rows) vanishes on 72 of ur5's 97 directions, the motions of the joints no
+// limit holds, and every run moved the arm along them, so each refinement round's torque peaks
+// lay somewhere new (9 rounds, still violated); with their own metric the later rounds take
+// 3-14 iterations and the peaks stay put.
+constexpr double kZero = 1e-12;
 }  // namespace
 
 VariableMap::VariableMap(int n) : n_(n), origin_(Eigen::VectorXd::Zero(n)) {}
@@ -38,7 +47,9 @@ bool VariableMap::build(Evaluator& evaluator, const Eigen::VectorXd& x,
   const Eigen::VectorXd magnitude = eig.eigenvalues().cwiseAbs();
   const double largest = magnitude.maxCoeff();
   if (!(largest > 0.0) || !std::isfinite(largest)) return true;
-  const Eigen::VectorXd scale = magnitude.cwiseMax(kFloor * largest).cwiseSqrt();
+  Eigen::VectorXd scale = magnitude.cwiseMax(kFloor * largest).cwiseSqrt();
+  for (Eigen::Index i = 0; i < n_; ++i)
+    if (magnitude[i] <= kZero * largest) scale[i] = 1.0;
   T_ = eig.eigenvectors() * scale.cwiseInverse().asDiagonal();
   inverse_ = scale.asDiagonal() * eig.eigenvectors().transpose();
   origin_ = x;

@@ -11,8 +11,9 @@ namespace pemo::solvers::detail {
 /// every direction of the variables it is given. With T = V |Λ|^(-1/2) from the eigenvectors V
 /// and eigenvalues Λ of the Lagrangian Hessian H at the start (made positive definite: absolute
 /// values, floored at kFloor times the largest), T'HT = I there, so the first step is a Newton
-/// step and BFGS only has to follow the change of H. Without curvature (no Hessian, or H = 0 as
-/// for a time-optimal cost before any row is active) the map is the identity.
+/// step and BFGS only has to follow the change of H. Eigen-directions where H vanishes (to
+/// rounding) keep a unit scale, the problem's own metric. Without curvature (no Hessian, or
+/// H = 0 as for a time-optimal cost before any row is active) the map is the identity.
 class VariableMap {
  public:
   explicit VariableMap(int n);
