@@ -190,28 +190,57 @@ TEST(TasksSolveOptimality, AnEarlyStopOnTimeOptimalIsNotOptimal) {
   }
 }
 
-// ur5 time-optimal from a 3 s guess on 30 samples: preconditioned SLSQP stalls at stationarity
-// 1.5e-3, and every restart from there stalls too (scaled or not). The backend's fallback, one
-// unscaled solve from the guess, reaches a certified optimum, and the summary says so.
-TEST(TasksSolveOptimality, AStalledPreconditionedSlsqpSolveIsSolvedAgainFromTheGuess) {
-  pemo::Log log;
+// ur5 time-optimal from a guess of t_f on 30 samples, written as a problem file.
+pemo::tasks::Task ur5StallTask(const std::string& initialTime,
+                               const std::vector<std::string>& overrides) {
   const auto file = std::filesystem::temp_directory_path() /
                     ("pemo_ur5_stall_" + std::to_string(::getpid()) + ".yaml");
   pemo::writeFileAtomically(
-      file.string(), "model: {urdf: " + std::string(PEMO_ROBOTS_DIR) + "/ur5_robot.urdf" +
-                         "}\ntrajectory: {samples: 30, final_time: {free: true, initial: 3.0}}\n"
-                         "start: [0, 0, 0, 0, 0, 0]\ngoal: [1.0, -1.0, 1.0, 0.5, 0.5, 0.5]\n"
-                         "cost: {plugin: time_optimal}\nsolver: {backend: slsqp}\n");
-  auto task = pemo::test::taskFromFile(file.string());
+      file.string(),
+      "model: {urdf: " + std::string(PEMO_ROBOTS_DIR) + "/ur5_robot.urdf" +
+          "}\ntrajectory: {samples: 30, final_time: {free: true, initial: " + initialTime +
+          "}}\nstart: [0, 0, 0, 0, 0, 0]\ngoal: [1.0, -1.0, 1.0, 0.5, 0.5, 0.5]\n"
+          "cost: {plugin: time_optimal}\nsolver: {backend: slsqp}\n");
+  auto task = pemo::test::taskFromFile(file.string(), overrides);
   std::filesystem::remove(file);
+  return task;
+}
+
+bool isFallback(const pemo::tasks::Continuation& c) {
+  return c.restart.variant == "from the initial guess, unscaled";
+}
+
+// From a 3 s guess preconditioned SLSQP stops short of stationarity; the restart from there,
+// whose map keeps the problem's metric where the Lagrangian Hessian vanishes (the motions no
+// active limit holds), reaches a certified optimum. When that map raised those directions to its
+// floor, every restart stalled at stationarity 1.5e-3 and only the fallback below got through.
+TEST(TasksSolveOptimality, AnEarlyStoppedPreconditionedSlsqpSolveIsCertifiedByItsRestart) {
+  pemo::Log log;
+  auto task = ur5StallTask("3.0", {});
   const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
   ASSERT_TRUE(result.success(task.spec.verify.tolerance)) << result.solve.message;
-  const auto fallback = std::find_if(
-      result.continuations.begin(), result.continuations.end(),
-      [](const auto& c) { return c.restart.variant == "from the initial guess, unscaled"; });
-  ASSERT_NE(fallback, result.continuations.end()) << "the preconditioned solve no longer stalls";
+  ASSERT_FALSE(result.continuations.empty()) << "the first run no longer stops early";
+  EXPECT_EQ(result.continuations.front().round, 1);
+  EXPECT_EQ(result.continuations.front().restart.status, "solved")
+      << result.continuations.front().restart.after;
+  EXPECT_TRUE(std::none_of(result.continuations.begin(), result.continuations.end(), isFallback));
+}
+
+// With a loose tolerance and one restart the run stalls through its restart, so the backend's
+// fallback, one unscaled solve from the guess, runs and is listed; it stops early too, so pemo
+// keeps the earlier point and reports it as not optimal.
+TEST(TasksSolveOptimality, AStallThroughEveryRestartTriesTheUnscaledFallback) {
+  pemo::Log log;
+  auto task = ur5StallTask(
+      "4.0", {"solver.options.tolerance=0.01", "solver.options.restarts=1", "verify.refine=false"});
+  const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+  const auto fallback =
+      std::find_if(result.continuations.begin(), result.continuations.end(), isFallback);
+  ASSERT_NE(fallback, result.continuations.end()) << "the solve no longer stalls";
   EXPECT_EQ(fallback->round, 1);
-  EXPECT_EQ(fallback->restart.status, "solved") << fallback->restart.after;
+  EXPECT_EQ(fallback->restart.status, "not_optimal") << fallback->restart.after;
+  EXPECT_EQ(result.solve.status, pemo::solvers::SolveStatus::NotOptimal);
+  EXPECT_FALSE(result.solve.optimality.certified);
 }
 
 // The same early stop with one restart: pemo restarts the backend from that point with the

@@ -197,9 +197,10 @@ class NloptSolver final : public Solver {
                              : parseNumber(kScreenMarginKey, *margin, false);
   }
 
-  // A preconditioned SLSQP run can stall where every restart stalls too (ur5 time-optimal
-  // from some guesses: stationarity 1.5e-3 through three restarts, scaled or not); from the
-  // guess in the problem's own variables, BFGS from the identity takes another path.
+  // A preconditioned SLSQP run can stall where every restart stalls too (ur5 time-optimal from
+  // a 3 s guess did, at stationarity 1.5e-3 through three restarts, while the variable map
+  // raised the Hessian's null directions to its floor); from the guess in the problem's own
+  // variables, BFGS from the identity takes another path.
   std::string doFallback(const Evaluator& evaluator, SolverOptions& options) const override {
     if (!precondition(options) || !evaluator.hasHessian()) return {};
     options.backendOptions[std::string(options::kNloptPrefix) + kPreconditionKey] = "0";
