@@ -136,9 +136,10 @@ SolveResult solveFlatInY(const char* precondition) {
   return makeSolver("slsqp")->solve(problem, options);
 }
 
-// Where H vanishes the map keeps the problem's own metric: scaled like the curved x, or raised to
-// a floor far below it, the flat y would look nearly free and the first step would overshoot by
-// orders of magnitude. Here the runs take the same steps (x stays at 0, y's BFGS starts from 1).
+// Where H vanishes the map keeps the problem's own metric: raised to the map's floor (1e-6 of x's
+// curvature) the flat y would look nearly free, the first step would overshoot by orders of
+// magnitude and the run took 19 evaluations instead of 2. Here the runs take the same steps (x
+// stays at 0, y's BFGS starts from 1).
 TEST(SolversSlsqpPrecondition, WhereTheHessianVanishesTheRunKeepsTheProblemsMetric) {
   const SolveResult plain = solveFlatInY("0");
   const SolveResult scaled = solveFlatInY("1");
