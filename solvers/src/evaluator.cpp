@@ -200,7 +200,33 @@ bool Evaluator::iterationDone(int iteration) {
                   "stopped by the iteration callback at iteration " + std::to_string(iteration));
     }
   }
+  if (stopWhenCertified_ && certifiedHere())
+    return fail(StopReason::Certified, "stopped at iteration " + std::to_string(iteration) +
+                                           ", a point pemo certifies as optimal");
   return !timeLimitReached();
+}
+
+bool Evaluator::certifiedHere() {
+  if (!valuesValid_ || !derivativesValid_ || xValues_ != xDerivatives_) return false;
+  if (maxViolation(xValues_, c_) > options_.constraintTolerance) return false;
+  if (checkSeconds_ > 0.2 * elapsed()) return false;
+  const auto begin = std::chrono::steady_clock::now();
+  kkt_.x = xValues_;
+  kkt_.xLower = xLower_;
+  kkt_.xUpper = xUpper_;
+  kkt_.c = c_;
+  kkt_.cLower = cLower_;
+  kkt_.cUpper = cUpper_;
+  kkt_.f = f_;
+  kkt_.gradient = grad_;
+  kkt_.entries = jacobian_;
+  kkt_.jacobian = jac_;
+  OptimalityTolerances tolerances;
+  tolerances.active = options_.constraintTolerance;
+  const bool certified = checkLeastSquares(kkt_, tolerances).certified;
+  checkSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (certified) certifiedX_ = xValues_;
+  return certified;
 }
 
 double Evaluator::maxViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& c) const {

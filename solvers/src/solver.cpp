@@ -56,6 +56,10 @@ void settle(const Evaluator& evaluator, const SolverOptions& options, SolveResul
       result.status = SolveStatus::EvaluationError;
       result.message = evaluator.stopMessage();
       return;
+    case StopReason::Certified:
+      result.status = SolveStatus::Solved;
+      result.message = evaluator.stopMessage();
+      return;
     case StopReason::None:
       break;
   }
@@ -218,6 +222,7 @@ void Solver::continueAfterEarlyStop(Evaluator& evaluator, const SolverOptions& o
     record.tolerance = tighter.tolerance;
     record.before = result.optimality.failure();
     evaluator.restartFrom(result.x);
+    evaluator.setStopWhenCertified(true);
     // A backend without multipliers of its own (NLopt) continues from the certificate's.
     const bool own = result.constraintMultipliers.size() > 0;
     const Optimality& kkt = result.optimality;
@@ -262,6 +267,12 @@ void Solver::run(Evaluator& evaluator, const SolverOptions& options, const DualS
       failed && evaluator.lastFinitePoint(result.x, result.objective, result.maxViolation);
   if (kept) {
     // The backend's multipliers belong to its own final point, not to this one.
+    result.constraintMultipliers.resize(0);
+    result.boundMultipliers.resize(0);
+  }
+  if (stop == StopReason::Certified) {
+    // The backend's own point and multipliers are past the iterate that was certified.
+    result.x = evaluator.certifiedPoint();
     result.constraintMultipliers.resize(0);
     result.boundMultipliers.resize(0);
   }

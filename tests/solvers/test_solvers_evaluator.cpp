@@ -191,5 +191,37 @@ TEST(SolversTestProblems, Hs071HessianMatchesCentralDifferencesOfTheLagrangianGr
   }
 }
 
+TEST(SolversEvaluator, AStopWhenCertifiedStopsAtAFeasibleStationaryIterateOnly) {
+  const test::KnownProblem known = test::hs071();
+  ASSERT_EQ(known.xStar.size(), 4);
+  SpecProblem problem(known.spec);
+  SolverOptions options;
+  Eigen::VectorXd c(2), g(4);
+  double f = 0.0;
+  const auto visit = [&](Evaluator& evaluator, const Eigen::VectorXd& x) {
+    EXPECT_TRUE(evaluator.objective(x.data(), f));
+    EXPECT_TRUE(evaluator.constraints(x.data(), c.data()));
+    EXPECT_TRUE(evaluator.gradient(x.data(), g.data()));
+  };
+  {
+    Evaluator evaluator(problem, options);
+    evaluator.setStopWhenCertified(true);
+    const Eigen::Vector4d feasible(1.2, 4.5, 3.9, std::sqrt(3.1));  // x·x = 40, product 37
+    visit(evaluator, feasible);
+    EXPECT_TRUE(evaluator.iterationDone(1)) << "a feasible point that is not stationary";
+    EXPECT_EQ(evaluator.stopReason(), StopReason::None);
+  }
+  Evaluator evaluator(problem, options);
+  evaluator.setStopWhenCertified(true);
+  const Eigen::Vector4d infeasible(1.0, 5.0, 3.5, 1.5);  // x·x = 40.5, not 40
+  visit(evaluator, infeasible);
+  EXPECT_TRUE(evaluator.iterationDone(1));
+  const Eigen::VectorXd optimum = known.xStar;
+  visit(evaluator, optimum);
+  EXPECT_FALSE(evaluator.iterationDone(2));
+  EXPECT_EQ(evaluator.stopReason(), StopReason::Certified) << evaluator.stopMessage();
+  EXPECT_EQ(evaluator.certifiedPoint(), optimum);
+}
+
 }  // namespace
 }  // namespace pemo::solvers

@@ -37,15 +37,12 @@ std::vector<std::string> backendLabels() {
   return labels;
 }
 
-// Backends whose solution of a shared problem pemo's optimality certificate refuses (measured
-// stationarity 1.6e-5 to 4.1e-5 against 1e-6; docs/solvers.md). MMA and CCSAQ are not used by
-// the tasks; SLSQP ends within 1e-4 of the Rosenbrock optimum, as the test asks, but no closer.
+// Backends whose solution of a shared problem pemo's optimality certificate refuses
+// (docs/solvers.md). CCSAQ is not used by the tasks. SLSQP, MMA and CCSAQ on rosenbrock_disk and
+// hs035 get there since a restart stops at the first iterate pemo certifies: the restarts' tighter
+// tolerance had taken them past such iterates to stops that were not.
 bool notCertified(const std::string& label, const std::string& problem) {
-  if (label == "slsqp") return problem == "rosenbrock_disk";
-  if (label == "mma") return problem == "rosenbrock_disk";
-  if (label == "ccsaq")
-    return problem == "hs035" || problem == "rosenbrock_disk" || problem == "annulus_lower_side";
-  return false;
+  return label == "ccsaq" && problem == "annulus_lower_side";
 }
 
 class SolversShared : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};

@@ -22,6 +22,7 @@ enum class StopReason {
   Exception,  ///< an evaluation hook threw
   UserStop,   ///< the iteration callback returned false
   TimeLimit,  ///< the wall-time limit was reached
+  Certified,  ///< setStopWhenCertified: pemo's certificate holds at a feasible iterate
 };
 
 /// The only way a backend reaches an NlpProblem. It holds the problem's structure (read once),
@@ -48,6 +49,14 @@ class Evaluator {
   /// Makes x (size n) the initial guess of the next backend run, for a restart; counts, caches
   /// and the clock carry on.
   void restartFrom(const Eigen::VectorXd& x) { x0_ = x; }
+  /// While on, iterationDone() stops the backend (StopReason::Certified) at the first iterate
+  /// that is feasible to the constraint tolerance and that pemo's certificate holds at with
+  /// least-squares multipliers, and keeps it (certifiedPoint()). For restarts, whose tightened
+  /// tolerance only serves to get past the certificate: a backend that stopped just short of it
+  /// would otherwise run on to the tighter tolerance. Checks take at most a fifth of the time.
+  void setStopWhenCertified(bool on) { stopWhenCertified_ = on; }
+  /// The iterate a Certified stop kept (size n).
+  const Eigen::VectorXd& certifiedPoint() const { return certifiedX_; }
   const std::vector<SparseEntry>& jacobianStructure() const { return jacobian_; }
   const std::vector<SparseEntry>& hessianStructure() const { return hessian_; }
 
@@ -101,6 +110,7 @@ class Evaluator {
   bool ensureDerivatives(const double* x);
   bool fail(StopReason reason, std::string message);
   bool allFinite(const Eigen::VectorXd& v, const char* what);
+  bool certifiedHere();
 
   NlpProblem& problem_;
   const SolverOptions& options_;
@@ -123,6 +133,11 @@ class Evaluator {
   Eigen::VectorXd finiteX_, finiteC_;
   double finiteF_ = 0.0;
   bool hasFinite_ = false;
+
+  bool stopWhenCertified_ = false;
+  double checkSeconds_ = 0.0;  // spent in certifiedHere()
+  KktPoint kkt_;
+  Eigen::VectorXd certifiedX_;
 
   EvaluationCounts counts_;
   StopReason stop_ = StopReason::None;
