@@ -76,12 +76,6 @@ struct Check {
   bool limited = false;
 };
 
-// Worst |x| / limit - 1 over the grid, for joints whose limit is finite.
-Check worstOver(const char* kind, const Eigen::MatrixXd& x, const Eigen::VectorXd& limit,
-                const Eigen::VectorXd& t) {
-  return {kind, tasks::worstOverLimit(kind, x, limit, t), limit.array().isFinite().any()};
-}
-
 void runVerify(const VerifyArgs& args, Context& ctx) {
   const GivenTrajectory raw = readTrajectoryFile(args.trajectory);
   const multibody::Model model = verifyModel(args, raw, ctx.log);
@@ -107,15 +101,17 @@ void runVerify(const VerifyArgs& args, Context& ctx) {
                : given.t[k] + h * static_cast<double>(m - k * steps) / static_cast<double>(steps);
     motion.evaluate(t[m], q.col(m), qd.col(m), qdd.col(m), jerk.col(m));
   }
-  const auto samples = tasks::samplesWithDynamics(model, t, q, qd, qdd);
+  auto samples = tasks::samplesWithDynamics(model, t, q, qd, qdd);
+  samples.jerk = std::move(jerk);
   // Near-limit maxima are maximized between the grid points on the interpolated motion itself.
   const tasks::MotionAt motionAt = [&motion, &model, J](const Eigen::VectorXd& at) {
     const auto n = at.size();
-    Eigen::MatrixXd aq(J, n), aqd(J, n), aqdd(J, n);
-    Eigen::VectorXd unused(J);
+    Eigen::MatrixXd aq(J, n), aqd(J, n), aqdd(J, n), ajerk(J, n);
     for (Eigen::Index m = 0; m < n; ++m)
-      motion.evaluate(at[m], aq.col(m), aqd.col(m), aqdd.col(m), unused);
-    return tasks::samplesWithDynamics(model, at, std::move(aq), std::move(aqd), std::move(aqdd));
+      motion.evaluate(at[m], aq.col(m), aqd.col(m), aqdd.col(m), ajerk.col(m));
+    auto s = tasks::samplesWithDynamics(model, at, std::move(aq), std::move(aqd), std::move(aqdd));
+    s.jerk = std::move(ajerk);
+    return s;
   };
   const auto checked = tasks::verify(samples, limits.limits, args.tolerance, motionAt);
   const auto finiteAny = [](const Eigen::VectorXd& v) { return v.array().isFinite().any(); };
@@ -124,8 +120,8 @@ void runVerify(const VerifyArgs& args, Context& ctx) {
   const std::vector<Check> checks = {
       {"position", checked.position, bounded},
       {"velocity", checked.velocity, finiteAny(limits.limits.velocity)},
-      worstOver("acceleration", samples.qdd, limits.limits.acceleration, t),
-      worstOver("jerk", jerk, limits.limits.jerk, t),
+      {"acceleration", checked.acceleration, finiteAny(limits.limits.acceleration)},
+      {"jerk", checked.jerk, finiteAny(limits.limits.jerk)},
       {"torque", checked.torque, finiteAny(limits.limits.effort)},
   };
   bool holds = true;

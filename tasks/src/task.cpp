@@ -169,7 +169,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     };
     const SolutionSamples dense = sampleSolution(task.model, result.trajectory, densePoints);
     result.verification = verify(dense, spec.limits, spec.verify.tolerance, motionAt);
-    verifyWorkspace(task.model, spec, dense, spec.verify.tolerance, result.verification);
+    verifyWorkspace(task.model, spec, dense, spec.verify.tolerance, result.verification, motionAt);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violations.empty())

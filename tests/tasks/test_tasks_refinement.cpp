@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "pemo/tasks/point_to_point.hpp"
+#include "pemo/tasks/task_links.hpp"
 #include "pemo/tasks/verification.hpp"
 #include "task_fixtures.hpp"
 
@@ -102,6 +104,113 @@ TEST(TasksRefinement, VerificationMaximizesNearLimitPeaksBetweenGridPoints) {
   // Peaks far below the limit (joint 1's torque at half of it, the flat velocities, each point
   // of which is a local maximum) are not searched; joint 0's torque and position peaks are.
   EXPECT_EQ(searched.peaksSearched, 2);
+}
+
+// Joint 0's acceleration as a bump of height 1.0001 q̈_max at t* = 0.4637 and joint 1's jerk as
+// one of 1.0001 q⃛_max at t* = 0.2719, both between the points of an 11-point grid over 1 s;
+// everything else at half its limits.
+pemo::tasks::SolutionSamples hodographBumpsAt(const Eigen::VectorXd& t) {
+  pemo::tasks::SolutionSamples s;
+  const auto n = t.size();
+  s.t = t;
+  s.q = Eigen::MatrixXd::Zero(2, n);
+  s.qd = Eigen::MatrixXd::Constant(2, n, 0.5);
+  s.tau = Eigen::MatrixXd::Constant(2, n, 5.0);
+  s.qdd = Eigen::MatrixXd::Zero(2, n);
+  s.jerk = Eigen::MatrixXd::Zero(2, n);
+  for (Eigen::Index m = 0; m < n; ++m) {
+    const double a = t[m] - 0.4637, j = t[m] - 0.2719;
+    s.qdd(0, m) = -10.001 * std::exp(-a * a / (2 * 0.15 * 0.15));
+    s.jerk(1, m) = 100.01 * std::exp(-j * j / (2 * 0.1 * 0.1));
+  }
+  return s;
+}
+
+TEST(TasksRefinement, VerificationMaximizesAccelerationAndJerkPeaksBetweenGridPoints) {
+  auto limits = unitLimits();
+  const double inf = std::numeric_limits<double>::infinity();
+  limits.acceleration = Eigen::Vector2d(10.0, inf);
+  limits.jerk = Eigen::Vector2d(inf, 100.0);
+  const Eigen::VectorXd grid = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
+  const auto samples = hodographBumpsAt(grid);
+  // The grid sees the acceleration at 0.5 (0.0363 from its peak) and the jerk at 0.3 (0.0281).
+  const auto sampled = pemo::tasks::verify(samples, limits, 1e-6);
+  EXPECT_NEAR(sampled.acceleration.value, 1.0001 * std::exp(-0.0363 * 0.0363 / 0.045) - 1.0, 1e-12);
+  EXPECT_NEAR(sampled.jerk.value, 1.0001 * std::exp(-0.0281 * 0.0281 / 0.02) - 1.0, 1e-12);
+  EXPECT_TRUE(sampled.violations.empty());
+
+  const auto searched = pemo::tasks::verify(samples, limits, 1e-6, hodographBumpsAt);
+  EXPECT_NEAR(searched.acceleration.value, 1e-4, 1e-10);
+  EXPECT_NEAR(searched.acceleration.time, 0.4637, 1e-6);
+  EXPECT_EQ(searched.acceleration.joint, 0);
+  EXPECT_NEAR(searched.jerk.value, 1e-4, 1e-10);
+  EXPECT_NEAR(searched.jerk.time, 0.2719, 1e-6);
+  EXPECT_EQ(searched.jerk.joint, 1);
+  EXPECT_NEAR(searched.worst(), 1e-4, 1e-10);
+  EXPECT_EQ(searched.peaksSearched, 2) << "only the two near-limit peaks";
+  ASSERT_EQ(searched.violations.size(), 2u);
+  EXPECT_TRUE(std::any_of(
+      searched.violations.begin(), searched.violations.end(), [](const GridViolation& v) {
+        return v.kind == LimitKind::Acceleration && v.joint == 0 && std::abs(v.tau - 0.4637) < 1e-6;
+      }));
+  EXPECT_TRUE(std::any_of(
+      searched.violations.begin(), searched.violations.end(), [](const GridViolation& v) {
+        return v.kind == LimitKind::Jerk && v.joint == 1 && std::abs(v.tau - 0.2719) < 1e-6;
+      }));
+  // Without third derivatives in the samples the jerk limits cannot be checked, and are not.
+  auto noJerk = samples;
+  noJerk.jerk.resize(0, 0);
+  EXPECT_EQ(pemo::tasks::verify(noJerk, limits, 1e-6).jerk.joint, -1);
+}
+
+// The ur5 example's tool tip along its initial guess, under a ceiling (a box's upper z) 0.1 mm
+// below its highest point: a grid whose points miss that point sees less, the search between
+// them finds it as a grid 2000 times finer does.
+TEST(TasksRefinement, VerificationMaximizesWorkspacePeaksBetweenGridPoints) {
+  auto task = pemo::test::exampleTask("robots/ur5_pose.yaml");
+  const PointToPointProblem problem(task.model, task.spec, *task.cost);
+  const auto guess = problem.trajectory(problem.initialGuess());
+  const double tf = guess.finalTime();
+  const auto& model = task.model;
+  pemo::tasks::TaskSpec spec = task.spec;
+  pemo::tasks::WorkspaceBound ceiling = spec.workspace.at(0);
+  spec.hasGoalPose = false;  // so that the bound's point is the task's first link
+  spec.viaPoints.clear();
+
+  const int fine = 40001;
+  const auto fineSamples = pemo::tasks::sampleSolution(model, guess, fine);
+  const Eigen::Matrix3Xd path =
+      pemo::tasks::linkPositions(model, pemo::tasks::taskLinks(model, spec).at(0), fineSamples.q);
+  Eigen::Index top = 0;
+  const double highest = path.row(2).maxCoeff(&top);
+  const double tTop = fineSamples.t[top];
+  ASSERT_GT(tTop, 0.1 * tf);
+  ASSERT_LT(tTop, 0.9 * tf) << "the highest point is interior";
+  ceiling.box = true;
+  const double inf = std::numeric_limits<double>::infinity();
+  ceiling.lower = Eigen::Vector3d::Constant(-inf);
+  ceiling.upper = Eigen::Vector3d(inf, inf, highest - 1e-4);
+  spec.workspace = {ceiling};
+
+  // The coarsest grid of at least 11 points whose nearest point lies 0.3 steps or more from t*.
+  int M = 11;
+  while (std::abs(std::fmod(tTop / tf * (M - 1), 1.0) - 0.5) > 0.2) ++M;
+  const auto samples = pemo::tasks::sampleSolution(model, guess, M);
+  const pemo::tasks::MotionAt at = [&](const Eigen::VectorXd& t) {
+    return pemo::tasks::sampleSolutionAt(model, guess, t);
+  };
+  pemo::tasks::Verification sampled, searched;
+  pemo::tasks::verifyWorkspace(model, spec, samples, 1e-6, sampled);
+  pemo::tasks::verifyWorkspace(model, spec, samples, 1e-6, searched, at);
+  EXPECT_LT(sampled.workspace.value, 1e-4 - 1e-6) << "the grid misses the top";
+  EXPECT_EQ(sampled.peaksSearched, 0);
+  EXPECT_NEAR(searched.workspace.value, 1e-4, 1e-8);
+  EXPECT_NEAR(searched.workspace.time, tTop, 2 * tf / (fine - 1));
+  EXPECT_EQ(searched.workspace.joint, 0);
+  EXPECT_GE(searched.peaksSearched, 1);
+  ASSERT_EQ(searched.violations.size(), 1u);
+  EXPECT_EQ(searched.violations[0].kind, LimitKind::Workspace);
+  EXPECT_NEAR(searched.violations[0].tau, tTop / tf, 2.0 / (fine - 1));
 }
 
 TEST(TasksRefinement, ProblemAddsExactlyTheRequestedRows) {

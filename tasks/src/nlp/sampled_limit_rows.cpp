@@ -18,6 +18,9 @@ bool specSamplesLimit(const TaskSpec& spec, LimitKind kind, int joint) {
       return c.torque;
     case LimitKind::Workspace:
       return false;  // workspace_rows.cpp has its own
+    case LimitKind::Acceleration:
+    case LimitKind::Jerk:
+      return false;  // held by the hodograph hulls
   }
   return false;
 }
