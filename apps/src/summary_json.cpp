@@ -36,28 +36,8 @@ Json workspaceJson(const tasks::Violation& v, const tasks::TaskSpec& spec) {
            known ? Json(spec.workspace[static_cast<std::size_t>(v.joint)].link) : Json(nullptr)}};
 }
 
-// Each via point and how far the solution's link point passes from it at its time.
-Json viaPointsJson(const tasks::Task& task, const tasks::TaskResult& result) {
-  Json out = Json::array();
-  const auto errors = tasks::viaPointErrors(task.model, task.spec, result.trajectory);
-  for (std::size_t i = 0; i < errors.size(); ++i) {
-    const auto& via = task.spec.viaPoints[i];
-    out.push_back({{"link", via.link},
-                   {"time", jsonNumber(via.time)},
-                   {"position", vectorJson(via.position)},
-                   {"tolerance", jsonNumber(via.tolerance)},
-                   {"position_error", jsonNumber(errors[i])}});
-  }
-  return out;
-}
-
-// The goal pose and how far q(t_f) of the solution leaves it; null for a joint-space goal.
-Json goalPoseJson(const tasks::Task& task, const tasks::TaskResult& result) {
-  const auto& spec = task.spec;
-  if (!spec.hasGoalPose) return nullptr;
-  const auto& target = spec.goalPose;
-  const auto& traj = result.trajectory;
-  const auto error = tasks::goalPoseError(task.model, spec, traj.position(traj.finalTime()));
+// A pose target and the error a solution leaves.
+Json poseTargetJson(const tasks::PoseTarget& target, const tasks::PoseError& error) {
   Json pose = {{"link", target.link},
                {"point", vectorJson(target.point)},
                {"position", vectorJson(target.position)},
@@ -70,6 +50,38 @@ Json goalPoseJson(const tasks::Task& task, const tasks::TaskResult& result) {
     pose["orientation_error"] = jsonNumber(error.orientation);
   }
   return pose;
+}
+
+// A pose target and how far the solution's q at @p t [s] leaves it.
+Json poseJson(const tasks::Task& task, const tasks::PoseTarget& target,
+              const tasks::TaskResult& result, double t) {
+  return poseTargetJson(target,
+                        tasks::poseError(task.model, target, result.trajectory.position(t)));
+}
+
+// Each via point and how far the solution passes from it at its time.
+Json viaPointsJson(const tasks::Task& task, const tasks::TaskResult& result) {
+  Json out = Json::array();
+  const auto errors = tasks::viaPointErrors(task.model, task.spec, result.trajectory);
+  const auto joints = task.model.jointNames();
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    const auto& via = task.spec.viaPoints[i];
+    if (via.isJoints()) {
+      Json q = Json::object();
+      for (std::size_t j = 0; j < joints.size(); ++j)
+        if (!std::isnan(via.q[static_cast<Eigen::Index>(j)]))
+          q[joints[j]] = jsonNumber(via.q[static_cast<Eigen::Index>(j)]);
+      out.push_back({{"time", jsonNumber(via.time)},
+                     {"q", q},
+                     {"tolerance", jsonNumber(via.jointTolerance)},
+                     {"joint_error", jsonNumber(errors[i].joints)}});
+      continue;
+    }
+    Json entry = poseTargetJson(via.pose, errors[i].pose);
+    entry["time"] = jsonNumber(via.time);
+    out.push_back(entry);
+  }
+  return out;
 }
 
 Json optimalityJson(const solvers::Optimality& o) {
@@ -202,7 +214,10 @@ Json summaryJson(const tasks::Task& task, const tasks::TaskResult& result) {
         {"grid_points", result.verification.gridPoints},
         {"maxima_searched", result.verification.peaksSearched},
         {"tolerance", jsonNumber(spec.verify.tolerance)}}},
-      {"goal_pose", goalPoseJson(task, result)},
+      {"start_pose", spec.hasStartPose ? poseJson(task, spec.startPose, result, 0.0) : nullptr},
+      {"goal_pose", spec.hasGoalPose
+                        ? poseJson(task, spec.goalPose, result, result.trajectory.finalTime())
+                        : nullptr},
       {"via_points", viaPointsJson(task, result)},
       {"optimality", optimalityJson(solve.optimality)},
       {"continuations", continuationsJson(result.continuations)},

@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "joint_values_file.hpp"
 #include "limits_section.hpp"
 #include "pemo/core/atomic_file.hpp"
 #include "pemo/core/error.hpp"
@@ -22,6 +23,9 @@ namespace fs = std::filesystem;
 namespace pemo::tasks {
 namespace {
 
+using detail::checkInside;
+using detail::jointVector;
+
 constexpr int kMaxSamples = 100000;
 constexpr int kMaxControlPoints = 1000;
 constexpr double kMaxJacobianEntries = 2e7;  // ~ 320 MB of Jacobian values and structure
@@ -34,39 +38,6 @@ double finalTimeValue(const YamlView& v) {
     v.fail("final time " + v.string() + " s is over the cap of " + std::to_string(kMaxFinalTime) +
            " s");
   return value;
-}
-
-// Joint values given as {joint: value} (any order, all joints) or as a list in model order.
-Eigen::VectorXd jointVector(const YamlView& v, const multibody::Model& model) {
-  const int n = model.nq();
-  Eigen::VectorXd out(n);
-  if (v.isSequence()) {
-    if (static_cast<int>(v.size()) != n)
-      v.fail("expected " + std::to_string(n) + " values (joints: " +
-             [&] {
-               std::string s;
-               for (const auto& j : model.jointNames()) s += (s.empty() ? "" : ", ") + j;
-               return s;
-             }() +
-             "), got " + std::to_string(v.size()));
-    for (int i = 0; i < n; ++i) out[i] = v.at(i).number();
-    return out;
-  }
-  v.expectMap();
-  std::vector<bool> seen(n, false);
-  for (const auto& key : v.keys()) {
-    int index = -1;
-    try {
-      index = model.jointIndex(key);
-    } catch (const Error&) {
-      v[key].fail("unknown joint '" + key + "'");
-    }
-    out[index] = v[key].number();
-    seen[index] = true;
-  }
-  for (int i = 0; i < n; ++i)
-    if (!seen[i]) v.fail("missing joint '" + model.joints[i].name + "'");
-  return out;
 }
 
 std::map<std::string, double> jointMap(const YamlView& v) {
@@ -158,15 +129,6 @@ void readTrajectory(const YamlView& t, TrajectorySpec& spec) {
     if (spec.initialPerturbation < 0) t["initial_perturbation"].fail("must be >= 0");
   }
   if (t.has("seed")) spec.seed = static_cast<unsigned>(t["seed"].integer());
-}
-
-void checkInside(const YamlView& where, const Eigen::VectorXd& q, const LimitSet& limits,
-                 const multibody::Model& model) {
-  for (int i = 0; i < q.size(); ++i)
-    if (q[i] < limits.lower[i] || q[i] > limits.upper[i])
-      where.fail("joint '" + model.joints[i].name + "' = " + std::to_string(q[i]) +
-                 " is outside its limits [" + std::to_string(limits.lower[i]) + ", " +
-                 std::to_string(limits.upper[i]) + "]");
 }
 
 // With zero end acceleration q̇ = q̈ = 0 at both ends, so the drives must hold the arm still
@@ -369,21 +331,7 @@ ParsedProblem parseProblemText(const std::string& text, const std::string& path,
       top["limits"][model.joints[i].name]["jerk"].fail(
           "a jerk limit needs trajectory.degree 3 or more (it is " +
           std::to_string(spec.trajectory.degree) + ")");
-  spec.start = jointVector(top["start"], model);
-  checkInside(top["start"], spec.start, spec.limits, model);
-  if (const YamlView g = top["goal"]; detail::isPoseTarget(g)) {
-    spec.hasGoalPose = true;
-    spec.goalPose = detail::readPoseTarget(g, model);
-    Eigen::VectorXd guess = spec.start;
-    if (g.has("guess")) {
-      guess = jointVector(g["guess"], model);
-      checkInside(g["guess"], guess, spec.limits, model);
-    }
-    spec.goal = detail::reachPoseTarget(g["position"], model, spec.goalPose, guess, spec.limits);
-  } else {
-    spec.goal = jointVector(g, model);
-    checkInside(g, spec.goal, spec.limits, model);
-  }
+  detail::readEnds(top["start"], top["goal"], model, spec);
 
   if (top.has("workspace"))
     spec.workspace = detail::readWorkspace(top["workspace"], model, spec.start);

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
@@ -19,8 +20,10 @@ std::vector<TaskLink> taskLinks(const multibody::Model& model, const TaskSpec& s
         std::any_of(links.begin(), links.end(), [&](const TaskLink& l) { return l.name == link; });
     if (!listed) links.push_back({link, detail::linkPointFrame(model, link, point)});
   };
+  if (spec.hasStartPose) add(spec.startPose.link, spec.startPose.point);
   for (const WorkspaceBound& bound : spec.workspace) add(bound.link, bound.point);
-  for (const ViaPoint& via : spec.viaPoints) add(via.link, via.point);
+  for (const ViaPoint& via : spec.viaPoints)
+    if (!via.isJoints()) add(via.pose.link, via.pose.point);
   return links;
 }
 
@@ -38,25 +41,34 @@ Eigen::Matrix3Xd linkPositions(const multibody::Model& model, const TaskLink& li
 
 PoseError goalPoseError(const multibody::Model& model, const TaskSpec& spec,
                         const Eigen::VectorXd& qf) {
+  return spec.hasGoalPose ? poseError(model, spec.goalPose, qf) : PoseError{};
+}
+
+PoseError poseError(const multibody::Model& model, const PoseTarget& target,
+                    const Eigen::VectorXd& q) {
   PoseError error;
-  if (!spec.hasGoalPose) return error;
-  const PoseTarget& target = spec.goalPose;
   multibody::Data data(model);
   multibody::FrameKinematics kin(model);
-  multibody::computeFrameJacobian(model, data, detail::targetFrame(model, target), qf, kin);
+  multibody::computeFrameJacobian(model, data, detail::targetFrame(model, target), q, kin);
   error.position = (kin.pose.translation() - target.position).norm();
   if (target.hasOrientation)
     error.orientation = Eigen::AngleAxisd(target.rotation.transpose() * kin.pose.linear()).angle();
   return error;
 }
 
-std::vector<double> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
-                                   const spline::JointTrajectory& trajectory) {
-  std::vector<double> errors;
+std::vector<ViaError> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
+                                     const spline::JointTrajectory& trajectory) {
+  std::vector<ViaError> errors;
   for (const ViaPoint& via : spec.viaPoints) {
-    const TaskLink link{via.link, detail::linkPointFrame(model, via.link, via.point)};
-    const Eigen::MatrixXd q = trajectory.position(via.time * trajectory.finalTime());
-    errors.push_back((linkPositions(model, link, q).col(0) - via.position).norm());
+    const Eigen::VectorXd q = trajectory.position(via.time * trajectory.finalTime());
+    ViaError error;
+    if (via.isJoints()) {
+      for (Eigen::Index i = 0; i < q.size(); ++i)
+        if (!std::isnan(via.q[i])) error.joints = std::max(error.joints, std::abs(q[i] - via.q[i]));
+    } else {
+      error.pose = poseError(model, via.pose, q);
+    }
+    errors.push_back(error);
   }
   return errors;
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "inverse_kinematics.hpp"
+#include "joint_values_file.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/tasks/task_links.hpp"
 #include "workspace_margin.hpp"
@@ -47,7 +48,28 @@ std::string printed(double value) {
   return text;
 }
 
-}  // namespace
+// Joint values of a pose end: inverse kinematics from the entry's `guess` or else @p fallback.
+Eigen::VectorXd poseJoints(const YamlView& v, const multibody::Model& model,
+                           const PoseTarget& target, const Eigen::VectorXd& fallback,
+                           const LimitSet& limits) {
+  Eigen::VectorXd guess = fallback;
+  if (v.has("guess")) {
+    guess = jointVector(v["guess"], model);
+    checkInside(v["guess"], guess, limits, model);
+  }
+  return reachPoseTarget(v["position"], model, target, guess, limits);
+}
+
+// The middle of each joint's range, 0 clamped into it where the range is unbounded.
+Eigen::VectorXd middle(const LimitSet& limits) {
+  const Eigen::Index n = limits.lower.size();
+  Eigen::VectorXd q(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double lo = limits.lower[i], up = limits.upper[i];
+    q[i] = std::isfinite(lo) && std::isfinite(up) ? 0.5 * (lo + up) : std::clamp(0.0, lo, up);
+  }
+  return q;
+}
 
 std::string linkName(const YamlView& v, const multibody::Model& model) {
   const std::string link = v.string();
@@ -59,12 +81,8 @@ std::string linkName(const YamlView& v, const multibody::Model& model) {
   return link;
 }
 
-bool isPoseTarget(const YamlView& v) {
-  return v.isMap() && v.has("link");
-}
-
-PoseTarget readPoseTarget(const YamlView& v, const multibody::Model& model) {
-  v.expectMap({"link", "point", "position", "orientation", "tolerance", "guess"});
+// The keys of a pose target; `tolerance` a number is the position's.
+PoseTarget poseFields(const YamlView& v, const multibody::Model& model) {
   PoseTarget target;
   target.link = linkName(v["link"], model);
   if (v.has("point")) target.point = numbers(v["point"], 3);
@@ -73,7 +91,10 @@ PoseTarget readPoseTarget(const YamlView& v, const multibody::Model& model) {
     target.hasOrientation = true;
     target.rotation = readOrientation(v["orientation"]);
   }
-  if (v.has("tolerance")) {
+  if (v.has("tolerance") && !v["tolerance"].isMap()) {
+    target.positionTolerance = v["tolerance"].number();
+    if (!(target.positionTolerance >= 0.0)) v["tolerance"].fail("must be >= 0 [m]");
+  } else if (v.has("tolerance")) {
     const YamlView t = v["tolerance"];
     t.expectMap({"position", "orientation"});
     if (t.has("position")) {
@@ -87,6 +108,40 @@ PoseTarget readPoseTarget(const YamlView& v, const multibody::Model& model) {
     }
   }
   return target;
+}
+
+}  // namespace
+
+void readEnds(const YamlView& start, const YamlView& goal, const multibody::Model& model,
+              TaskSpec& spec) {
+  const LimitSet& limits = spec.limits;
+  spec.hasStartPose = isPoseTarget(start);
+  spec.hasGoalPose = isPoseTarget(goal);
+  if (!spec.hasGoalPose) {
+    spec.goal = jointVector(goal, model);
+    checkInside(goal, spec.goal, limits, model);
+  }
+  if (spec.hasStartPose) {
+    spec.startPose = readPoseTarget(start, model);
+    spec.start = poseJoints(start, model, spec.startPose,
+                            spec.hasGoalPose ? middle(limits) : spec.goal, limits);
+  } else {
+    spec.start = jointVector(start, model);
+    checkInside(start, spec.start, limits, model);
+  }
+  if (spec.hasGoalPose) {
+    spec.goalPose = readPoseTarget(goal, model);
+    spec.goal = poseJoints(goal, model, spec.goalPose, spec.start, limits);
+  }
+}
+
+bool isPoseTarget(const YamlView& v) {
+  return v.isMap() && v.has("link");
+}
+
+PoseTarget readPoseTarget(const YamlView& v, const multibody::Model& model) {
+  v.expectMap({"link", "point", "position", "orientation", "tolerance", "guess"});
+  return poseFields(v, model);
 }
 
 Eigen::VectorXd reachPoseTarget(const YamlView& v, const multibody::Model& model,
@@ -103,31 +158,36 @@ Eigen::VectorXd reachPoseTarget(const YamlView& v, const multibody::Model& model
 std::vector<ViaPoint> readViaPoints(const YamlView& v, const multibody::Model& model,
                                     const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                     const LimitSet& limits, std::vector<SupportPoint>& supports) {
-  if (!v.isSequence()) v.fail("expected a list of {link, point, position, time, tolerance}");
+  if (!v.isSequence()) v.fail("expected a list of {link, position, time} or {q, time}");
   std::vector<ViaPoint> vias;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const YamlView e = v.at(i);
-    e.expectMap({"link", "point", "position", "time", "tolerance"});
+    if (e.isMap() && e.has("q"))
+      e.expectMap({"q", "time", "tolerance"});
+    else
+      e.expectMap({"link", "point", "position", "orientation", "tolerance", "time"});
     ViaPoint via;
-    via.link = linkName(e["link"], model);
-    if (e.has("point")) via.point = numbers(e["point"], 3);
-    via.position = numbers(e["position"], 3);
     via.time = e["time"].number();
     if (!(via.time > 0.0 && via.time < 1.0)) e["time"].fail("normalized time must lie in (0, 1)");
-    if (e.has("tolerance")) {
-      via.tolerance = e["tolerance"].number();
-      if (!(via.tolerance >= 0.0)) e["tolerance"].fail("must be >= 0 [m]");
-    }
     for (const SupportPoint& s : supports)
       if (std::abs(s.time - via.time) < 1e-9)
         e["time"].fail("another support or via point is at this time");
-    PoseTarget target;
-    target.link = via.link;
-    target.point = via.point;
-    target.position = via.position;
-    target.positionTolerance = via.tolerance;
     const Eigen::VectorXd line = start + via.time * (goal - start);
-    supports.push_back({via.time, reachPoseTarget(e["position"], model, target, line, limits)});
+    Eigen::VectorXd q;
+    if (e.has("q")) {
+      via.q = someJoints(e["q"], model);
+      if (via.q.array().isNaN().all()) e["q"].fail("expected at least one {joint: value}");
+      checkInside(e["q"], via.q, limits, model);
+      if (e.has("tolerance")) {
+        via.jointTolerance = e["tolerance"].number();
+        if (!(via.jointTolerance >= 0.0)) e["tolerance"].fail("must be >= 0 [rad | m]");
+      }
+      q = via.q.array().isNaN().select(line, via.q);
+    } else {
+      via.pose = poseFields(e, model);
+      q = reachPoseTarget(e["position"], model, via.pose, line, limits);
+    }
+    supports.push_back({via.time, q});
     vias.push_back(via);
   }
   std::sort(supports.begin(), supports.end(),

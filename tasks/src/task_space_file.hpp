@@ -1,6 +1,6 @@
 #pragma once
-// The task-space keys of a problem file: a link pose (`goal: {link: ..., position: ...}`) and
-// the inverse kinematics that turns it into the joint goal of the initial guess, and the
+// The task-space keys of a problem file: a link pose (`goal: {link: ..., position: ...}`, and
+// the same for `start`) and the inverse kinematics that turns it into joint values, and the
 // `workspace` bounds on link points.
 
 #include <vector>
@@ -26,9 +26,19 @@ Eigen::VectorXd reachPoseTarget(const YamlView& v, const multibody::Model& model
                                 const PoseTarget& target, const Eigen::VectorXd& guess,
                                 const LimitSet& limits);
 
-/// The `via_points` list: {link, point, position, time, tolerance}; each also becomes a support
-/// point of the initial guess at its time, the joint values from inverse kinematics (from the
-/// straight line between @p start and @p goal there). @throws InputError naming the entry.
+/// The `start` and `goal` entries into @p spec (its limits read already): joint values, or a
+/// link pose whose joint values come from inverse kinematics from the entry's `guess` (for the
+/// start: else the joint goal, or the middle of the joint ranges when the goal is a pose too;
+/// for the goal: else the start). A start pose is held exactly at those joint values, a goal
+/// pose becomes the pose rows at t_f. @throws InputError naming the key.
+void readEnds(const YamlView& start, const YamlView& goal, const multibody::Model& model,
+              TaskSpec& spec);
+
+/// The `via_points` list: link poses {link, point, position, orientation, tolerance, time} or
+/// joint values {q: {joint: value, ...}, tolerance, time} (any subset of the joints); each also
+/// becomes a support point of the initial guess at its time, a pose's joint values from inverse
+/// kinematics (from the straight line between @p start and @p goal there), the joints a joint
+/// via point leaves free on that line. @throws InputError naming the entry.
 std::vector<ViaPoint> readViaPoints(const YamlView& v, const multibody::Model& model,
                                     const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                     const LimitSet& limits, std::vector<SupportPoint>& supports);

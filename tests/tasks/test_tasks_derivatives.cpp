@@ -130,6 +130,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"tests/tasks/ur5_position_problem.yaml", {}, "ur5_point_box_free_tf"}),
     [](const auto& info) { return info.param.label; });
 
+// Via points: a tool pose with orientation (curved rows at its sample) and joint values.
+INSTANTIATE_TEST_SUITE_P(
+    ViaPoints, TasksDerivatives,
+    ::testing::Values(Case{"tests/tasks/ur5_via_problem.yaml", {}, "ur5_via_pose_and_joints"},
+                      Case{"tests/tasks/ur5_via_problem.yaml",
+                           {"trajectory.final_time={free: true, initial: 2.0}"},
+                           "ur5_via_pose_and_joints_free_tf"}),
+    [](const auto& info) { return info.param.label; });
+
 INSTANTIATE_TEST_SUITE_P(
     Panda, TasksDerivatives,
     ::testing::Values(

@@ -114,11 +114,12 @@ std::vector<Case> cases() {
 INSTANTIATE_TEST_SUITE_P(Problems, TasksExactHessian, ::testing::ValuesIn(cases()),
                          [](const auto& info) { return info.param.label; });
 
-// The pose rows alone carry curvature when the cost is t_f, t_f is fixed and no torque rows
-// are kept, so their second derivatives cannot hide behind the dynamics'.
+// The pose rows (of the goal, or of a via point) alone carry curvature when the cost is t_f, t_f is
+// fixed and no torque rows are kept, so their second derivatives cannot hide behind the dynamics'.
 TEST(TasksExactHessianGoalPose, PoseRowsMatchDifferences) {
   for (const std::string file :
-       {"examples/robots/ur5_pose.yaml", "tests/tasks/ur5_position_problem.yaml"}) {
+       {"examples/robots/ur5_pose.yaml", "tests/tasks/ur5_position_problem.yaml",
+        "tests/tasks/ur5_via_problem.yaml"}) {
     for (const bool alone : {true, false}) {
       std::vector<std::string> overrides{"solver.hessian=exact"};
       if (alone)

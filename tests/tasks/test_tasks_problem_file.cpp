@@ -11,6 +11,7 @@
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
 #include "pemo/tasks/problem_file.hpp"
+#include "pemo/tasks/task_links.hpp"
 #include "task_fixtures.hpp"
 
 namespace {
@@ -151,6 +152,117 @@ TEST(TasksProblemFile, GoalPoseReachedByInverseKinematics) {
     EXPECT_GE(parsed.spec.goal[i], parsed.spec.limits.lower[i]);
     EXPECT_LE(parsed.spec.goal[i], parsed.spec.limits.upper[i]);
   }
+}
+
+const std::string kJointStart = "start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}";
+
+// The position [m] of the forearm point 0.3 m down the forearm at @p q.
+Eigen::Vector3d handAt(const pemo::multibody::Model& model, const Eigen::VectorXd& q) {
+  pemo::multibody::Data data(model);
+  pemo::multibody::FrameKinematics kin(model);
+  pemo::multibody::BodyFrame frame = model.linkFrame(kHandLink);
+  frame.placement = frame.placement * Eigen::Translation3d(0, 0, -0.3);
+  pemo::multibody::computeFrameJacobian(model, data, frame, q, kin);
+  return kin.pose.translation();
+}
+
+// The same printed exactly, for a problem file.
+std::string handPosition(const pemo::multibody::Model& model, const Eigen::VectorXd& q) {
+  const Eigen::Vector3d p = handAt(model, q);
+  char position[128];
+  std::snprintf(position, sizeof position, "[%.17g, %.17g, %.17g]", p.x(), p.y(), p.z());
+  return position;
+}
+
+TEST(TasksProblemFile, StartPoseReachedByInverseKinematicsAndHeld) {
+  const auto joint = parseProblemText(kValid, kPath);
+  const pemo::multibody::Model& model = joint.model;
+  const std::string from = handPosition(model, Eigen::Vector3d(-0.6, 0.2, 0.3));
+  const std::string startPose =
+      "start: {link: " + std::string(kHandLink) + ", point: [0, 0, -0.3], position: " + from + "}";
+  const auto parsed = parseProblemText(replace(kValid, kJointStart, startPose), kPath);
+  ASSERT_TRUE(parsed.spec.hasStartPose);
+  EXPECT_FALSE(parsed.spec.hasGoalPose);
+  EXPECT_EQ(parsed.spec.startPose.link, kHandLink);
+  const Eigen::Vector3d q0(-0.6, 0.2, 0.3);
+  EXPECT_LT((handAt(model, parsed.spec.start) - handAt(model, q0)).norm(), 1e-10);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GE(parsed.spec.start[i], parsed.spec.limits.lower[i]);
+    EXPECT_LE(parsed.spec.start[i], parsed.spec.limits.upper[i]);
+  }
+  EXPECT_TRUE(parsed.spec.goal.isApprox(joint.spec.goal)) << "the joint goal is kept";
+
+  // Both ends poses: the goal's inverse kinematics starts from the start's solution.
+  const std::string to = handPosition(model, Eigen::Vector3d(0.7, 0.1, 0.6));
+  const auto both = parseProblemText(replace(replace(kValid, kJointStart, startPose), kJointGoal,
+                                             "goal: {link: " + std::string(kHandLink) +
+                                                 ", point: [0, 0, -0.3], position: " + to + "}"),
+                                     kPath);
+  ASSERT_TRUE(both.spec.hasStartPose && both.spec.hasGoalPose);
+  EXPECT_LT((handAt(model, both.spec.start) - handAt(model, q0)).norm(), 1e-10);
+  EXPECT_LT((handAt(model, both.spec.goal) - handAt(model, Eigen::Vector3d(0.7, 0.1, 0.6))).norm(),
+            1e-10);
+  EXPECT_LT(pemo::tasks::poseError(model, both.spec.goalPose, both.spec.goal).position, 1e-10);
+}
+
+TEST(TasksProblemFile, StartPoseBadInput) {
+  expectInputError(replace(kValid, kJointStart, "start: {link: no_such_link, position: [0, 0, 0]}"),
+                   {"start.link", "no_such_link"});
+  expectInputError(replace(kValid, kJointStart,
+                           "start: {link: " + std::string(kHandLink) + ", position: [5, 0, 0]}"),
+                   {"start.position", "cannot reach", kHandLink});
+  expectInputError(replace(kValid, kJointStart,
+                           "start: {link: " + std::string(kHandLink) +
+                               ", position: [0, 0, 0], guess: [0, 0, 9]}"),
+                   {"start.guess", "elbow", "outside its limits"});
+  expectInputError(replace(kValid, kJointStart,
+                           "start: {link: " + std::string(kHandLink) +
+                               ", position: [0, 0, 0], orientation: {rpy: [0, 0]}}"),
+                   {"start.orientation.rpy", "3 numbers"});
+  expectInputError(
+      replace(kValid, kJointStart,
+              "start: {link: " + std::string(kHandLink) + ", position: [0, 0, 0], speed: 1}"),
+      {"start", "speed"});
+}
+
+TEST(TasksProblemFile, JointViaPointsGiveSomeJointsAndShapeTheGuess) {
+  const auto parsed = parseProblemText(
+      kValid + "via_points:\n  - {q: {elbow: 1.0}, time: 0.25, tolerance: 0.01}\n", kPath);
+  ASSERT_EQ(parsed.spec.viaPoints.size(), 1u);
+  const auto& via = parsed.spec.viaPoints[0];
+  EXPECT_TRUE(via.isJoints());
+  EXPECT_DOUBLE_EQ(via.q[2], 1.0);
+  EXPECT_TRUE(std::isnan(via.q[0]) && std::isnan(via.q[1])) << "the others are free";
+  EXPECT_DOUBLE_EQ(via.jointTolerance, 0.01);
+  // The guess passes through the given joint and the straight line for the others.
+  ASSERT_EQ(parsed.spec.supports.size(), 1u);
+  const auto& support = parsed.spec.supports[0];
+  EXPECT_DOUBLE_EQ(support.time, 0.25);
+  EXPECT_DOUBLE_EQ(support.q[2], 1.0);
+  const Eigen::VectorXd line = parsed.spec.start + 0.25 * (parsed.spec.goal - parsed.spec.start);
+  EXPECT_DOUBLE_EQ(support.q[0], line[0]);
+  EXPECT_DOUBLE_EQ(support.q[1], line[1]);
+}
+
+TEST(TasksProblemFile, ViaPointBadInput) {
+  expectInputError(kValid + "via_points:\n  - {q: {nope: 1.0}, time: 0.5}\n",
+                   {"via_points[0].q.nope", "unknown joint"});
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 9}, time: 0.5}\n",
+                   {"via_points[0].q", "elbow", "outside its limits"});
+  expectInputError(kValid + "via_points:\n  - {q: {}, time: 0.5}\n",
+                   {"via_points[0].q", "at least one"});
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, time: 0.5, tolerance: -1}\n",
+                   {"via_points[0].tolerance", ">= 0"});
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, link: forearm, time: 0.5}\n",
+                   {"via_points[0]", "link"});
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, time: 1.5}\n",
+                   {"via_points[0].time", "(0, 1)"});
+  expectInputError(kValid +
+                       "via_points:\n  - {link: forearm, position: [0, 0, 0], time: 0.5, "
+                       "orientation: {rpy: [0, 0, 0]}, tolerance: {orientation: 2}}\n",
+                   {"via_points[0].tolerance.orientation", "pi/2"});
+  expectInputError(kValid + "via_points:\n  - {link: forearm, position: [5, 0, 0], time: 0.5}\n",
+                   {"via_points[0].position", "cannot reach"});
 }
 
 TEST(TasksProblemFile, WorkspaceBoundsParse) {

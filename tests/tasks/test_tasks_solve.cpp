@@ -116,7 +116,7 @@ TEST(TasksSolveTaskSpace, Ur5PoseViaPointAndTableHoldWithBothBackends) {
     EXPECT_LT(traj.velocity(tf).norm(), 1e-8) << "the goal is a rest";
     const auto via = pemo::tasks::viaPointErrors(task.model, task.spec, traj);
     ASSERT_EQ(via.size(), 1u);
-    EXPECT_LE(via[0], 1e-6);
+    EXPECT_LE(via[0].pose.position, 1e-6);
     const auto& plane = task.spec.workspace.at(0);
     const pemo::tasks::TaskLink tip{
         plane.link, pemo::multibody::BodyFrame{task.model.linkFrame(plane.link).body,
@@ -128,6 +128,39 @@ TEST(TasksSolveTaskSpace, Ur5PoseViaPointAndTableHoldWithBothBackends) {
     const Eigen::Matrix3Xd p = pemo::tasks::linkPositions(task.model, tip, q);
     EXPECT_GE(p.row(2).minCoeff(), plane.offset - 1e-6);
     EXPECT_LT(p.row(2).minCoeff(), plane.offset + 1e-3) << "the table must be touched";
+  }
+}
+
+// A tool pose with orientation and two joints' values as via points: both backends certify a
+// solution that meets each, recomputed from the spline, within its tolerances.
+TEST(TasksSolveTaskSpace, Ur5PoseAndJointViaPointsHoldWithBothBackends) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  for (const std::string backend : {"ipopt", "slsqp"}) {
+    SCOPED_TRACE(backend);
+    auto task =
+        pemo::test::taskFromFile(std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_via_problem.yaml",
+                                 {"solver.backend=" + backend});
+    const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+    ASSERT_TRUE(result.success(task.spec.verify.tolerance))
+        << result.solve.message << " worst " << result.verification.worst();
+    EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
+    const auto& vias = task.spec.viaPoints;
+    ASSERT_EQ(vias.size(), 2u);
+    const auto errors = pemo::tasks::viaPointErrors(task.model, task.spec, result.trajectory);
+    EXPECT_LE(errors[0].pose.position, std::sqrt(3.0) * 0.001 + 1e-6);
+    EXPECT_LE(errors[0].pose.orientation, 0.01 * std::sqrt(3.0) + 1e-6);
+    EXPECT_LE(errors[1].joints, 1e-6);
+    // Independently of viaPointErrors: the two joints at 0.7 t_f, and the other four free.
+    const auto& traj = result.trajectory;
+    const Eigen::VectorXd q = traj.position(0.7 * traj.finalTime());
+    EXPECT_NEAR(q[task.model.jointIndex("shoulder_pan_joint")], 0.9, 1e-6);
+    EXPECT_NEAR(q[task.model.jointIndex("elbow_joint")], 0.5, 1e-6);
+    EXPECT_TRUE(std::isnan(vias[1].q[task.model.jointIndex("wrist_1_joint")]));
+    const Eigen::MatrixXd q4 = traj.position(0.4 * traj.finalTime());
+    const pemo::tasks::TaskLink tool{"tool0", task.model.linkFrame("tool0")};
+    const Eigen::Vector3d p = pemo::tasks::linkPositions(task.model, tool, q4).col(0);
+    EXPECT_LE((p - vias[0].pose.position).cwiseAbs().maxCoeff(), 0.001 + 1e-6);
   }
 }
 

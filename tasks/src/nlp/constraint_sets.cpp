@@ -13,7 +13,8 @@ std::vector<std::unique_ptr<ConstraintSet>> makeConstraintSets(const ConstraintC
   sets.push_back(makeGoalPoseRows(context));
   sets.push_back(makeGoalRestRows(context));
   sets.push_back(makeWorkspaceRows(context));
-  sets.push_back(makeViaPointRows(context));
+  sets.push_back(makeViaPoseRows(context));
+  sets.push_back(makeViaJointRows(context));
   return sets;
 }
 

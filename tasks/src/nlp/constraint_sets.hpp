@@ -43,8 +43,10 @@ std::unique_ptr<ConstraintSet> makeGoalRestRows(const ConstraintContext& context
 /// Link points inside their workspace bounds at the samples (link_point_rows.cpp).
 std::unique_ptr<ConstraintSet> makeWorkspaceRows(const ConstraintContext& context);
 
-/// Via points: link points within their box at their times (same file).
-std::unique_ptr<ConstraintSet> makeViaPointRows(const ConstraintContext& context);
+/// Via points given as link poses: the pose residual at their times (via_point_rows.cpp).
+std::unique_ptr<ConstraintSet> makeViaPoseRows(const ConstraintContext& context);
+/// Via points given as joint values: q_i at their times (same file).
+std::unique_ptr<ConstraintSet> makeViaJointRows(const ConstraintContext& context);
 
 /// Every kind, in the order of its rows at a sample. A kind the spec does not ask for has none.
 std::vector<std::unique_ptr<ConstraintSet>> makeConstraintSets(const ConstraintContext& context);

@@ -1,25 +1,22 @@
-// Rows on link points p(q(t_k)): w · p within [lower, upper] per row of a bound. Workspace
-// bounds hold at every uniform sample where q depends on x and at the refinement samples of
-// that bound; a via point's box holds at its one time. p is curved in q: these rows add their
-// exact second derivatives, the position Hessian of the link point mapped through the sample's
-// basis row.
+// Rows on link points p(q(t_k)): w · p within [lower, upper] per row of a workspace bound, at
+// every uniform sample where q depends on x and at the refinement samples of that bound. p is
+// curved in q: these rows add their exact second derivatives, the position Hessian of the link
+// point mapped through the sample's basis row.
 
 #include <cmath>
 
 #include "nlp/constraint_sets.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
-#include "pose_error.hpp"
 #include "workspace_margin.hpp"
 
 namespace pemo::tasks::detail {
 namespace {
 
-/// Rows of one bound on one link point; time < 0: the workspace's samples.
+/// Rows of one bound on one link point.
 struct PointBound {
   multibody::BodyFrame frame;
   std::vector<WorkspaceRow> rows;
-  double time = -1.0;
 };
 
 class LinkPointRows final : public ConstraintSet {
@@ -38,7 +35,6 @@ class LinkPointRows final : public ConstraintSet {
     for (PointBound& b : bounds) {
       frames_.push_back(b.frame);
       rowsOf_.push_back(std::move(b.rows));
-      times_.push_back(b.time);
     }
     for (int k = 0; k < S; ++k) {
       bool free = false;
@@ -47,14 +43,11 @@ class LinkPointRows final : public ConstraintSet {
       if (!free) continue;  // q(t_k) is fixed there (the ends): nothing to constrain
       bool any = false;
       for (std::size_t b = 0; b < frames_.size(); ++b) {
-        const double time = times_[b];
-        bool wanted =
-            time < 0.0 ? variables_.uniformSample(k) : std::abs(time - taus[k]) < kSameTime;
-        if (time < 0.0)
-          for (const auto& ref : c.refinement)
-            wanted =
-                wanted || (ref.kind == LimitKind::Workspace && ref.joint == static_cast<int>(b) &&
-                           std::abs(ref.tau - taus[k]) < kSameTime);
+        bool wanted = variables_.uniformSample(k);
+        for (const auto& ref : c.refinement)
+          wanted =
+              wanted || (ref.kind == LimitKind::Workspace && ref.joint == static_cast<int>(b) &&
+                         std::abs(ref.tau - taus[k]) < kSameTime);
         if (!wanted) continue;
         any = true;
         for (std::size_t w = 0; w < rowsOf_[b].size(); ++w) {
@@ -113,17 +106,14 @@ class LinkPointRows final : public ConstraintSet {
   }
 
   bool samplesLimit(LimitKind kind, int joint) const override {
-    return kind == LimitKind::Workspace && joint >= 0 && joint < static_cast<int>(times_.size()) &&
-           times_[static_cast<std::size_t>(joint)] < 0.0;
+    return kind == LimitKind::Workspace && joint >= 0 && joint < static_cast<int>(frames_.size());
   }
 
   bool constrains(double tau, LimitKind kind, int joint) const override {
     if (kind != LimitKind::Workspace) return false;
     const auto& taus = variables_.samples().taus;
     for (const Row& w : rows_)
-      if (w.bound == joint && times_[static_cast<std::size_t>(w.bound)] < 0.0 &&
-          std::abs(taus[w.sample] - tau) < kSameTime)
-        return true;
+      if (w.bound == joint && std::abs(taus[w.sample] - tau) < kSameTime) return true;
     return false;
   }
 
@@ -169,7 +159,6 @@ class LinkPointRows final : public ConstraintSet {
   const SplineVariables& variables_;
   std::vector<multibody::BodyFrame> frames_;
   std::vector<std::vector<WorkspaceRow>> rowsOf_;
-  std::vector<double> times_;
   std::vector<Row> rows_;
   std::vector<HessianTerm> hessian_;  ///< parallel to hessianEntries()
   // Evaluation buffers (made only with bounds): the sets are const to the problem, their
@@ -184,19 +173,7 @@ class LinkPointRows final : public ConstraintSet {
 std::unique_ptr<ConstraintSet> makeWorkspaceRows(const ConstraintContext& context) {
   std::vector<PointBound> bounds;
   for (const WorkspaceBound& b : context.spec.workspace)
-    bounds.push_back({workspaceFrame(context.model, b), workspaceRows(b), -1.0});
-  return std::make_unique<LinkPointRows>(context, std::move(bounds));
-}
-
-std::unique_ptr<ConstraintSet> makeViaPointRows(const ConstraintContext& context) {
-  std::vector<PointBound> bounds;
-  for (const ViaPoint& v : context.spec.viaPoints) {
-    std::vector<WorkspaceRow> rows;
-    for (int a = 0; a < 3; ++a)
-      rows.push_back(
-          {Eigen::Vector3d::Unit(a), v.position[a] - v.tolerance, v.position[a] + v.tolerance});
-    bounds.push_back({linkPointFrame(context.model, v.link, v.point), std::move(rows), v.time});
-  }
+    bounds.push_back({workspaceFrame(context.model, b), workspaceRows(b)});
   return std::make_unique<LinkPointRows>(context, std::move(bounds));
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file task_links.hpp
-/// The links a task names (its goal pose): their paths for trajectory.csv and the figures, and
-/// the pose error a solution leaves at t_f.
+/// The links a task names (its poses, workspace bounds and via points): their paths for
+/// trajectory.csv and the figures, and the pose error a solution leaves at t_f.
 
 #include <string>
 #include <vector>
@@ -21,26 +21,36 @@ struct TaskLink {
   multibody::BodyFrame frame;
 };
 
-/// The goal pose's link point, then the workspace bounds' and via points' points of links not
-/// yet listed (one point per link name).
+/// The goal pose's link point, then the start pose's, the workspace bounds' and via points'
+/// points of links not yet listed (one point per link name).
 std::vector<TaskLink> taskLinks(const multibody::Model& model, const TaskSpec& spec);
 
 /// Root-frame positions [m] (3 x M) of @p link at the columns of @p q (N x M).
 Eigen::Matrix3Xd linkPositions(const multibody::Model& model, const TaskLink& link,
                                const Eigen::MatrixXd& q);
 
-/// How far a solution's q(t_f) leaves the goal pose.
+/// How far joint values leave a pose target.
 struct PoseError {
   double position = 0.0;     ///< [m] |p - p*|
   double orientation = 0.0;  ///< [rad] angle of R*ᵀ R; 0 without an orientation target
 };
 
+/// How far @p target's link point is from its pose at joint values @p q.
+PoseError poseError(const multibody::Model& model, const PoseTarget& target,
+                    const Eigen::VectorXd& q);
+
 /// The pose error at @p qf; zeros without a goal pose.
 PoseError goalPoseError(const multibody::Model& model, const TaskSpec& spec,
                         const Eigen::VectorXd& qf);
 
-/// [m] |p - p*| of every via point of @p spec on @p trajectory at its time.
-std::vector<double> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
-                                   const spline::JointTrajectory& trajectory);
+/// How far a trajectory leaves one via point at its time.
+struct ViaError {
+  PoseError pose;       ///< of a link pose (zeros for joint values)
+  double joints = 0.0;  ///< [rad | m] largest |q_i(τ) - q_i| of a joint via point's joints
+};
+
+/// The error of every via point of @p spec on @p trajectory at its time.
+std::vector<ViaError> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
+                                     const spline::JointTrajectory& trajectory);
 
 }  // namespace pemo::tasks

@@ -93,14 +93,16 @@ struct WorkspaceBound {
   double offset = 0.0;                                ///< [m] plane: normal · p >= offset is kept
 };
 
-/// A link point that passes through a position at a normalized time (a via point), within a
-/// tolerance per axis.
+/// What the motion passes through at a normalized time (a via point): a link pose (its point's
+/// position, optionally its orientation, within the pose's tolerances), or joint values.
 struct ViaPoint {
-  std::string link;                                    ///< URDF link name
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();     ///< [m] the point, in the link frame
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m] root frame
-  double time = 0.5;                                   ///< normalized time in (0, 1)
-  double tolerance = 0.0;                              ///< [m] per axis
+  double time = 0.5;  ///< normalized time in (0, 1)
+  /// The link pose; an empty `pose.link` makes this a joint via point.
+  PoseTarget pose;
+  /// [rad | m] model order, NaN for the joints it leaves free (a joint via point only).
+  Eigen::VectorXd q;
+  double jointTolerance = 0.0;  ///< [rad | m] per joint: |q_i(τ) - q_i| <= jointTolerance
+  bool isJoints() const { return pose.link.empty(); }
 };
 
 /// The cost: a plugin name or path and its parameters (a JSON object).
@@ -142,9 +144,12 @@ struct TaskSpec {
   std::string urdf;             ///< absolute path of the URDF
   multibody::LoadOptions load;  ///< active/locked joints, gravity, actuator overrides
   TrajectorySpec trajectory;
-  /// q0, q_tf, model joint order; with goalPose, goal is the inverse-kinematics solution the
+  /// q0, q_tf, model joint order; with startPose, start is the inverse-kinematics solution of
+  /// it, held as every joint start is; with goalPose, goal is the inverse-kinematics solution the
   /// initial guess ends at, and q(t_f) is free under the pose rows.
   Eigen::VectorXd start, goal;
+  bool hasStartPose = false;
+  PoseTarget startPose;
   bool hasGoalPose = false;
   PoseTarget goalPose;
   std::vector<WorkspaceBound> workspace;
