@@ -68,7 +68,12 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
   SolveOutputs out;
   const auto joints = task.model.jointNames();
   const int rows = denseGridPoints(task.spec);
-  const auto columns = 1 + 10 * joints.size();
+  std::vector<LinkPath> links;
+  const auto taskLinks = tasks::taskLinks(task.model, task.spec);
+  for (const auto& link : taskLinks) links.push_back({link.name, {}});
+  // Jerk limits make the third derivative a limited quantity: it is written with the others.
+  const bool jerk = task.spec.limits.jerk.array().isFinite().any();
+  const auto columns = trajectoryColumns(joints, links, jerk).size();
   setActivity("sampling the dense grid (" + std::to_string(rows) + " points x " +
               std::to_string(columns) + " columns)");
   out.samples = tasks::sampleSolution(task.model, result.trajectory, rows);
@@ -76,10 +81,9 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
               std::to_string(columns) + " columns)");
   // The files of the result; summary.json comes last, once the figures are known.
   std::vector<OutputFile> files;
-  std::vector<LinkPath> links;
-  for (const auto& link : tasks::taskLinks(task.model, task.spec))
-    links.push_back({link.name, tasks::linkPositions(task.model, link, out.samples.q)});
-  files.push_back({"trajectory.csv", trajectoryCsv(out.samples, joints, links)});
+  for (std::size_t l = 0; l < links.size(); ++l)
+    links[l].position = tasks::linkPositions(task.model, taskLinks[l], out.samples.q);
+  files.push_back({"trajectory.csv", trajectoryCsv(out.samples, joints, links, jerk)});
   setActivity("drawing animation.html");
   files.push_back(
       {"animation.html",

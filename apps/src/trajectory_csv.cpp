@@ -18,13 +18,15 @@ void appendNumber(std::string& out, double value) {
 }  // namespace
 
 std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joints,
-                                           const std::vector<LinkPath>& links) {
+                                           const std::vector<LinkPath>& links, bool jerk) {
   std::vector<std::string> columns{"t"};
   for (const char* prefix : {"q.", "qd.", "qdd.", "tau."})
     for (const auto& joint : joints) columns.push_back(prefix + joint);
   for (const auto& joint : joints)
     for (const char* component : kWrenchComponents)
       columns.push_back("wrench." + joint + "." + component);
+  if (jerk)
+    for (const auto& joint : joints) columns.push_back("jerk." + joint);
   for (const auto& link : links)
     for (const char* axis : {"x", "y", "z"}) columns.push_back("link." + link.name + "." + axis);
   return columns;
@@ -32,12 +34,13 @@ std::vector<std::string> trajectoryColumns(const std::vector<std::string>& joint
 
 std::string trajectoryCsv(const tasks::SolutionSamples& samples,
                           const std::vector<std::string>& joints,
-                          const std::vector<LinkPath>& links) {
+                          const std::vector<LinkPath>& links, bool jerk) {
   const int nj = static_cast<int>(joints.size());
   const int m = samples.numPoints();
   const auto shapeOk = [&](const Eigen::MatrixXd& x) { return x.rows() == nj && x.cols() == m; };
   if (!shapeOk(samples.q) || !shapeOk(samples.qd) || !shapeOk(samples.qdd) ||
-      !shapeOk(samples.tau) || static_cast<int>(samples.wrench.size()) != nj)
+      !shapeOk(samples.tau) || static_cast<int>(samples.wrench.size()) != nj ||
+      (jerk && !shapeOk(samples.jerk)))
     throw Error(ErrorCategory::Internal,
                 "trajectory.csv: samples do not match the " + std::to_string(nj) + " joints named");
   for (const auto& w : samples.wrench)
@@ -48,7 +51,7 @@ std::string trajectoryCsv(const tasks::SolutionSamples& samples,
       throw Error(ErrorCategory::Internal, "trajectory.csv: link samples do not match the grid");
 
   std::string out;
-  const auto columns = trajectoryColumns(joints, links);
+  const auto columns = trajectoryColumns(joints, links, jerk);
   out.reserve(static_cast<std::size_t>(m + 1) * columns.size() * 24);
   for (std::size_t c = 0; c < columns.size(); ++c) out += (c ? "," : "") + columns[c];
   out += '\n';
@@ -63,6 +66,11 @@ std::string trajectoryCsv(const tasks::SolutionSamples& samples,
       for (int c = 0; c < 6; ++c) {
         out += ',';
         appendNumber(out, samples.wrench[static_cast<std::size_t>(j)](c, k));
+      }
+    if (jerk)
+      for (int j = 0; j < nj; ++j) {
+        out += ',';
+        appendNumber(out, samples.jerk(j, k));
       }
     for (const auto& link : links)
       for (int c = 0; c < 3; ++c) {

@@ -89,7 +89,7 @@ GivenTrajectory readCsv(const std::string& path, const std::string& text) {
       velocities[name.substr(3)] = c;
     else if (has("qdd."))
       accelerations[name.substr(4)] = c;
-    else if (has("tau.") || has("wrench."))
+    else if (has("tau.") || has("wrench.") || has("jerk.") || has("link."))
       continue;  // what pemo's own CSV adds
     else if (name.empty())
       throw InputError(path + ":1: column " + std::to_string(c + 1) + " has no name");

@@ -73,6 +73,27 @@ TEST_F(CliSolveErrors, ViaTimeOutsideTheOpenInterval) {
                 "via_points[0].time");
 }
 
+TEST_F(CliSolveErrors, StartPoseOfAnUnknownLink) {
+  expectInvalid(
+      {"solve", ur5Pose(), "--set", "start={link: no_such_link, position: [0.5, 0.1, 0.45]}"},
+      "start.link");
+}
+
+TEST_F(CliSolveErrors, StartPoseOutOfReach) {
+  expectInvalid({"solve", ur5Pose(), "--set", "start={link: tool0, position: [3, 0, 0.4]}"},
+                "start.position");
+}
+
+TEST_F(CliSolveErrors, JointViaPointOfAnUnknownJoint) {
+  expectInvalid({"solve", ur5Pose(), "--set", "via_points=[{q: {no_such_joint: 0.5}, time: 0.5}]"},
+                "via_points[0].q.no_such_joint");
+}
+
+TEST_F(CliSolveErrors, JointViaPointOutsideTheLimits) {
+  expectInvalid({"solve", ur5Pose(), "--set", "via_points=[{q: {elbow_joint: 9}, time: 0.5}]"},
+                "via_points[0].q");
+}
+
 TEST_F(CliSolveErrors, WorkspaceStartOutside) {
   expectInvalid({"solve", ur5Pose(), "--set",
                  "workspace=[{link: tool0, plane: {point: [0, 0, 0.6], normal: [0, 0, 1]}}]"},

@@ -47,6 +47,29 @@ KDL::Chain chainTo(const urdf::ModelInterface& model, const std::string& tip,
   return chain;
 }
 
+// A trajectory.csv: its column indices by name and its rows of numbers.
+struct CsvFile {
+  std::map<std::string, std::size_t> column;
+  std::vector<std::vector<double>> rows;
+};
+
+CsvFile readCsvFile(const fs::path& path) {
+  CsvFile csv;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream header(line);
+  std::size_t c = 0;
+  for (std::string name; std::getline(header, name, ',');) csv.column[name] = c++;
+  while (std::getline(in, line)) {
+    std::vector<double> x;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) x.push_back(std::stod(cell));
+    csv.rows.push_back(x);
+  }
+  return csv;
+}
+
 TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   const fs::path dir =
       fs::temp_directory_path() / ("pemo_cli_task_space_" + std::to_string(::getpid()));
@@ -65,15 +88,8 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   ASSERT_EQ(joints.size(), 6u);
   KDL::ChainFkSolverPos_recursive fk(chain);
 
-  std::ifstream in(dir / "trajectory.csv");
-  std::string line;
-  std::getline(in, line);
-  std::map<std::string, std::size_t> column;
-  {
-    std::stringstream header(line);
-    std::size_t c = 0;
-    for (std::string name; std::getline(header, name, ',');) column[name] = c++;
-  }
+  const CsvFile csv = readCsvFile(dir / "trajectory.csv");
+  const auto& column = csv.column;
   for (const char* axis : {"x", "y", "z"})
     ASSERT_EQ(column.count(std::string("link.tool0.") + axis), 1u);
   const Eigen::Vector3d goal(0.15, 0.83, 0.41), via(0.5, 0.52, 0.55);
@@ -82,10 +98,7 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   double lowestTip = 1e300, viaError = 1e300, columnError = 0.0;
   Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
   int rows = 0;
-  while (std::getline(in, line)) {
-    std::vector<double> x;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) x.push_back(std::stod(cell));
+  for (const auto& x : csv.rows) {
     KDL::JntArray q(6);
     for (std::size_t j = 0; j < 6; ++j)
       q(static_cast<unsigned>(j)) = x[column.at("q." + joints[j])];
@@ -112,6 +125,49 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   EXPECT_LT(viaError, 1e-6);
   EXPECT_GE(lowestTip, 0.35 - 1e-6);
   EXPECT_TRUE(fs::exists(dir / "figures" / "link_tool0.svg"));
+  fs::remove_all(dir);
+}
+
+// With a jerk limit trajectory.csv holds the third derivative of every joint, which is the
+// derivative of its own acceleration columns, within the limit; `pemo verify` reads the file
+// with these and the link columns.
+TEST(CliTaskSpace, JerkLimitWritesJerkColumnsThatVerifyReads) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pemo_cli_jerk_csv_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path arm = fs::path(PEMO_SOURCE_DIR) / "examples" / "humanoid_arm";
+  const auto r =
+      pemo::test::runPemo({"-q", "solve", (arm / "joint_load.yaml").string(), "--solver", "ipopt",
+                           "--set", "limits.elbow.jerk=5", "--out", dir.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  const CsvFile csv = readCsvFile(dir / "trajectory.csv");
+  const auto& column = csv.column;
+  const auto& rows = csv.rows;
+  const std::vector<std::string> joints{"shoulder_flexion", "shoulder_abduction", "elbow"};
+  for (const auto& j : joints) ASSERT_EQ(column.count("jerk." + j), 1u) << j;
+  ASSERT_GT(rows.size(), 900u);
+  // q̈ rises over each grid step by the integral of the jerk, which is piecewise linear (degree
+  // 4): the trapezoid rule is exact but on steps with a knot, where it is off by at most
+  // h² |Δ snap| / 8 <= h max |Δ jerk| / 4 over the steps.
+  double worstRise = 0.0, bound = 0.0, elbow = 0.0;
+  for (const auto& j : joints) {
+    const std::size_t a = column.at("qdd." + j), d = column.at("jerk." + j);
+    for (std::size_t m = 0; m + 1 < rows.size(); ++m) {
+      const double h = rows[m + 1][0] - rows[m][0];
+      const double rise = rows[m + 1][a] - rows[m][a];
+      worstRise = std::max(worstRise, std::abs(rise - h * (rows[m][d] + rows[m + 1][d]) / 2));
+      bound = std::max(bound, h * std::abs(rows[m + 1][d] - rows[m][d]) / 4);
+    }
+    if (j == "elbow")
+      for (const auto& row : rows) elbow = std::max(elbow, std::abs(row[d]));
+  }
+  EXPECT_LE(worstRise, bound + 1e-12);
+  EXPECT_LT(bound, 1e-3) << "a smooth jerk";
+  EXPECT_LE(elbow, 5.0 * (1.0 + 1e-6));
+  EXPECT_GT(elbow, 5.0 * (1.0 - 1e-3)) << "the limit binds";
+  const auto v = pemo::test::runPemo(
+      {"-q", "verify", (arm / "humanoid_arm.urdf").string(), (dir / "trajectory.csv").string()});
+  EXPECT_EQ(v.exitStatus, 0) << v.out << v.err;
   fs::remove_all(dir);
 }
 

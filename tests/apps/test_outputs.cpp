@@ -77,6 +77,32 @@ TEST(TrajectoryCsv, ColumnsFollowTheDesignOrder) {
   EXPECT_EQ(trajectoryColumns({"a", "b"}), expected);
 }
 
+TEST(TrajectoryCsv, JerkColumnsFollowTheWrenchesBeforeTheLinks) {
+  auto samples = awkwardSamples(2, 3, 0.5);
+  samples.jerk = Eigen::MatrixXd(2, 3);
+  samples.jerk << 1.0 / 3.0, -2e5, 7e-9, 4.0, 5.5, -6.25;
+  const std::vector<LinkPath> links{{"hand", Eigen::Matrix3Xd::Constant(3, 3, 0.125)}};
+  const auto columns = trajectoryColumns({"a", "b"}, links, true);
+  ASSERT_EQ(columns.size(), 21u + 2u + 3u);
+  EXPECT_EQ(columns[21], "jerk.a");
+  EXPECT_EQ(columns[22], "jerk.b");
+  EXPECT_EQ(columns[23], "link.hand.x");
+  std::stringstream in(trajectoryCsv(samples, {"a", "b"}, links, true));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(split(line, ','), columns);
+  for (int row = 0; std::getline(in, line); ++row) {
+    const auto cells = split(line, ',');
+    ASSERT_EQ(cells.size(), columns.size());
+    for (int j = 0; j < 2; ++j)
+      EXPECT_EQ(std::strtod(cells[static_cast<std::size_t>(21 + j)].c_str(), nullptr),
+                samples.jerk(j, row));
+  }
+  samples.jerk.resize(0, 0);
+  EXPECT_THROW(trajectoryCsv(samples, {"a", "b"}, links, true), pemo::Error)
+      << "asked for jerk columns without the samples' jerk";
+}
+
 TEST(TrajectoryCsv, ReadsBackToTheSameDoubles) {
   const auto samples = awkwardSamples(2, 7, 0.83);
   const auto text = trajectoryCsv(samples, {"a", "b"});

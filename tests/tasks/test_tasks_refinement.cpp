@@ -62,18 +62,29 @@ TEST(TasksRefinement, VerificationNamesTheLimitAndJointAtEachLocalPeak) {
 // Torque of joint 0 as a bump of height 1.0001 τ_max at t* = 0.4637, between the points of an
 // 11-point grid over 1 s; joint 1 has a bump at half its limit; joint 0's position peaks 0.002
 // below its upper limit at t = 0.71, velocity stays flat at half its limit.
-pemo::tasks::SolutionSamples bumpsAt(const Eigen::VectorXd& t) {
+// Two joints at the times t, q = 0, q̇ and τ at half their limits, q̈ = q⃛ = 0.
+pemo::tasks::SolutionSamples flatSamples(const Eigen::VectorXd& t) {
   pemo::tasks::SolutionSamples s;
   const auto n = t.size();
   s.t = t;
   s.q = Eigen::MatrixXd::Zero(2, n);
   s.qd = Eigen::MatrixXd::Constant(2, n, 0.5);
   s.qdd = Eigen::MatrixXd::Zero(2, n);
-  s.tau.resize(2, n);
-  for (Eigen::Index m = 0; m < n; ++m) {
-    const double d = t[m] - 0.4637;
-    s.tau(0, m) = 10.001 * std::exp(-d * d / (2 * 0.15 * 0.15));
-    s.tau(1, m) = 5.0 * std::exp(-d * d / (2 * 0.15 * 0.15));
+  s.tau = Eigen::MatrixXd::Constant(2, n, 5.0);
+  s.jerk = Eigen::MatrixXd::Zero(2, n);
+  return s;
+}
+
+double gaussian(double t, double centre, double width) {
+  const double d = t - centre;
+  return std::exp(-d * d / (2 * width * width));
+}
+
+pemo::tasks::SolutionSamples bumpsAt(const Eigen::VectorXd& t) {
+  pemo::tasks::SolutionSamples s = flatSamples(t);
+  for (Eigen::Index m = 0; m < t.size(); ++m) {
+    s.tau(0, m) = 10.001 * gaussian(t[m], 0.4637, 0.15);
+    s.tau(1, m) = 5.0 * gaussian(t[m], 0.4637, 0.15);
     s.q(0, m) = 0.998 - 0.5 * (t[m] - 0.71) * (t[m] - 0.71);
   }
   return s;
@@ -110,18 +121,10 @@ TEST(TasksRefinement, VerificationMaximizesNearLimitPeaksBetweenGridPoints) {
 // one of 1.0001 q⃛_max at t* = 0.2719, both between the points of an 11-point grid over 1 s;
 // everything else at half its limits.
 pemo::tasks::SolutionSamples hodographBumpsAt(const Eigen::VectorXd& t) {
-  pemo::tasks::SolutionSamples s;
-  const auto n = t.size();
-  s.t = t;
-  s.q = Eigen::MatrixXd::Zero(2, n);
-  s.qd = Eigen::MatrixXd::Constant(2, n, 0.5);
-  s.tau = Eigen::MatrixXd::Constant(2, n, 5.0);
-  s.qdd = Eigen::MatrixXd::Zero(2, n);
-  s.jerk = Eigen::MatrixXd::Zero(2, n);
-  for (Eigen::Index m = 0; m < n; ++m) {
-    const double a = t[m] - 0.4637, j = t[m] - 0.2719;
-    s.qdd(0, m) = -10.001 * std::exp(-a * a / (2 * 0.15 * 0.15));
-    s.jerk(1, m) = 100.01 * std::exp(-j * j / (2 * 0.1 * 0.1));
+  pemo::tasks::SolutionSamples s = flatSamples(t);
+  for (Eigen::Index m = 0; m < t.size(); ++m) {
+    s.qdd(0, m) = -10.001 * gaussian(t[m], 0.4637, 0.15);
+    s.jerk(1, m) = 100.01 * gaussian(t[m], 0.2719, 0.1);
   }
   return s;
 }

@@ -164,6 +164,28 @@ TEST(TasksSolveTaskSpace, Ur5PoseAndJointViaPointsHoldWithBothBackends) {
   }
 }
 
+// The ur5 via problem started from a tool pose (the tool's at the problem's joint start, to six
+// digits): the solve starts exactly at the inverse-kinematics solution, whose tool is there.
+TEST(TasksSolveTaskSpace, Ur5StartPoseIsHeldAtItsInverseKinematicsSolution) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  auto task = pemo::test::taskFromFile(
+      std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_via_problem.yaml",
+      {"solver.backend=ipopt",
+       "start={link: tool0, position: [0.596829, 0.109216, 0.4522], orientation: {quaternion: "
+       "[-0.130070, -0.694937, 0.695041, 0.130623]}, guess: [0, -1.2, 1.0, -1.0, -1.57, 0]}"});
+  ASSERT_TRUE(task.spec.hasStartPose);
+  const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+  ASSERT_TRUE(result.success(task.spec.verify.tolerance)) << result.solve.message;
+  const Eigen::VectorXd q0 = result.trajectory.position(0.0);
+  EXPECT_LT((q0 - task.spec.start).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(result.trajectory.velocity(0.0).norm(), 1e-9) << "it starts at rest";
+  const pemo::tasks::TaskLink tool{"tool0", task.model.linkFrame("tool0")};
+  const Eigen::Vector3d p = pemo::tasks::linkPositions(task.model, tool, q0).col(0);
+  EXPECT_LT((p - Eigen::Vector3d(0.596829, 0.109216, 0.4522)).norm(), 1e-9);
+  EXPECT_LT(pemo::tasks::poseError(task.model, task.spec.startPose, q0).orientation, 1e-9);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Examples, TasksSolve,
     ::testing::Values(Case{"time_optimal", "slsqp"}, Case{"joint_load", "slsqp"},

@@ -61,16 +61,10 @@ class LinkPointRows final : public ConstraintSet {
       }
       if (!any) continue;
       // Second derivatives couple every free control point of the sample's span.
-      for (int j = 0; j < J; ++j)
-        for (int r = 0; r <= p; ++r)
-          for (int i = 0; i < J; ++i)
-            for (int s = 0; s <= p; ++s) {
-              const int a = variables_.column(j, k, r), e = variables_.column(i, k, s);
-              if (a >= 0 && e >= 0 && a >= e) {
-                addHessianEntry(a, e);
-                hessian_.push_back({k, j, r, i, s});
-              }
-            }
+      for (const auto& pair : variables_.spanPairs(k)) {
+        addHessianEntry(pair.a, pair.e);
+        hessian_.push_back({k, pair.j, pair.r, pair.i, pair.s});
+      }
     }
   }
 

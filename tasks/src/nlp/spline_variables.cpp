@@ -72,6 +72,20 @@ bool SplineVariables::uniformSample(int k) const {
   return std::abs(scaled - std::round(scaled)) < 1e-9;
 }
 
+std::vector<SplineVariables::SpanPair> SplineVariables::spanPairs(int k) const {
+  const int J = numJoints();
+  const int p = basis_.degree();
+  std::vector<SpanPair> pairs;
+  for (int j = 0; j < J; ++j)
+    for (int r = 0; r <= p; ++r)
+      for (int i = 0; i < J; ++i)
+        for (int s = 0; s <= p; ++s) {
+          const int a = column(j, k, r), e = column(i, k, s);
+          if (a >= 0 && e >= 0 && a >= e) pairs.push_back({a, e, j, r, i, s});
+        }
+  return pairs;
+}
+
 void SplineVariables::expand(const Eigen::VectorXd& x, Eigen::MatrixXd& D) const {
   if (x.size() != size_)
     throw InputError("point-to-point problem: x has " + std::to_string(x.size()) +

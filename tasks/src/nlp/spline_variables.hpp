@@ -53,6 +53,14 @@ class SplineVariables {
     return boundary_.freeIndex(joint, samples_.first[k] + r);
   }
 
+  /// Two free control points of sample k's span that a row curved in q(t_k) couples: columns
+  /// a >= e of x, control point r of joint j and s of joint i.
+  struct SpanPair {
+    int a, e, j, r, i, s;
+  };
+  /// Every such pair of sample k, in the order a row's lower-triangle Hessian entries take.
+  std::vector<SpanPair> spanPairs(int k) const;
+
   /// All control points (J x n) from x into D; throws InputError when x has the wrong size.
   void expand(const Eigen::VectorXd& x, Eigen::MatrixXd& D) const;
   /// The paper's initial guess (interpolated start, supports, goal; perturbed if the spec says

@@ -43,16 +43,10 @@ class ViaPoseRows final : public ConstraintSet {
             if (variables_.column(j, k, r) >= 0)
               addEntry(vias_.back().firstRow + row, variables_.column(j, k, r));
       }
-      for (int j = 0; j < J; ++j)
-        for (int r = 0; r <= p; ++r)
-          for (int i = 0; i < J; ++i)
-            for (int s = 0; s <= p; ++s) {
-              const int a = variables_.column(j, k, r), e = variables_.column(i, k, s);
-              if (a >= 0 && e >= 0 && a >= e) {
-                addHessianEntry(a, e);
-                hessian_.push_back({vias_.size() - 1, j, r, i, s});
-              }
-            }
+      for (const auto& pair : variables_.spanPairs(k)) {
+        addHessianEntry(pair.a, pair.e);
+        hessian_.push_back({vias_.size() - 1, pair.j, pair.r, pair.i, pair.s});
+      }
     }
     if (vias_.empty()) return;
     data_ = std::make_unique<multibody::Data>(c.model);
