@@ -3,8 +3,10 @@
 // in q mapped through the sample's basis row. Joint values are rows q_i(τ), linear in x.
 
 #include <cmath>
+#include <string>
 
 #include "nlp/constraint_sets.hpp"
+#include "pemo/core/error.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
 #include "pose_error.hpp"
@@ -17,9 +19,12 @@ std::vector<int> viaSamples(const SplineVariables& variables, const TaskSpec& sp
   const auto& taus = variables.samples().taus;
   std::vector<int> samples;
   for (const ViaPoint& via : spec.viaPoints) {
-    int k = 0;
-    while (std::abs(taus[k] - via.time) >= kSameTime) ++k;
-    samples.push_back(k);
+    Eigen::Index k = 0;
+    while (k < taus.size() && std::abs(taus[k] - via.time) >= kSameTime) ++k;
+    if (k == taus.size())
+      throw Error(ErrorCategory::Internal,
+                  "via point time " + std::to_string(via.time) + " is not on the sample grid");
+    samples.push_back(static_cast<int>(k));
   }
   return samples;
 }

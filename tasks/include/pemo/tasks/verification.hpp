@@ -81,7 +81,8 @@ void verifyWorkspace(const multibody::Model& model, const TaskSpec& spec,
 
 /// Normalized distance below a limit within which a grid maximum is searched between grid
 /// points. A maximum sampled further below would need a rise between two grid points over a
-/// thousand times the largest seen on the examples (6e-5 of the limit).
+/// thousand times the largest seen on the examples for q, q̇, τ (6e-5 of the limit), and 17
+/// times the largest for the jerk (5.8e-3 on panda_jerk, whose peaks sit at spline knots).
 inline constexpr double kPeakSearchMargin = 0.1;
 
 /// [m] distance inside a workspace bound within which a grid maximum of the link point's
