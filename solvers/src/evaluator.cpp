@@ -188,6 +188,7 @@ bool Evaluator::iterationDone(int iteration) {
     info.objective = valuesValid_ ? f_ : 0.0;
     info.maxViolation = valuesValid_ ? maxViolation(xValues_, c_) : 0.0;
     info.elapsed = elapsed();
+    info.x = valuesValid_ ? &xValues_ : nullptr;
     bool proceed = false;
     try {
       proceed = options_.onIteration(info);

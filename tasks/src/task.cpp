@@ -12,7 +12,7 @@
 #include "pemo/tasks/cost_plugin_model.hpp"
 #include "pemo/tasks/point_to_point.hpp"
 #include "pemo/tasks/problem_file.hpp"
-#include "pemo/tasks/solution_samples.hpp"
+#include "pemo/tasks/stopped_solve.hpp"
 
 namespace pemo::tasks {
 
@@ -114,7 +114,6 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
   auto solver = solvers::makeSolver(spec.solver);
   solver->checkOptions(options);
   const int K = spec.trajectory.samples;
-  const int densePoints = spec.verify.density * (K - 1) + 1;
 
   std::vector<RefinementRow> extra;
   PointToPointProblem first(task.model, spec, *task.cost, extra);
@@ -164,12 +163,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     result.evaluationTime += problem.evaluationTime();
     result.cost = result.solve.objective / problem.objectiveScale();
     result.trajectory = problem.trajectory(result.solve.x);
-    const MotionAt motionAt = [&task, &result](const Eigen::VectorXd& t) {
-      return sampleSolutionAt(task.model, result.trajectory, t);
-    };
-    const SolutionSamples dense = sampleSolution(task.model, result.trajectory, densePoints);
-    result.verification = verify(dense, spec.limits, spec.verify.tolerance, motionAt);
-    verifyWorkspace(task.model, spec, dense, spec.verify.tolerance, result.verification);
+    result.verification = verifyTrajectory(task, result.trajectory);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||
         round >= spec.verify.maxRounds || result.verification.violations.empty())

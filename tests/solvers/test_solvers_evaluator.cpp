@@ -128,6 +128,34 @@ TEST(SolversEvaluator, CallbackStopAndTimeLimitSetTheReason) {
   EXPECT_EQ(late.stopReason(), StopReason::TimeLimit);
 }
 
+// The callback sees the point its objective and violation belong to: none before the first
+// evaluation, then the latest evaluated x.
+TEST(SolversEvaluator, CallbackSeesTheLatestEvaluatedPoint) {
+  SpecProblem problem(test::hs035().spec);
+  SolverOptions options;
+  std::vector<Eigen::VectorXd> seen;
+  int withoutPoint = 0;
+  options.onIteration = [&](const IterationInfo& info) {
+    if (info.x)
+      seen.push_back(*info.x);
+    else
+      ++withoutPoint;
+    return true;
+  };
+  Evaluator evaluator(problem, options);
+  EXPECT_TRUE(evaluator.iterationDone(0));
+  const Eigen::Vector3d a(0.5, 0.25, 0.75), b(1.0, 0.5, 0.25);
+  double f = 0.0;
+  ASSERT_TRUE(evaluator.objective(a.data(), f));
+  EXPECT_TRUE(evaluator.iterationDone(1));
+  ASSERT_TRUE(evaluator.objective(b.data(), f));
+  EXPECT_TRUE(evaluator.iterationDone(2));
+  EXPECT_EQ(withoutPoint, 1);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0], a);
+  EXPECT_EQ(seen[1], b);
+}
+
 // The shared test problems are only as good as their derivatives: check them all against
 // central differences at a few points inside the bounds.
 void expectDerivativesMatchFiniteDifferences(test::ProblemSpec spec, const std::string& name) {

@@ -5,6 +5,10 @@
 #include <map>
 #include <string>
 
+#include <Eigen/Core>
+
+#include "pemo/core/eigen_abi.hpp"
+
 namespace pemo::solvers {
 
 /// Names of the common options, as used in problem files and `--set solver.<name>=...`.
@@ -26,6 +30,9 @@ struct IterationInfo {
   double objective = 0.0;     ///< f at the latest evaluated point
   double maxViolation = 0.0;  ///< absolute max violation of bounds and constraints there
   double elapsed = 0.0;       ///< wall time since the solve started [s]
+  /// That point (size n), valid during the call only; nullptr before any evaluation. A caller
+  /// that may have to report the last iterate itself (a watchdog) copies it.
+  const Eigen::VectorXd* x = nullptr;
 };
 
 /// Options every backend understands, plus checked backend-specific pass-through.
