@@ -12,8 +12,10 @@
 #include "heap_policy.hpp"
 #include "pemo/core/exit_status.hpp"
 #include "pemo/tasks/multi_start.hpp"
+#include "pemo/tasks/stopped_solve.hpp"
 #include "run_control.hpp"
 #include "solve_session.hpp"
+#include "solve_watchdog.hpp"
 
 namespace pemo::app {
 namespace {
@@ -26,6 +28,31 @@ struct SolveArgs {
   int every = 1;
   int starts = 0;  // 0: as the problem file says
 };
+
+std::string limitMessage(double limit) {
+  return "wall-time limit of " + std::to_string(limit) + " s reached (counted from pemo's start)";
+}
+
+// Writes the result folder (the figures get what is left of `limit` plus half its slack, minus
+// a margin for the summary after them) and prints the closing lines.
+void writeAndReport(const tasks::Task& task, const tasks::TaskResult& result,
+                    const std::string& dir, double limit, Context& ctx) {
+  const double slack = std::max(1.0, 0.1 * limit);
+  const auto outputs = writeSolveOutputs(dir, task, result, ctx.log, limit + 0.5 * slack);
+  ctx.log.info(solveSummaryText(task, result, outputs));
+  ctx.exitStatus = static_cast<int>(
+      result.success(task.spec.verify.tolerance) ? ExitStatus::Solved : ExitStatus::NotSolved);
+}
+
+void solveAndWrite(tasks::Task& task, const solvers::SolverOptions& options, const std::string& dir,
+                   double limit, Context& ctx, SolveWatchdog* watchdog = nullptr) {
+  auto result = tasks::solveTaskFromStarts(task, options, ctx.log);
+  if (watchdog) watchdog->markWriting();
+  markInterrupted(result);
+  if (result.solve.status == solvers::SolveStatus::TimeLimit)
+    result.solve.message = limitMessage(limit);
+  writeAndReport(task, result, dir, limit, ctx);
+}
 
 void runSolve(const SolveArgs& args, Context& ctx) {
   auto overrides = args.sets;
@@ -49,21 +76,48 @@ void runSolve(const SolveArgs& args, Context& ctx) {
   auto options = progressOptions(task, ctx.log, oneStart ? args.every : 0);
   // max_wall_time counts from pemo's start: loading, every round and the figures share it.
   const double limit = options.maxWallTime;
-  if (std::isfinite(limit)) options.maxWallTime = std::max(1e-3, limit - runElapsed());
-  setActivity("setting up and solving; the largest part is " + footprint.what);
-  auto result = tasks::solveTaskFromStarts(task, options, ctx.log);
-  markInterrupted(result);
-  if (result.solve.status == solvers::SolveStatus::TimeLimit)
-    result.solve.message =
-        "wall-time limit of " + std::to_string(limit) + " s reached (counted from pemo's start)";
   const std::string dir = args.out.empty() ? "out/" + task.spec.name : args.out;
-  // The figures get what is left, plus the slack the limit allows (a second or 10 %) minus a
-  // margin for writing the summary after them.
+  setActivity("setting up and solving; the largest part is " + footprint.what);
+  const double solveStart = runElapsed();
+  if (!std::isfinite(limit)) {
+    solveAndWrite(task, options, dir, limit, ctx);
+    return;
+  }
+  options.maxWallTime = std::max(1e-3, limit - runElapsed());
+  // The result is due by the limit plus the slack it allows (a second or 10 %): a child still
+  // solving a quarter of the slack after the limit is stopped, which leaves the rest for the
+  // result written from its last iterate.
   const double slack = std::max(1.0, 0.1 * limit);
-  const auto outputs = writeSolveOutputs(dir, task, result, ctx.log, limit + 0.5 * slack);
-  ctx.log.info(solveSummaryText(task, result, outputs));
-  ctx.exitStatus = static_cast<int>(
-      result.success(task.spec.verify.tolerance) ? ExitStatus::Solved : ExitStatus::NotSolved);
+  SolveWatchdog watchdog(task.spec.trajectory.controlPoints * task.model.nq() + 1);
+  if (watchdog.forkSolver(limit + 0.25 * slack, limit + slack)) {
+    auto progress = options.onIteration;
+    options.onIteration = [&watchdog, progress](const solvers::IterationInfo& info) {
+      if (info.x) watchdog.record(*info.x, info.iteration);
+      return progress(info);
+    };
+    solveAndWrite(task, options, dir, limit, ctx, &watchdog);
+    return;
+  }
+  switch (watchdog.outcome()) {
+    case SolveWatchdog::Outcome::Finished:
+      ctx.exitStatus = watchdog.exitStatus();
+      return;
+    case SolveWatchdog::Outcome::WriteLate:
+      throw InterruptedWrite("writing " + dir + " did not end within the wall-time limit of " +
+                             std::to_string(limit) + " s and its slack; the previous result " +
+                             "there is unchanged");
+    case SolveWatchdog::Outcome::Stopped:
+      break;
+  }
+  const auto x = watchdog.lastIterate();
+  const int iterations = watchdog.iterations();
+  auto result = tasks::stoppedTaskResult(
+      task, x, solvers::SolveStatus::TimeLimit,
+      limitMessage(limit) + " in a backend step that had not returned; " +
+          (x.size() != 0 ? "the result is the last iterate it reported"
+                         : "it had reported no iterate: the result is the initial guess"),
+      iterations, runElapsed() - solveStart);
+  writeAndReport(task, result, dir, limit, ctx);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 namespace pemo::app {
 namespace {
@@ -50,6 +51,12 @@ std::string signalName(int signal) {
 void testSignalAt(const char* phase) {
   const char* at = std::getenv("PEMO_TEST_SIGNAL_AT");
   if (at && std::strcmp(at, phase) == 0 && received == 0) std::raise(SIGTERM);
+}
+
+void testStallAt(int iteration) {
+  static const char* at = std::getenv("PEMO_TEST_STALL_AT");
+  if (!at || std::atoi(at) != iteration) return;
+  for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
 }
 
 void setActivity(std::string what) {

@@ -26,6 +26,10 @@ std::string signalName(int signal);
 /// trajectory.csv is staged, "figures" while gnuplot runs).
 void testSignalAt(const char* phase);
 
+/// Test seam: when the environment has PEMO_TEST_STALL_AT=`iteration`, the iteration callback
+/// of that iteration never returns, as a backend step that does not return to pemo.
+void testStallAt(int iteration);
+
 /// Names what the run is building now (with its size), for the one-line error when memory runs
 /// out: "sampling the dense grid (100001 points x 34 columns, 27 MiB)".
 void setActivity(std::string what);

@@ -40,6 +40,7 @@ solvers::SolverOptions progressOptions(const tasks::Task& task, Log& log, int ev
   solvers::SolverOptions options = task.spec.solverOptions;
   options.onIteration = [&log, every](const solvers::IterationInfo& info) {
     testSignalAt("solve");
+    testStallAt(info.iteration);
     if (interruptSignal() != 0) return false;
     if (every > 0 && info.iteration % every == 0) {
       char line[160];

@@ -1,6 +1,6 @@
 #include "trajectory_csv.hpp"
 
-#include <cstdio>
+#include <charconv>
 
 #include "pemo/core/error.hpp"
 
@@ -9,10 +9,13 @@ namespace {
 
 constexpr const char* kWrenchComponents[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
 
+// As printf's %.17g (the standard defines to_chars with a precision so), several times faster:
+// a large model's CSV is formatted within the slack of the wall-time limit.
 void appendNumber(std::string& out, double value) {
   char buffer[32];
-  const int n = std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  out.append(buffer, static_cast<std::size_t>(n));
+  const auto end =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17).ptr;
+  out.append(buffer, end);
 }
 
 }  // namespace

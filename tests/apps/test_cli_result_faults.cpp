@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -92,11 +93,12 @@ class CliResultFaults : public ::testing::Test {
     return runId;
   }
 
-  // Nothing beside the result folder but the folder and its lock file.
-  void expectNoStrays() const {
+  // Nothing beside the result folder but the folder, its lock file and the test's files `own`.
+  void expectNoStrays(const std::set<std::string>& own = {}) const {
     for (const auto& entry : fs::directory_iterator(root)) {
       const auto name = entry.path().filename().string();
-      EXPECT_TRUE(name == "result" || name == ".result.lock") << "stray: " << entry.path();
+      EXPECT_TRUE(name == "result" || name == ".result.lock" || own.count(name))
+          << "stray: " << entry.path();
     }
   }
 
@@ -339,9 +341,80 @@ TEST_F(CliResultFaults, TheWallTimeLimitHoldsForTheWholeRunOnALargeChain) {
     EXPECT_EQ(r.exitStatus, 1) << r.err;
     EXPECT_LT(elapsed, limit + 1.0) << r.err;
     completeResult();
+    expectNoStrays({"chain.urdf", "chain.yaml"});
     const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
     EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
   }
+}
+
+// 160 joints: setting up the problem and the backend's first step alone take several times the
+// limit (docs/robustness.md, "Time"), so only the watchdog can end the run in time.
+TEST_F(CliResultFaults, TheWallTimeLimitHoldsWhenOneBackendStepOutlastsIt) {
+  const auto problem = chainProblem(root, 160);
+  const double limit = 2.0;
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    SCOPED_TRACE(solver);
+    const auto started = std::chrono::steady_clock::now();
+    const auto r =
+        runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
+                 "solver.options.max_wall_time=" + std::to_string(limit), "--out", out.string()},
+                root.string());
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(r.exitStatus, 1) << r.err;
+    EXPECT_LE(elapsed, limit + std::max(1.0, 0.1 * limit)) << r.err;
+    completeResult();
+    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
+    EXPECT_EQ(summary.at("spline").at("coefficients").size(), 160u);
+    expectNoStrays({"chain.urdf", "chain.yaml"});
+  }
+}
+
+// A backend step that never returns (the test seam stalls the iteration callback at iteration
+// 3): the watchdog writes the last iterate the child reported, with the iterations it counted.
+TEST_F(CliResultFaults, TheWatchdogWritesTheLastIterateOfAStuckSolve) {
+  const double limit = 1.0;
+  for (const char* solver : {"ipopt", "slsqp"}) {
+    SCOPED_TRACE(solver);
+    const auto started = std::chrono::steady_clock::now();
+    const auto r = runPemo(solveArgs({"--solver", solver, "--set",
+                                      "solver.options.max_wall_time=" + std::to_string(limit)}),
+                           root.string(), "PEMO_TEST_STALL_AT=3 ");
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(r.exitStatus, 1) << r.err;
+    EXPECT_GE(elapsed, limit);
+    EXPECT_LE(elapsed, limit + 1.0) << r.err;
+    completeResult();
+    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary.at("status"), "time_limit");
+    EXPECT_NE(summary.at("message").get<std::string>().find("the last iterate it reported"),
+              std::string::npos)
+        << summary.at("message");
+    EXPECT_EQ(summary.at("iterations"), 3);
+    EXPECT_TRUE(summary.at("objective").is_number());
+    EXPECT_EQ(summary.at("spline").at("coefficients").size(), 3u);
+    expectNoStrays();
+  }
+}
+
+// With a wall-time limit pemo solves in a child process: a SIGTERM sent to pemo reaches the
+// solve, which stops at its next iteration and writes the last iterate as interrupted.
+TEST_F(CliResultFaults, ASignalToAWatchedSolveStopsIt) {
+  const auto problem = chainProblem(root, 20);
+  const auto started = std::chrono::steady_clock::now();
+  const auto r = runPemo({"solve", problem, "--solver", "ipopt", "--every", "0", "--set",
+                          "solver.options.max_wall_time=30", "--out", out.string()},
+                         "", "{ sleep 1; kill -TERM $$; } & exec ");
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  EXPECT_LT(elapsed, 10.0);
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("status"), "interrupted") << summary.at("message");
+  expectNoStrays({"chain.urdf", "chain.yaml"});
 }
 
 TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePreviousResult) {

@@ -1,0 +1,156 @@
+#include "solve_watchdog.hpp"
+
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <iostream>
+#include <new>
+
+#include "pemo/core/error.hpp"
+#include "run_control.hpp"
+
+namespace pemo::app {
+namespace {
+
+constexpr int kSolving = 0;
+constexpr int kWriting = 1;
+
+volatile std::sig_atomic_t forwardTo = 0;
+
+extern "C" void forwardSignal(int signal) {
+  if (forwardTo > 0) ::kill(static_cast<pid_t>(forwardTo), signal);
+}
+
+void onSignals(void (*handler)(int)) {
+  struct sigaction action {};
+  action.sa_handler = handler;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+pid_t waitFor(pid_t child, int& status, int flags) {
+  pid_t done;
+  do done = ::waitpid(child, &status, flags);
+  while (done < 0 && errno == EINTR);
+  return done;
+}
+
+}  // namespace
+
+// Written by the child only, read by the parent only once the child is dead, except `phase`,
+// which the parent polls. Two slots, so that a child killed while copying an iterate leaves
+// the previous one whole.
+struct SolveWatchdog::Shared {
+  std::atomic<int> phase{kSolving};
+  std::atomic<int> latest{-1};  // the slot holding the last complete iterate, -1: none
+  std::atomic<int> iterations{0};
+  int size[2] = {0, 0};
+};
+
+SolveWatchdog::SolveWatchdog(int capacity) : capacity_(std::max(capacity, 0)) {
+  static_assert(std::atomic<int>::is_always_lock_free, "shared between processes");
+  const std::size_t header = (sizeof(Shared) + 63) / 64 * 64;
+  bytes_ = header + 2 * sizeof(double) * static_cast<std::size_t>(capacity_);
+  void* memory = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (memory == MAP_FAILED) throw std::bad_alloc();
+  shared_ = new (memory) Shared;
+}
+
+SolveWatchdog::~SolveWatchdog() {
+  shared_->~Shared();
+  ::munmap(shared_, bytes_);
+}
+
+double* SolveWatchdog::slot(int index) const {
+  const std::size_t header = (sizeof(Shared) + 63) / 64 * 64;
+  return reinterpret_cast<double*>(reinterpret_cast<char*>(shared_) + header) +
+         static_cast<std::size_t>(index) * static_cast<std::size_t>(capacity_);
+}
+
+bool SolveWatchdog::forkSolver(double stopAt, double endAt) {
+  std::cout.flush();  // what is buffered would be written twice
+  std::cerr.flush();
+  std::fflush(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t child = ::fork();
+  if (child < 0)
+    throw Error(ErrorCategory::Internal,
+                std::string("cannot start the process that solves within max_wall_time (fork: ") +
+                    std::strerror(errno) + "); nothing was written");
+  if (child == 0) {
+    // A child that outlived a killed parent would write a result nobody waits for.
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(1);
+    return true;
+  }
+  supervise(child, stopAt, endAt);
+  return false;
+}
+
+void SolveWatchdog::supervise(pid_t child, double stopAt, double endAt) {
+  forwardTo = child;
+  onSignals(forwardSignal);
+  // A signal between fork() and the handler above only set the flag.
+  if (const int signal = interruptSignal()) ::kill(child, signal);
+  int status = 0;
+  for (;;) {
+    const pid_t done = waitFor(child, status, WNOHANG);
+    if (done == child || done < 0) break;
+    const double now = runElapsed();
+    const bool solving = shared_->phase.load() == kSolving;
+    if ((solving && now >= stopAt) || now >= endAt) {
+      ::kill(child, SIGKILL);
+      waitFor(child, status, 0);
+      outcome_ = solving ? Outcome::Stopped : Outcome::WriteLate;
+      break;
+    }
+    const timespec pause{0, 2'000'000};  // 2 ms: a small part of the slack the limit allows
+    ::nanosleep(&pause, nullptr);
+  }
+  forwardTo = 0;
+  installInterruptHandlers();
+  if (outcome_ != Outcome::Finished) return;
+  if (WIFSIGNALED(status)) {  // end as the child ended (a second SIGINT, SIGKILL, a crash)
+    std::signal(WTERMSIG(status), SIG_DFL);
+    std::raise(WTERMSIG(status));
+    exitStatus_ = 128 + WTERMSIG(status);
+    return;
+  }
+  exitStatus_ = WIFEXITED(status) ? WEXITSTATUS(status) : 3;
+}
+
+void SolveWatchdog::record(const Eigen::VectorXd& x, int iteration) {
+  if (x.size() > capacity_) return;
+  std::lock_guard<std::mutex> lock(recording_);
+  const int next = shared_->latest.load() == 0 ? 1 : 0;
+  std::copy(x.data(), x.data() + x.size(), slot(next));
+  shared_->size[next] = static_cast<int>(x.size());
+  shared_->latest.store(next);
+  if (iteration > 0) shared_->iterations.fetch_add(1);
+}
+
+void SolveWatchdog::markWriting() {
+  shared_->phase.store(kWriting);
+}
+
+Eigen::VectorXd SolveWatchdog::lastIterate() const {
+  const int latest = shared_->latest.load();
+  if (latest < 0) return {};
+  return Eigen::Map<const Eigen::VectorXd>(slot(latest), shared_->size[latest]);
+}
+
+int SolveWatchdog::iterations() const {
+  return shared_->iterations.load();
+}
+
+}  // namespace pemo::app

@@ -1,0 +1,70 @@
+#pragma once
+
+/// @file solve_watchdog.hpp
+/// A wall-time limit that holds while a backend step never returns to pemo (Ipopt's first
+/// factorization, SLSQP's dense QP on a large model): the solve runs in a child process, which
+/// reports every iterate through memory shared with the parent; at the limit, if the child is
+/// still solving, the parent kills it and writes the result itself from the last iterate. A
+/// child process rather than a thread because a stuck backend thread cannot be stopped: it would
+/// keep a core, its memory and whatever locks it holds while the result is written.
+
+#include <sys/types.h>
+
+#include <atomic>
+#include <mutex>
+
+#include <Eigen/Core>
+
+#include "pemo/core/eigen_abi.hpp"
+
+namespace pemo::app {
+
+class SolveWatchdog {
+ public:
+  /// Maps the shared record for iterates of up to `capacity` variables (one page at least).
+  explicit SolveWatchdog(int capacity);
+  ~SolveWatchdog();
+  SolveWatchdog(const SolveWatchdog&) = delete;
+  SolveWatchdog& operator=(const SolveWatchdog&) = delete;
+
+  /// How the supervised run ended, in the parent.
+  enum class Outcome {
+    Finished,   ///< the child solved and wrote; its exit status is exitStatus()
+    Stopped,    ///< still solving at `stopAt`: killed; the parent writes the result
+    WriteLate,  ///< still writing at `endAt`: killed; the previous result stays
+  };
+
+  /// Forks. Returns true in the child, which goes on to solve and write. In the parent it
+  /// returns false once the child has ended, forwarding SIGINT and SIGTERM to it meanwhile, or
+  /// killed it: when it is still solving at runElapsed() = `stopAt`, or writing at `endAt` [s].
+  /// A child that dies of a signal is re-raised in the parent, so pemo ends as the child did.
+  /// @throws pemo::Error (category Internal: exit status 3) when fork fails.
+  bool forkSolver(double stopAt, double endAt);
+
+  /// Child: keeps x (at most capacity entries) as the last iterate; thread-safe, allocation-free.
+  /// `iteration` > 0 counts as one more iteration (iteration 0 is a backend's starting point).
+  void record(const Eigen::VectorXd& x, int iteration);
+  /// Child: the solve has returned; from now on the child writes the result.
+  void markWriting();
+
+  Outcome outcome() const { return outcome_; }
+  int exitStatus() const { return exitStatus_; }
+  /// Parent, after Stopped: the last iterate the child recorded (empty: none) and the
+  /// iterations it had counted.
+  Eigen::VectorXd lastIterate() const;
+  int iterations() const;
+
+ private:
+  struct Shared;
+  Shared* shared_ = nullptr;
+  std::size_t bytes_ = 0;
+  int capacity_ = 0;
+  std::mutex recording_;  // several starts may report at once
+  Outcome outcome_ = Outcome::Finished;
+  int exitStatus_ = 0;
+
+  double* slot(int index) const;
+  void supervise(pid_t child, double stopAt, double endAt);
+};
+
+}  // namespace pemo::app
