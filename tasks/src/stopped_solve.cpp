@@ -39,11 +39,14 @@ double costAt(Task& task, const detail::SplineVariables& variables, const Eigen:
 
 }  // namespace
 
-Verification verifyTrajectory(const Task& task, const spline::JointTrajectory& trajectory) {
+Verification verifyTrajectory(const Task& task, const spline::JointTrajectory& trajectory,
+                              bool searchBetween) {
   const auto& spec = task.spec;
-  const MotionAt motionAt = [&](const Eigen::VectorXd& t) {
-    return sampleSolutionAt(task.model, trajectory, t);
-  };
+  MotionAt motionAt;
+  if (searchBetween)
+    motionAt = [&](const Eigen::VectorXd& t) {
+      return sampleSolutionAt(task.model, trajectory, t);
+    };
   const int densePoints = spec.verify.density * (spec.trajectory.samples - 1) + 1;
   const SolutionSamples dense = sampleSolution(task.model, trajectory, densePoints);
   auto verification = verify(dense, spec.limits, spec.verify.tolerance, motionAt);
@@ -85,7 +88,7 @@ TaskResult stoppedTaskResult(Task& task, const Eigen::VectorXd& x, solvers::Solv
   result.cost = x.size() != 0 ? costAt(task, variables, x) : atGuess;
   result.solve.objective = scale * result.cost;
   result.solve.maxViolation = std::numeric_limits<double>::quiet_NaN();
-  result.verification = verifyTrajectory(task, result.trajectory);
+  result.verification = verifyTrajectory(task, result.trajectory, false);
   result.constraintSamples = variables.numSamples();
   result.iterations = iterations;
   result.solveTime = elapsed;

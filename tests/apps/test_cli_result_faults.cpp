@@ -326,48 +326,31 @@ std::string chainProblem(const fs::path& dir, int joints) {
   return problem;
 }
 
-TEST_F(CliResultFaults, TheWallTimeLimitHoldsForTheWholeRunOnALargeChain) {
-  const auto problem = chainProblem(root, 20);
+// 20 joints: the solve stops itself at the limit and the figures get what is left. 160 joints:
+// setting up the problem and the backend's first step alone take several times the limit
+// (docs/robustness.md, "Time"), so only the watchdog can end the run in time.
+TEST_F(CliResultFaults, TheWallTimeLimitHoldsForTheWholeRunOnLargeChains) {
   const double limit = 2.0;
-  for (const char* solver : {"ipopt", "slsqp"}) {
-    SCOPED_TRACE(solver);
-    const auto started = std::chrono::steady_clock::now();
-    const auto r =
-        runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
-                 "solver.options.max_wall_time=" + std::to_string(limit), "--out", out.string()},
-                root.string());
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    EXPECT_EQ(r.exitStatus, 1) << r.err;
-    EXPECT_LT(elapsed, limit + 1.0) << r.err;
-    completeResult();
-    expectNoStrays({"chain.urdf", "chain.yaml"});
-    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
-    EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
-  }
-}
-
-// 160 joints: setting up the problem and the backend's first step alone take several times the
-// limit (docs/robustness.md, "Time"), so only the watchdog can end the run in time.
-TEST_F(CliResultFaults, TheWallTimeLimitHoldsWhenOneBackendStepOutlastsIt) {
-  const auto problem = chainProblem(root, 160);
-  const double limit = 2.0;
-  for (const char* solver : {"ipopt", "slsqp"}) {
-    SCOPED_TRACE(solver);
-    const auto started = std::chrono::steady_clock::now();
-    const auto r =
-        runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
-                 "solver.options.max_wall_time=" + std::to_string(limit), "--out", out.string()},
-                root.string());
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    EXPECT_EQ(r.exitStatus, 1) << r.err;
-    EXPECT_LE(elapsed, limit + std::max(1.0, 0.1 * limit)) << r.err;
-    completeResult();
-    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
-    EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
-    EXPECT_EQ(summary.at("spline").at("coefficients").size(), 160u);
-    expectNoStrays({"chain.urdf", "chain.yaml"});
+  for (const int joints : {20, 160}) {
+    const auto problem = chainProblem(root, joints);
+    for (const char* solver : {"ipopt", "slsqp"}) {
+      SCOPED_TRACE(std::to_string(joints) + " joints, " + solver);
+      const auto started = std::chrono::steady_clock::now();
+      const auto r =
+          runPemo({"solve", problem, "--solver", solver, "--every", "0", "--set",
+                   "solver.options.max_wall_time=" + std::to_string(limit), "--out", out.string()},
+                  root.string());
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      EXPECT_EQ(r.exitStatus, 1) << r.err;
+      EXPECT_LE(elapsed, limit + std::max(1.0, 0.1 * limit)) << r.err;
+      completeResult();
+      const auto summary =
+          nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+      EXPECT_EQ(summary.at("status"), "time_limit") << summary.at("message");
+      EXPECT_EQ(summary.at("spline").at("coefficients").size(), static_cast<std::size_t>(joints));
+      expectNoStrays({"chain.urdf", "chain.yaml"});
+    }
   }
 }
 

@@ -48,8 +48,13 @@ TEST_P(TasksStoppedSolve, TheResultAtAnIterateIsTheProblemsOwn) {
   EXPECT_EQ(result.initialGuess.controlPoints(),
             problem.trajectory(problem.initialGuess()).controlPoints());
   EXPECT_EQ(result.constraintSamples, static_cast<int>(problem.sampleTaus().size()));
-  const auto verification = pemo::tasks::verifyTrajectory(task, expected);
-  EXPECT_EQ(result.verification.worst(), verification.worst());
+  // On the grid only: the time is up, and the search between grid points costs more.
+  const auto onGrid = pemo::tasks::verifyTrajectory(task, expected, false);
+  EXPECT_EQ(result.verification.worst(), onGrid.worst());
+  EXPECT_EQ(result.verification.peaksSearched, 0);
+  const auto searched = pemo::tasks::verifyTrajectory(task, expected);
+  EXPECT_GT(searched.peaksSearched, 0);
+  EXPECT_GE(searched.worst(), onGrid.worst());
   EXPECT_EQ(result.verification.gridPoints,
             task.spec.verify.density * (task.spec.trajectory.samples - 1) + 1);
 }
