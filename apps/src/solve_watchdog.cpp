@@ -82,6 +82,7 @@ bool SolveWatchdog::forkSolver(double stopAt, double endAt) {
   std::cerr.flush();
   std::fflush(nullptr);
   const pid_t parent = ::getpid();
+  const int before = interruptSignal();  // the child inherits it: not to be forwarded again
   const pid_t child = ::fork();
   if (child < 0)
     throw Error(ErrorCategory::Internal,
@@ -93,15 +94,15 @@ bool SolveWatchdog::forkSolver(double stopAt, double endAt) {
     if (::getppid() != parent) ::_exit(1);
     return true;
   }
-  supervise(child, stopAt, endAt);
+  supervise(child, before, stopAt, endAt);
   return false;
 }
 
-void SolveWatchdog::supervise(pid_t child, double stopAt, double endAt) {
+void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double endAt) {
   forwardTo = child;
   onSignals(forwardSignal);
   // A signal between fork() and the handler above only set the flag.
-  if (const int signal = interruptSignal()) ::kill(child, signal);
+  if (const int signal = interruptSignal(); signal != before) ::kill(child, signal);
   int status = 0;
   for (;;) {
     const pid_t done = waitFor(child, status, WNOHANG);

@@ -64,7 +64,7 @@ class SolveWatchdog {
   int exitStatus_ = 0;
 
   double* slot(int index) const;
-  void supervise(pid_t child, double stopAt, double endAt);
+  void supervise(pid_t child, int before, double stopAt, double endAt);
 };
 
 }  // namespace pemo::app

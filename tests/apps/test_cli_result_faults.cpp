@@ -225,11 +225,16 @@ TEST_F(CliResultFaults, AnUnwritableParentIsAnIoErrorNamingIt) {
   EXPECT_FALSE(fs::exists(parent / "pemo_result"));
 }
 
+// With a wall-time limit the solve runs in a child process (solve_watchdog.hpp): a signal
+// before it starts reaches it once, as one during it does.
 TEST_F(CliResultFaults, ASignalWhileSolvingWritesTheLastIterateAsInterrupted) {
-  for (const char* phase : {"load", "solve"}) {
-    SCOPED_TRACE(phase);
+  const std::vector<std::string> limited{"--set", "solver.options.max_wall_time=60"};
+  for (const auto& [phase, extra] : {std::pair{"load", std::vector<std::string>{}},
+                                     std::pair{"solve", std::vector<std::string>{}},
+                                     std::pair{"load", limited}, std::pair{"solve", limited}}) {
+    SCOPED_TRACE(std::string(phase) + (extra.empty() ? "" : ", with a wall-time limit"));
     const auto r =
-        runPemo(solveArgs(), root.string(), std::string("PEMO_TEST_SIGNAL_AT=") + phase + " ");
+        runPemo(solveArgs(extra), root.string(), std::string("PEMO_TEST_SIGNAL_AT=") + phase + " ");
     EXPECT_EQ(r.exitStatus, 1) << r.err;
     completeResult();
     const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
