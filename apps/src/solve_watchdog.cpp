@@ -83,6 +83,8 @@ bool SolveWatchdog::forkSolver(double stopAt, double endAt) {
   std::fflush(nullptr);
   const pid_t parent = ::getpid();
   const int before = interruptSignal();  // the child inherits it: not to be forwarded again
+  // Inherited SIG_IGN would reap the child unseen, and its exit status with it.
+  std::signal(SIGCHLD, SIG_DFL);
   const pid_t child = ::fork();
   if (child < 0)
     throw Error(ErrorCategory::Internal,
@@ -104,9 +106,10 @@ void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double end
   // A signal between fork() and the handler above only set the flag.
   if (const int signal = interruptSignal(); signal != before) ::kill(child, signal);
   int status = 0;
+  pid_t waited = 0;
   for (;;) {
-    const pid_t done = waitFor(child, status, WNOHANG);
-    if (done == child || done < 0) break;
+    waited = waitFor(child, status, WNOHANG);
+    if (waited == child || waited < 0) break;
     const double now = runElapsed();
     const bool solving = shared_->phase.load() == kSolving;
     if ((solving && now >= stopAt) || now >= endAt) {
@@ -121,6 +124,10 @@ void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double end
   forwardTo = 0;
   installInterruptHandlers();
   if (outcome_ != Outcome::Finished) return;
+  if (waited < 0) {  // the child was lost (cannot happen with SIGCHLD at its default)
+    exitStatus_ = 3;
+    return;
+  }
   if (WIFSIGNALED(status)) {  // end as the child ended (a second SIGINT, SIGKILL, a crash)
     std::signal(WTERMSIG(status), SIG_DFL);
     std::raise(WTERMSIG(status));

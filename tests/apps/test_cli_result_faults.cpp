@@ -405,6 +405,18 @@ TEST_F(CliResultFaults, ASignalToAWatchedSolveStopsIt) {
   expectNoStrays({"chain.urdf", "chain.yaml"});
 }
 
+// A caller that ignores SIGCHLD (inherited across exec) must not make the watched solve's exit
+// status vanish: pemo waits for its child with SIGCHLD at its default.
+TEST_F(CliResultFaults, AWatchedSolveKeepsItsExitStatusWhenSigchldIsIgnored) {
+  const auto r = runPemo(solveArgs({"--set", "solver.options.max_wall_time=60"}), root.string(),
+                         "trap '' CHLD; ");
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("status"), "iteration_limit");
+  expectNoStrays();
+}
+
 TEST_F(CliResultFaults, AnAddressSpaceLimitIsOneLineExitThreeAndKeepsThePreviousResult) {
   ASSERT_LE(runPemo(solveArgs(), root.string()).exitStatus, 1);
   const auto previous = completeResult();
