@@ -67,6 +67,8 @@ SolveWatchdog::SolveWatchdog(int capacity) : capacity_(std::max(capacity, 0)) {
 }
 
 SolveWatchdog::~SolveWatchdog() {
+  int status = 0;
+  if (child_ > 0) ::waitpid(child_, &status, WNOHANG);  // else init reaps it after pemo
   shared_->~Shared();
   ::munmap(shared_, bytes_);
 }
@@ -111,10 +113,20 @@ void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double end
     waited = waitFor(child, status, WNOHANG);
     if (waited == child || waited < 0) break;
     const double now = runElapsed();
-    const bool solving = shared_->phase.load() == kSolving;
-    if ((solving && now >= stopAt) || now >= endAt) {
+    if ((shared_->phase.load() == kSolving && now >= stopAt) || now >= endAt) {
+      // Stopped, the child can no longer touch the shared iterate; killed, it frees its memory
+      // while the parent writes, which waiting for its end would not overlap (a large model's
+      // teardown took 0.12 s).
+      ::kill(child, SIGSTOP);
+      waited = waitFor(child, status, WUNTRACED);
+      if (waited == child && !WIFSTOPPED(status)) break;  // it ended by itself meanwhile
+      const bool solving = shared_->phase.load() == kSolving;
+      if (!solving && now < endAt) {  // it began to write just now: let it
+        ::kill(child, SIGCONT);
+        continue;
+      }
       ::kill(child, SIGKILL);
-      waitFor(child, status, 0);
+      child_ = child;
       outcome_ = solving ? Outcome::Stopped : Outcome::WriteLate;
       break;
     }

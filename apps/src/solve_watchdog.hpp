@@ -61,6 +61,7 @@ class SolveWatchdog {
   int capacity_ = 0;
   std::mutex recording_;  // several starts may report at once
   Outcome outcome_ = Outcome::Finished;
+  pid_t child_ = 0;  // a killed child not yet reaped
   int exitStatus_ = 0;
 
   double* slot(int index) const;
