@@ -85,11 +85,12 @@ void runSolve(const SolveArgs& args, Context& ctx) {
   }
   options.maxWallTime = std::max(1e-3, limit - runElapsed());
   // The result is due by the limit plus the slack it allows (a second or 10 %): a child still
-  // solving a tenth of the slack after the limit is stopped, which leaves the rest for the
-  // result written from its last iterate.
+  // solving a quarter of the slack after the limit is stopped, which leaves the rest for the
+  // result written from its last iterate. A tenth was too little for a small problem on a loaded
+  // machine to get from its own stop at the limit (certificate, verification) to its write.
   const double slack = std::max(1.0, 0.1 * limit);
   SolveWatchdog watchdog(task.spec.trajectory.controlPoints * task.model.nq() + 1);
-  if (watchdog.forkSolver(limit + 0.1 * slack, limit + slack)) {
+  if (watchdog.forkSolver(limit + 0.25 * slack, limit + slack)) {
     auto progress = options.onIteration;
     options.onIteration = [&watchdog, progress](const solvers::IterationInfo& info) {
       if (info.x) watchdog.record(*info.x, info.iteration);
