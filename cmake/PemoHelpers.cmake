@@ -91,9 +91,10 @@ function(pemo_install_pkg_config)
   install(FILES ${PROJECT_BINARY_DIR}/pemo.pc DESTINATION ${pc_dir})
 endfunction()
 
-# pemo_add_gtest(<name> SOURCES ... [LIBS ...] [ENVIRONMENT VAR=value...])
+# pemo_add_gtest(<name> SOURCES ... [LIBS ...] [ENVIRONMENT VAR=value...] [SERIAL])
+# SERIAL: its tests run alone (RUN_SERIAL), for tests that bound wall time.
 function(pemo_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -102,10 +103,17 @@ function(pemo_add_gtest name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   pemo_set_warnings(${name})
   include(GoogleTest)
+  set(properties "")
   if(ARG_ENVIRONMENT)
+    list(APPEND properties ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
+  if(ARG_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
+  if(properties)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
                          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                         PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+                         PROPERTIES ${properties})
   else()
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
                          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

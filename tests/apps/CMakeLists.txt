@@ -1,8 +1,13 @@
 # CLI tests run the built `pemo` binary as a user would. Add a cli test file with
-# pemo_add_cli_test(<name> SOURCES ...).
+# pemo_add_cli_test(<name> [SERIAL] SOURCES ...) (SERIAL: see pemo_add_gtest).
 function(pemo_add_cli_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  pemo_add_gtest(${name} SOURCES ${ARG_SOURCES} run_command.cpp LIBS ${ARG_LIBS} pemo::core)
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
+  set(serial "")
+  if(ARG_SERIAL)
+    set(serial SERIAL)
+  endif()
+  pemo_add_gtest(${name} ${serial} SOURCES ${ARG_SOURCES} run_command.cpp LIBS ${ARG_LIBS}
+                 pemo::core)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE PEMO_EXECUTABLE="$<TARGET_FILE:pemo>")
   add_dependencies(${name} pemo)
@@ -38,7 +43,9 @@ add_dependencies(test_cli_animate pemo_cost_plugins)
 pemo_add_gtest(test_piecewise_motion SOURCES test_piecewise_motion.cpp LIBS pemo_app)
 
 # `pemo solve` under faults: failing writes, signals, concurrent runs, memory and time limits.
-pemo_add_cli_test(test_cli_result_faults SOURCES test_cli_result_faults.cpp
+# Serial: the wall-time tests bound the run to the limit plus its slack (a second), which the
+# suite's other solves on the same cores would eat.
+pemo_add_cli_test(test_cli_result_faults SERIAL SOURCES test_cli_result_faults.cpp
                   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_result_faults pemo_cost_plugins)
 if(PEMO_SANITIZED)
