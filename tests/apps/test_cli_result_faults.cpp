@@ -409,7 +409,7 @@ TEST_F(CliResultFaults, ASignalToAWatchedSolveStopsIt) {
 // status vanish: pemo waits for its child with SIGCHLD at its default.
 TEST_F(CliResultFaults, AWatchedSolveKeepsItsExitStatusWhenSigchldIsIgnored) {
   const auto r = runPemo(solveArgs({"--set", "solver.options.max_wall_time=60"}), root.string(),
-                         "trap '' CHLD; ");
+                         "env --ignore-signal=CHLD ");
   EXPECT_EQ(r.exitStatus, 1) << r.err;
   completeResult();
   const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
