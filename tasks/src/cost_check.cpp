@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "cost_links.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/dynamics.hpp"
 
@@ -18,33 +19,32 @@ constexpr double kRelativeStep = 6e-6;
 // Below this share of the value (per unit of z) a derivative is the differences' rounding.
 constexpr double kFloor = 1e-5;
 
-const char* const kGroups[] = {"t", "q", "qd", "qdd", "tau", "wrench"};
-
-// Group of z entry m (index into kGroups) and the entry's index within it.
-std::pair<int, int> groupOf(int m, int nq) {
-  if (m == 0) return {0, 0};
-  if (m - 1 < 4 * nq) return {1 + (m - 1) / nq, (m - 1) % nq};
-  return {5, m - 1 - 4 * nq};
-}
+constexpr int kGroupCount = 7;
+const char* const kGroups[kGroupCount] = {"t", "q", "qd", "qdd", "tau", "wrench", "link"};
 
 // Worst errors per group of one kind of derivative (e.g. the running cost's gradient).
 class Tally {
  public:
-  Tally(std::string prefix, std::string suffix, int nq, bool wrenches)
-      : prefix_(std::move(prefix)), suffix_(std::move(suffix)), nq_(nq), wrenches_(wrenches) {}
+  /// @p wrenches and @p links: numbers of z entries of each.
+  Tally(std::string prefix, std::string suffix, int nq, int wrenches, int links)
+      : prefix_(std::move(prefix)),
+        suffix_(std::move(suffix)),
+        nq_(nq),
+        wrenches_(wrenches),
+        links_(links) {}
 
   void record(int m, double analytic, double difference, double floor, double t) {
     const double scale = std::max({std::abs(analytic), std::abs(difference), floor});
     const double error = scale > 0.0 ? std::abs(analytic - difference) / scale : 0.0;
-    const auto [group, entry] = groupOf(m, nq_);
+    const auto [group, entry] = groupOf(m);
     used_ = true;
     if (!(error <= worst_[group].worst)) worst_[group] = {"", error, t, entry};
   }
 
   void appendTo(std::vector<QuantityCheck>& out) const {
     if (!used_) return;
-    for (int g = 0; g < 6; ++g) {
-      if (g == 5 && !wrenches_) continue;
+    for (int g = 0; g < kGroupCount; ++g) {
+      if ((g == 5 && wrenches_ == 0) || (g == 6 && links_ == 0)) continue;
       QuantityCheck q = worst_[g];
       q.quantity = prefix_ + kGroups[g] + suffix_;
       out.push_back(q);
@@ -52,11 +52,19 @@ class Tally {
   }
 
  private:
+  // Group of z entry m (index into kGroups) and the entry's index within it.
+  std::pair<int, int> groupOf(int m) const {
+    if (m == 0) return {0, 0};
+    if (m - 1 < 4 * nq_) return {1 + (m - 1) / nq_, (m - 1) % nq_};
+    m -= 1 + 4 * nq_;
+    return m < wrenches_ ? std::pair{5, m} : std::pair{6, m - wrenches_};
+  }
+
   std::string prefix_, suffix_;
   int nq_;
-  bool wrenches_;
+  int wrenches_, links_;
   bool used_ = false;
-  QuantityCheck worst_[6];
+  QuantityCheck worst_[kGroupCount];
 };
 
 struct Evaluation {
@@ -110,9 +118,11 @@ const QuantityCheck* CostCheck::failure() const {
 CostCheck checkCostDerivatives(const multibody::Model& model, const TaskSpec& spec,
                                CostInstance& cost, const CostCheckOptions& options) {
   const int nq = cost.nq();
-  const bool wrenches = !cost.wrenchJoints().empty();
-  Tally dL("dL/d", "", nq, wrenches), dPhi("dPhi/d", "", nq, wrenches);
-  Tally d2L("d2L/d", " dz", nq, wrenches), d2Phi("d2Phi/d", " dz", nq, wrenches);
+  CostSample sample = cost.makeSample();
+  const auto wrenches = static_cast<int>(sample.wrench.size());
+  const auto links = static_cast<int>(sample.link.size());
+  Tally dL("dL/d", "", nq, wrenches, links), dPhi("dPhi/d", "", nq, wrenches, links);
+  Tally d2L("d2L/d", " dz", nq, wrenches, links), d2Phi("d2Phi/d", " dz", nq, wrenches, links);
   const double tf = spec.trajectory.finalTime.value;
   std::mt19937 random(options.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -120,8 +130,8 @@ CostCheck checkCostDerivatives(const multibody::Model& model, const TaskSpec& sp
     return lower + (upper - lower) * unit(random);
   };
   multibody::Data data(model);
+  detail::CostLinks kinematics(model, cost);
   Eigen::VectorXd q(nq), qd(nq), qdd(nq);
-  CostSample sample = cost.makeSample();
   for (int k = 0; k < options.samples; ++k) {
     for (int i = 0; i < nq; ++i) {
       const double lower =
@@ -142,6 +152,7 @@ CostCheck checkCostDerivatives(const multibody::Model& model, const TaskSpec& sp
     const auto& indices = cost.wrenchJointIndices();
     for (std::size_t w = 0; w < indices.size(); ++w)
       sample.wrench.col(static_cast<Eigen::Index>(w)) = data.wrench[indices[w]];
+    kinematics.evaluate(q, qd, qdd, sample.link);
     checkAt(cost, true, sample, dL, d2L);
     if (!cost.hasTerminal()) continue;
     sample.t = tf;

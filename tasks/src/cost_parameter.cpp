@@ -94,15 +94,16 @@ std::vector<CostParameter> declaredParameters(const std::string& label,
   return out;
 }
 
+std::string ParameterLocations::at(const std::string& key) const {
+  for (const auto& [name, location] : keys)
+    if (name == key) return location;
+  return section + "." + key;
+}
+
 std::string checkCostParameters(const std::string& plugin,
                                 const std::vector<CostParameter>& declared,
                                 const std::string& paramsJson, const ParameterLocations& where) {
   Json params = paramsJson.empty() ? Json::object() : Json::parse(paramsJson);
-  const auto location = [&where](const std::string& key) {
-    for (const auto& [name, at] : where.keys)
-      if (name == key) return at;
-    return where.section + "." + key;
-  };
   for (const auto& item : params.items()) {
     const CostParameter* match = nullptr;
     for (const auto& p : declared)
@@ -110,11 +111,11 @@ std::string checkCostParameters(const std::string& plugin,
     if (!match) {
       std::string known;
       for (const auto& p : declared) known += (known.empty() ? "" : ", ") + p.name;
-      throw InputError(location(item.key()) + ": unknown parameter of cost plugin '" + plugin +
+      throw InputError(where.at(item.key()) + ": unknown parameter of cost plugin '" + plugin +
                        "' (known: " + (known.empty() ? "none" : known) + ")");
     }
     if (!hasType(item.value(), match->type))
-      throw InputError(location(item.key()) + ": expected " + expected(match->type) + " (" +
+      throw InputError(where.at(item.key()) + ": expected " + expected(match->type) + " (" +
                        match->doc + ")");
   }
   for (const auto& p : declared)

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -31,7 +32,8 @@ Eigen::Index firstNonFinite(const double* v, Eigen::Index n) {
 
 std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLibrary> library,
                                                    const std::string& paramsJson,
-                                                   const CostModelInfo& model) {
+                                                   const CostModelInfo& model,
+                                                   const ParameterLocations* where) {
   if (!library) throw PluginError("cost plugin: no library given");
   const int nq = model.nq();
   if (static_cast<int>(model.jointRotation.size()) != nq ||
@@ -61,6 +63,10 @@ std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLib
   for (int a = 0; a < 3; ++a) info.gravity[a] = model.gravity[a];
   info.joint_rotation = rotations.data();
   info.joint_frame_fixed = fixed.data();
+  std::vector<const char*> linkNames;
+  for (const auto& name : model.linkNames) linkNames.push_back(name.c_str());
+  info.n_links = static_cast<uint32_t>(linkNames.size());
+  info.link_names = linkNames.data();
 
   const pemo_cost_descriptor& d = library->descriptor();
   std::array<char, 1024> err{};
@@ -91,6 +97,8 @@ std::unique_ptr<CostInstance> CostInstance::create(std::shared_ptr<const CostLib
     self->wrenchIndices_.push_back(index);
   }
 
+  self->setLinks(model, where);
+
   int32_t terminal = 0;
   if (d.has_terminal(object, &terminal, err.data(), err.size()) != PEMO_COST_OK)
     throw PluginError(library->label() + ": has_terminal failed: " + err.data());
@@ -114,6 +122,34 @@ void CostInstance::setLimits(const CostModelInfo& model) {
   limits_ = {positionLower_.data(), positionUpper_.data(), velocity_.data(), effort_.data()};
 }
 
+void CostInstance::setLinks(const CostModelInfo& model, const ParameterLocations* where) {
+  const auto function = library_->links();
+  if (!function) return;
+  uint32_t count = 0;
+  const pemo_cost_link* requests = nullptr;
+  if (function(object_, &count, &requests, error_.data(), error_.size()) != PEMO_COST_OK)
+    throw PluginError(library_->label() + ": links failed: " + error_.data());
+  if (count > 0 && !requests) throw PluginError(library_->label() + ": links returned no list");
+  for (uint32_t k = 0; k < count; ++k) {
+    const pemo_cost_link& r = requests[k];
+    CostLinkRequest link{r.name ? r.name : "", {r.offset[0], r.offset[1], r.offset[2]},
+                         r.key ? r.key : ""};
+    if (!link.offset.allFinite())
+      throw PluginError(library_->label() + ": link '" + link.name + "' has a non-finite offset");
+    if (std::find(model.linkNames.begin(), model.linkNames.end(), link.name) ==
+        model.linkNames.end()) {
+      const std::string at = link.key.empty() ? library_->label() + ": links"
+                             : where      ? where->at(link.key)
+                                          : "cost.parameters." + link.key;
+      std::string known;
+      for (const auto& name : model.linkNames) known += (known.empty() ? "" : ", ") + name;
+      throw InputError(at + ": unknown link '" + link.name + "' (links: " +
+                       (known.empty() ? "none" : known) + ")");
+    }
+    links_.push_back(std::move(link));
+  }
+}
+
 CostInstance::~CostInstance() {
   library_->descriptor().destroy(object_);
 }
@@ -122,6 +158,7 @@ CostSample CostInstance::makeSample() const {
   CostSample s;
   s.q = s.qd = s.qdd = s.tau = Eigen::VectorXd::Zero(nq_);
   s.wrench = WrenchMatrix::Zero(6, static_cast<Eigen::Index>(wrenchJoints_.size()));
+  s.link = LinkMatrix::Zero(PEMO_COST_LINK_SIZE, static_cast<Eigen::Index>(links_.size()));
   return s;
 }
 
@@ -129,6 +166,7 @@ CostGradient CostInstance::makeGradient() const {
   CostGradient g;
   g.q = g.qd = g.qdd = g.tau = Eigen::VectorXd::Zero(nq_);
   g.wrench = WrenchMatrix::Zero(6, static_cast<Eigen::Index>(wrenchJoints_.size()));
+  g.link = LinkMatrix::Zero(PEMO_COST_LINK_SIZE, static_cast<Eigen::Index>(links_.size()));
   return g;
 }
 
@@ -151,12 +189,14 @@ void CostInstance::resetGradient(CostGradient& grad) const {
   checkSize("gradient tau", grad.tau.size(), nq_);
   checkSize("gradient wrench columns", grad.wrench.cols(),
             static_cast<Eigen::Index>(wrenchJoints_.size()));
+  checkSize("gradient link columns", grad.link.cols(), static_cast<Eigen::Index>(links_.size()));
   grad.t = 0.0;
   grad.q.setZero();
   grad.qd.setZero();
   grad.qdd.setZero();
   grad.tau.setZero();
   grad.wrench.setZero();
+  grad.link.setZero();
 }
 
 void CostInstance::checkSample(const CostSample& sample) const {
@@ -166,6 +206,7 @@ void CostInstance::checkSample(const CostSample& sample) const {
   checkSize("tau", sample.tau.size(), nq_);
   checkSize("wrench columns", sample.wrench.cols(),
             static_cast<Eigen::Index>(wrenchJoints_.size()));
+  checkSize("link columns", sample.link.cols(), static_cast<Eigen::Index>(links_.size()));
 }
 
 pemo_cost_sample CostInstance::view(const CostSample& sample) const {
@@ -179,6 +220,8 @@ pemo_cost_sample CostInstance::view(const CostSample& sample) const {
   s.n_wrench = static_cast<uint32_t>(wrenchJoints_.size());
   s.wrench = sample.wrench.data();
   s.limits = &limits_;
+  s.n_link = static_cast<uint32_t>(links_.size());
+  s.link = sample.link.data();
   return s;
 }
 
@@ -186,8 +229,8 @@ bool CostInstance::secondDerivatives(bool running, const CostSample& sample,
                                      Eigen::MatrixXd& hess) {
   const auto function = running ? library_->runningHessian() : library_->terminalHessian();
   if (!function || (!running && !hasTerminal_)) return false;
-  const Eigen::Index nz = 1 + 4 * nq_ + 6 * static_cast<Eigen::Index>(wrenchJoints_.size());
   checkSample(sample);
+  const Eigen::Index nz = sampleDimension(sample);
   checkSize("hessian rows", hess.rows(), nz);
   checkSize("hessian columns", hess.cols(), nz);
   hess.setZero();
@@ -219,6 +262,7 @@ double CostInstance::evaluate(Function function, const char* what, const CostSam
   g.qdd = grad.qdd.data();
   g.tau = grad.tau.data();
   g.wrench = grad.wrench.data();
+  g.link = grad.link.data();
 
   double value = 0.0;
   error_[0] = '\0';
@@ -239,7 +283,8 @@ double CostInstance::evaluate(Function function, const char* what, const CostSam
                         {"qd", grad.qd.data(), grad.qd.size()},
                         {"qdd", grad.qdd.data(), grad.qdd.size()},
                         {"tau", grad.tau.data(), grad.tau.size()},
-                        {"wrench", grad.wrench.data(), grad.wrench.size()}};
+                        {"wrench", grad.wrench.data(), grad.wrench.size()},
+                        {"link", grad.link.data(), grad.link.size()}};
   for (const Part& part : parts) {
     const Eigen::Index bad = firstNonFinite(part.data, part.size);
     if (bad >= 0)

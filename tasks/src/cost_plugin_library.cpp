@@ -19,11 +19,12 @@ static_assert(offsetof(pemo_cost_descriptor, abi_version) == offsetof(Descriptor
 static_assert(offsetof(pemo_cost_descriptor, struct_size) == offsetof(DescriptorHead, struct_size));
 
 // ABI 1 descriptors end before the declared parameters, with or without the second
-// derivatives before them; ABI 2 ones are pemo's own.
+// derivatives before them; ABI 2 ones are pemo's own, or end before the link kinematics.
 bool knownLayout(uint32_t abi, uint32_t size) {
   if (abi == 1)
     return size == PEMO_COST_DESCRIPTOR_V1_SIZE || size == PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE;
-  return abi == PEMO_COST_ABI_VERSION && size == sizeof(pemo_cost_descriptor);
+  return abi == PEMO_COST_ABI_VERSION &&
+         (size == sizeof(pemo_cost_descriptor) || size == PEMO_COST_DESCRIPTOR_V2_SIZE);
 }
 
 void checkDescriptor(const std::string& path, const pemo_cost_descriptor* d) {
@@ -37,7 +38,8 @@ void checkDescriptor(const std::string& path, const pemo_cost_descriptor* d) {
   if (!knownLayout(head->abi_version, head->struct_size))
     fail("cost plugin descriptor is " + std::to_string(head->struct_size) + " bytes, pemo's is " +
          std::to_string(sizeof(pemo_cost_descriptor)) +
-         " (ABI 1: " + std::to_string(PEMO_COST_DESCRIPTOR_V1_SIZE) + " or " +
+         " (ABI 2 without links: " + std::to_string(PEMO_COST_DESCRIPTOR_V2_SIZE) +
+         "; ABI 1: " + std::to_string(PEMO_COST_DESCRIPTOR_V1_SIZE) + " or " +
          std::to_string(PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE) +
          "; built against a different cost_abi.h)");
   if (!d->name || d->name[0] == '\0') fail("cost plugin descriptor has no name");
@@ -79,10 +81,11 @@ CostLibrary::CostLibrary(std::unique_ptr<SharedLibrary> library,
     runningHessian_ = descriptor->running_hessian;
     terminalHessian_ = descriptor->terminal_hessian;
   }
-  if (descriptor->struct_size == sizeof(pemo_cost_descriptor) && descriptor->parameters) {
+  if (descriptor->abi_version == PEMO_COST_ABI_VERSION && descriptor->parameters) {
     declaresParameters_ = true;
     parameters_ = declaredParameters(label(), descriptor->parameters, descriptor->n_parameters);
   }
+  if (descriptor->struct_size == sizeof(pemo_cost_descriptor)) links_ = descriptor->links;
 }
 
 CostLibrary::~CostLibrary() = default;

@@ -22,6 +22,7 @@ CostModelInfo costModelInfo(const multibody::Model& model, const LimitSet* limit
                                                   : info.jointRotation[joint.parent] * local);
     info.jointFrameFixed.push_back(joint.parent < 0);
   }
+  for (const auto& link : model.links) info.linkNames.push_back(link.name);
   for (Eigen::Index j = 0; j < n; ++j) {
     const auto& l = model.joints[static_cast<std::size_t>(j)].limits;
     info.positionLower[j] = limits ? limits->lower[j] : l.lower;

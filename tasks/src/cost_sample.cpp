@@ -13,7 +13,9 @@ auto& entryOf(S& s, int m) {
   if (m < 2 * nq) return s.qd[m - nq];
   if (m < 3 * nq) return s.qdd[m - 2 * nq];
   if (m < 4 * nq) return s.tau[m - 3 * nq];
-  return s.wrench.data()[m - 4 * nq];
+  m -= 4 * nq;
+  if (m < s.wrench.size()) return s.wrench.data()[m];
+  return s.link.data()[m - s.wrench.size()];
 }
 
 }  // namespace
@@ -27,7 +29,7 @@ double gradientEntry(const CostGradient& gradient, int m) {
 }
 
 int sampleDimension(const CostSample& sample) {
-  return static_cast<int>(1 + 4 * sample.q.size() + sample.wrench.size());
+  return static_cast<int>(1 + 4 * sample.q.size() + sample.wrench.size() + sample.link.size());
 }
 
 }  // namespace pemo::tasks

@@ -34,7 +34,7 @@ PointToPointProblem::PointToPointProblem(const multibody::Model& model, const Ta
   dynamics_ =
       std::make_unique<detail::SampleDynamics>(model, *variables_, cost.wrenchJointIndices());
   state_ = std::make_unique<detail::SampleState>(dynamics_->makeState());
-  cost_ = std::make_unique<detail::CostTerm>(*variables_, spec, cost);
+  cost_ = std::make_unique<detail::CostTerm>(model, *variables_, spec, cost);
   for (auto& set : detail::makeConstraintSets({*variables_, spec, refinement, model}))
     sets_.push_back({std::move(set), {}, {}});
   placeRows();

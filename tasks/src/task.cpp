@@ -38,7 +38,8 @@ Task loadParsedTask(ParsedProblem&& parsed, const std::string& path, PluginSearc
                             task.spec.cost.where);
   try {
     task.cost = CostInstance::create(library, task.spec.cost.parametersJson,
-                                     costModelInfo(task.model, &task.spec.limits));
+                                     costModelInfo(task.model, &task.spec.limits),
+                                     &task.spec.cost.where);
   } catch (const PluginError& e) {
     throw PluginError(path + ": cost.plugin: " + e.what());
   }

@@ -89,7 +89,7 @@ TEST(PluginLoader, AbiVersionMismatch) {
 
 TEST(PluginLoader, StructSizeMismatch) {
   const std::string message = pluginError([&] { CostLibrary::load(badPlugin("struct_size")); });
-  expectContains(message, std::to_string(sizeof(pemo_cost_descriptor) - sizeof(void*)) +
+  expectContains(message, std::to_string(sizeof(pemo_cost_descriptor) + sizeof(void*)) +
                               " bytes, pemo's is " + std::to_string(sizeof(pemo_cost_descriptor)));
 }
 

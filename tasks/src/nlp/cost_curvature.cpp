@@ -14,11 +14,13 @@ constexpr double kRelativeStep = 1e-5;
 CostCurvature::CostCurvature(CostInstance& cost)
     : cost_(cost),
       nq_(cost.nq()),
-      size_(1 + 4 * cost.nq() + 6 * static_cast<int>(cost.wrenchJointIndices().size())),
       shifted_(cost.makeSample()),
       gradient_(cost.makeGradient()),
-      plus_(size_),
-      minus_(size_) {}
+      plus_(sampleDimension(shifted_)),
+      minus_(sampleDimension(shifted_)) {
+  size_ = sampleDimension(shifted_);
+  wrenchSize_ = static_cast<int>(shifted_.wrench.size());
+}
 
 void CostCurvature::read(const CostGradient& gradient, Eigen::Ref<Eigen::VectorXd> out) const {
   for (int m = 0; m < size_; ++m) out[m] = gradientEntry(gradient, m);
@@ -42,6 +44,7 @@ void CostCurvature::evaluate(bool running, const CostSample& sample, Eigen::Vect
   shifted_.qdd = sample.qdd;
   shifted_.tau = sample.tau;
   shifted_.wrench = sample.wrench;
+  shifted_.link = sample.link;
   for (int m = 0; m < size_; ++m) {
     double& z = sampleEntry(shifted_, m);
     const double z0 = z;

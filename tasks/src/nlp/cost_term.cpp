@@ -2,8 +2,9 @@
 
 namespace pemo::tasks::detail {
 
-CostTerm::CostTerm(const SplineVariables& variables, const TaskSpec& spec, CostInstance& cost)
-    : variables_(variables), cost_(cost) {
+CostTerm::CostTerm(const multibody::Model& model, const SplineVariables& variables,
+                   const TaskSpec& spec, CostInstance& cost)
+    : variables_(variables), cost_(cost), links_(model, cost) {
   const int J = variables.numJoints();
   const int S = variables.numSamples();
   weights_ = Eigen::VectorXd::Zero(S);
@@ -12,6 +13,7 @@ CostTerm::CostTerm(const SplineVariables& variables, const TaskSpec& spec, CostI
     if (variables.uniformSample(k)) weights_[k] = k == 0 || k == S - 1 ? h / 2 : h;
   sample_ = cost.makeSample();
   gradient_ = cost.makeGradient();
+  linkJacobian_.resize(PEMO_COST_LINK_SIZE * links_.size(), 3 * J);
   gq_.resize(J);
   gqd_.resize(J);
   gqdd_.resize(J);
@@ -35,7 +37,7 @@ double CostTerm::end() {
   return value_ * scale_;
 }
 
-const CostSample& CostTerm::sampleAt(int k, const SampleState& state) {
+const CostSample& CostTerm::sampleAt(int k, const SampleState& state, bool linkJacobian) {
   sample_.t = variables_.samples().taus[k] * state.tf;
   sample_.q = state.q.col(k);
   sample_.qd = state.qd.col(k);
@@ -43,13 +45,17 @@ const CostSample& CostTerm::sampleAt(int k, const SampleState& state) {
   sample_.tau = state.tau.col(k);
   for (Eigen::Index w = 0; w < sample_.wrench.cols(); ++w)
     sample_.wrench.col(w) = state.wrench.col(k).segment<6>(6 * w);
+  if (linkJacobian)
+    links_.differentiate(sample_.q, sample_.qd, sample_.qdd, sample_.link, linkJacobian_);
+  else
+    links_.evaluate(sample_.q, sample_.qd, sample_.qdd, sample_.link);
   return sample_;
 }
 
 void CostTerm::add(int k, const SampleState& state, const multibody::Data& data) {
   const bool terminal = terminalAt(k);
   if (weights_[k] == 0.0 && !terminal) return;
-  sampleAt(k, state);
+  sampleAt(k, state, differentiate_);
   if (differentiate_) {
     addGradient(k, state, data);
     return;
@@ -87,6 +93,12 @@ void CostTerm::addGradient(int k, const SampleState& state, const multibody::Dat
       gq_.noalias() += data.dwrench_dq[w].transpose() * gw;
       gqd_.noalias() += data.dwrench_dqd[w].transpose() * gw;
       gqdd_.noalias() += data.dwrench_dqdd[w].transpose() * gw;
+    }
+    if (!links_.empty()) {
+      const Eigen::Map<const Eigen::VectorXd> gl(g.link.data(), g.link.size());
+      gq_.noalias() += linkJacobian_.leftCols(J).transpose() * gl;
+      gqd_.noalias() += linkJacobian_.middleCols(J, J).transpose() * gl;
+      gqdd_.noalias() += linkJacobian_.rightCols(J).transpose() * gl;
     }
     // The same gradient in the sample's spline coordinates, for an element-based Hessian.
     auto basis = elementGradients_.col(k);

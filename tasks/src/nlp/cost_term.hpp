@@ -1,10 +1,12 @@
 #pragma once
 
 // The objective of the point-to-point NLP: the plugin's running cost by quadrature over the
-// uniform samples plus its terminal cost, times the objective scale.
+// uniform samples plus its terminal cost, times the objective scale. The link kinematics the
+// plugin reads are computed here and its derivatives in them chained to (q, q̇, q̈).
 
 #include <Eigen/Core>
 
+#include "cost_links.hpp"
 #include "nlp/sample_state.hpp"
 #include "nlp/spline_variables.hpp"
 #include "pemo/multibody/data.hpp"
@@ -17,7 +19,9 @@ namespace pemo::tasks::detail {
 /// begin(), then add() per sample while the dynamics Data holds that sample.
 class CostTerm {
  public:
-  CostTerm(const SplineVariables& variables, const TaskSpec& spec, CostInstance& cost);
+  /// All arguments outlive the term.
+  CostTerm(const multibody::Model& model, const SplineVariables& variables, const TaskSpec& spec,
+           CostInstance& cost);
 
   /// Starts a pass; a `gradient` pass also differentiates (the Data then holds derivatives).
   void begin(bool gradient);
@@ -40,8 +44,12 @@ class CostTerm {
   double weight(int k) const { return weights_[k]; }
   /// True when sample k carries the terminal term.
   bool terminalAt(int k) const { return k == variables_.numSamples() - 1 && cost_.hasTerminal(); }
-  /// The plugin's sample k (t, q, q̇, q̈, τ, wrenches) from the state.
-  const CostSample& sampleAt(int k, const SampleState& state);
+  /// The plugin's sample k (t, q, q̇, q̈, τ, wrenches, links) from the state; with
+  /// @p linkJacobian also linkJacobian() there.
+  const CostSample& sampleAt(int k, const SampleState& state, bool linkJacobian = false);
+  /// ∂(link entries)/∂(q, q̇, q̈) at the last sampleAt() that asked for it (CostLinks layout).
+  const Eigen::MatrixXd& linkJacobian() const { return linkJacobian_; }
+  CostLinks& links() { return links_; }
 
  private:
   void addGradient(int k, const SampleState& state, const multibody::Data& data);
@@ -55,6 +63,8 @@ class CostTerm {
   Eigen::VectorXd grad_;
   CostSample sample_;
   CostGradient gradient_;
+  CostLinks links_;
+  Eigen::MatrixXd linkJacobian_;
   Eigen::VectorXd gq_, gqd_, gqdd_;
   Eigen::MatrixXd elementGradients_;
 };

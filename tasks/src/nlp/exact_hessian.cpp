@@ -23,8 +23,9 @@ ExactHessian::ExactHessian(const multibody::Model& model, const SplineVariables&
   sWeights_.resize(3 * J, S);
   tauWeights_.resize(J, S);
   tauWeight_.resize(J);
-  wrenchWeight_.resize(6 * static_cast<Eigen::Index>(cost.cost().wrenchJointIndices().size()));
+  wrenchWeight_.resize(curvature_.wrenchSize());
   gz_.resize(Z);
+  linkWeight_.resize(curvature_.linkSize());
   gl_.resize(Y);
   gy_.resize(3 * J);
   hz_.resize(Z, Z);
@@ -81,7 +82,8 @@ void ExactHessian::sampleHessian(int k, double objFactor) {
 void ExactHessian::addCostTerm(int k, bool running, double c) {
   const int J = variables_.numJoints();
   const int T = 3 * J;  // index of t_f in y
-  const CostSample& sample = cost_.sampleAt(k, state_);
+  const bool links = curvature_.linkSize() > 0;
+  const CostSample& sample = cost_.sampleAt(k, state_, links);
   curvature_.evaluate(running, sample, gz_, hz_);
   // A cost that does not depend on the sample (time-optimal's L = 1) adds nothing.
   const bool curved = !hz_.isZero(0.0);
@@ -92,6 +94,8 @@ void ExactHessian::addCostTerm(int k, bool running, double c) {
   pz_.block(curvature_.offsetTau(), 0, J, 3 * J) = state_.dtau[static_cast<std::size_t>(k)];
   const auto& dwrench = state_.dwrench[static_cast<std::size_t>(k)];
   pz_.block(curvature_.offsetWrench(), 0, dwrench.rows(), 3 * J) = dwrench;
+  if (links) pz_.block(curvature_.offsetLink(), 0, curvature_.linkSize(), 3 * J) =
+      cost_.linkJacobian();
   gl_.noalias() = pz_.transpose() * gz_;
   // The running term is c t_f w_k L, the terminal one c Φ.
   const double f = running ? cost_.weight(k) * state_.tf : 1.0;
@@ -108,7 +112,14 @@ void ExactHessian::addCostTerm(int k, bool running, double c) {
   // The parts through τ and W: their weights in the multibody second derivatives.
   gy_ += (c * f) * gz_.segment(curvature_.offsetQ(), 3 * J);
   tauWeight_ += (c * f) * gz_.segment(curvature_.offsetTau(), J);
-  wrenchWeight_ += (c * f) * gz_.tail(wrenchWeight_.size());
+  wrenchWeight_ += (c * f) * gz_.segment(curvature_.offsetWrench(), wrenchWeight_.size());
+  if (!links) return;
+  // The links' part of ∂Ψ/∂y, and their kinematics' curvature weighted by ∂ℓ/∂ζ.
+  const auto gLink = gz_.segment(curvature_.offsetLink(), curvature_.linkSize());
+  gy_.noalias() += (c * f) * cost_.linkJacobian().transpose() * gLink;
+  linkWeight_ = (c * f) * gLink;
+  cost_.links().addCurvature(state_.q.col(k), state_.qd.col(k), state_.qdd.col(k), linkWeight_,
+                             hy_.topLeftCorner(3 * J, 3 * J));
 }
 
 void ExactHessian::toSplineCoordinates(int k) {

@@ -6,7 +6,7 @@
 // sample k (linear in q̇ and τ). Its exact Hessian in y comes from the plugin's second
 // derivatives in its sample quantities (CostCurvature), the chain rule through dτ and dW, and
 // the multibody second derivatives Σ w_i ∇²τ_i + Σ μ ∇²W with the weights of the cost and the
-// rows. y = (q, v / t_f, a / t_f², t_f) in the spline coordinates u_k = (q, v, a [, t_f]), so
+// rows, and for link kinematics ζ(y) the plugin reads, ∂ζ/∂y and Σ g ∇²ζ (CostLinks). y = (q, v / t_f, a / t_f², t_f) in the spline coordinates u_k = (q, v, a [, t_f]), so
 // B_k = Mᵀ ∇²Ψ M plus the curvature of that map times ∂Ψ/∂q̇ and ∂Ψ/∂q̈, and H = Σ A_kᵀ B_k A_k.
 
 #include <vector>
@@ -56,6 +56,7 @@ class ExactHessian final : public HessianStrategy {
   std::vector<Eigen::VectorXd> setLambda_;    ///< per set, its rows' multipliers
   Eigen::MatrixXd sWeights_, tauWeights_;     ///< the rows' weights per sample (columns)
   Eigen::VectorXd tauWeight_, wrenchWeight_;  ///< the contraction weights of one sample
+  Eigen::VectorXd linkWeight_;                ///< of the link kinematics' curvature
   Eigen::VectorXd gz_, gl_, gy_;
   Eigen::VectorXd d_, c_, hc_;  ///< ∂y/∂u: its diagonal, its t_f column; ∇²Ψ c
   Eigen::MatrixXd hz_, pz_, hl_, hy_, hm_, b_;

@@ -17,6 +17,7 @@ extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(v
                                                   nullptr,
                                                   nullptr,
                                                   0,
+                                                  nullptr,
                                                   nullptr};
   return &descriptor;
 }

@@ -16,12 +16,15 @@
  *    leaves a function.
  *  - An object is used by one thread at a time; different objects may run concurrently.
  *  - All pointers passed in stay valid only for the duration of the call, except the names
- *    returned by wrench_joints, which the object owns until destroy.
+ *    returned by wrench_joints and the requests returned by links, which the object owns
+ *    until destroy.
  *
  * Versions: ABI 2 appends the joint limits to the sample and the declared parameters to the
  * descriptor. pemo still loads ABI 1 plugins (descriptor of PEMO_COST_DESCRIPTOR_V1_SIZE or
  * PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE bytes): every struct only grew at its end, so what an
- * ABI 1 plugin reads and writes is where it always was.
+ * ABI 1 plugin reads and writes is where it always was. Within ABI 2 the link kinematics were
+ * appended the same way: a descriptor of PEMO_COST_DESCRIPTOR_V2_SIZE bytes (no links) loads
+ * and is handed the longer structs, whose new fields it never reads.
  */
 #ifndef PEMO_TASKS_COST_ABI_H
 #define PEMO_TASKS_COST_ABI_H
@@ -58,7 +61,30 @@ typedef struct pemo_cost_model_info {
   /* nq flags: 1 if that frame is fixed in the root frame (the joint's parent is the fixed
    * root), so joint_rotation holds for every q; 0 if it moves with q. */
   const int32_t* joint_frame_fixed;
+  /* ABI 2, links: the model's n_links link names (URDF order), for checking a request. */
+  uint32_t n_links;
+  const char* const* link_names;
 } pemo_cost_model_info;
+
+/* A point fixed to a link whose kinematics a cost reads: the link frame moved by offset. key
+ * names the cost parameter the link came from (e.g. "link"), so that pemo's message about an
+ * unknown link points at it; NULL when none did. */
+typedef struct pemo_cost_link {
+  const char* name;
+  double offset[3]; /* [m], in the link frame */
+  const char* key;
+} pemo_cost_link;
+
+/* One link's kinematics in a sample: PEMO_COST_LINK_SIZE doubles at these offsets, all
+ * resolved in the root frame, linear ones of the point (the link frame's origin moved by the
+ * request's offset). */
+#define PEMO_COST_LINK_POSITION 0             /* 3: [m] */
+#define PEMO_COST_LINK_ROTATION 3             /* 9: link frame in root, row-major */
+#define PEMO_COST_LINK_VELOCITY 12            /* 3: [m/s] */
+#define PEMO_COST_LINK_ANGULAR_VELOCITY 15    /* 3: [rad/s] */
+#define PEMO_COST_LINK_ACCELERATION 18        /* 3: [m/s^2], classical (d/dt of the velocity) */
+#define PEMO_COST_LINK_ANGULAR_ACCELERATION 21 /* 3: [rad/s^2] */
+#define PEMO_COST_LINK_SIZE 24
 
 /* The joint limits in force for the problem (the URDF's <limit> after the problem file's
  * `limits:`), nq each in model joint order; +-infinity where a joint has none. */
@@ -83,6 +109,9 @@ typedef struct pemo_cost_sample {
    * J moves. */
   const double* wrench;
   const pemo_cost_limits* limits; /* ABI 2 */
+  uint32_t n_link;                /* ABI 2, links: number of requests returned by links */
+  /* PEMO_COST_LINK_SIZE * n_link, in links order (see PEMO_COST_LINK_*). */
+  const double* link;
 } pemo_cost_sample;
 
 /* Partial derivatives of L (or Phi); same layout as pemo_cost_sample; zeroed by pemo. */
@@ -93,6 +122,7 @@ typedef struct pemo_cost_sample_grad {
   double* qdd;
   double* tau;
   double* wrench;
+  double* link; /* ABI 2, links */
 } pemo_cost_sample_grad;
 
 /* Types of a declared parameter's value. */
@@ -141,7 +171,8 @@ typedef struct pemo_cost_descriptor {
   /* Optional second derivatives, appended: a descriptor of the first layout ends before them
    * (struct_size == PEMO_COST_DESCRIPTOR_V1_SIZE) and still loads; so does a NULL pointer. The
    * Hessian of L (running_hessian) or Phi (terminal_hessian) with respect to the sample's
-   * quantities z = (t, q, qd, qdd, tau, wrench) in that order, n_z = 1 + 4 nq + 6 n_wrench:
+   * quantities z = (t, q, qd, qdd, tau, wrench, link) in that order, n_z = 1 + 4 nq + 6 n_wrench
+ * + PEMO_COST_LINK_SIZE n_link:
    * hess is n_z * n_z doubles, column-major, zeroed by pemo; write the whole symmetric matrix.
    * *supplied = 0 says the cost has none after all (pemo then differentiates the gradient). */
   int (*running_hessian)(void* self, const pemo_cost_sample* sample, double* hess,
@@ -154,11 +185,18 @@ typedef struct pemo_cost_descriptor {
    * declares that it takes none. */
   uint32_t n_parameters;
   const pemo_cost_parameter* parameters;
+
+  /* ABI 2, links, appended (NULL: none): the points whose kinematics every sample carries.
+   * pemo computes them and does the chain rule from their derivatives to q, qd, qdd. */
+  int (*links)(void* self, uint32_t* count, const pemo_cost_link** links, char* err,
+               size_t err_len);
 } pemo_cost_descriptor;
 
 /* struct_size of ABI 1 descriptors: without, and with, the optional second derivatives. */
 #define PEMO_COST_DESCRIPTOR_V1_SIZE offsetof(pemo_cost_descriptor, running_hessian)
 #define PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE offsetof(pemo_cost_descriptor, n_parameters)
+/* struct_size of ABI 2 descriptors before the link kinematics. */
+#define PEMO_COST_DESCRIPTOR_V2_SIZE offsetof(pemo_cost_descriptor, links)
 
 typedef const pemo_cost_descriptor* (*pemo_cost_entry_fn)(void);
 

@@ -14,8 +14,9 @@
 /// @endcode
 ///
 /// Every sample quantity is an independent variable, so a gradient costs about n_z = 1 + 4 nq
-/// + 6 (wrench joints) times the value and a Hessian n_z² (docs/benchmarks.md has the ratio
-/// against hand-written derivatives).
+/// + 6 (wrench joints) + 24 (links) times the value and a Hessian n_z² (docs/benchmarks.md has
+/// the ratio against hand-written derivatives). Link kinematics (Cost::links()) are read with
+/// the same names as in a Sample, e.g. `s.linkAcceleration(0)`.
 #ifndef PEMO_TASKS_COST_AUTODIFF_HPP
 #define PEMO_TASKS_COST_AUTODIFF_HPP
 
@@ -30,20 +31,22 @@
 
 namespace pemo::sdk {
 
-/// A Sample in scalar type S: t [s], q, qd, qdd, tau (nq each), wrench columns (6 each), and
-/// the joint limits in force (plain numbers: they are constants of the problem).
+/// A Sample in scalar type S: t [s], q, qd, qdd, tau (nq each), wrench columns (6 each), the
+/// joint limits in force (plain numbers: they are constants of the problem) and the link
+/// columns (LinkParts names their parts).
 template <class S>
-struct SampleOf {
+struct SampleOf : LinkParts<SampleOf<S>> {
   using Vector = Eigen::Matrix<S, Eigen::Dynamic, 1>;
   S t;
   Vector q, qd, qdd, tau;
   Eigen::Matrix<S, 6, Eigen::Dynamic> wrenches;
   const Limits* limits = nullptr;
+  Eigen::Matrix<S, PEMO_COST_LINK_SIZE, Eigen::Dynamic> links;
 };
 
 namespace detail {
 
-// Loads the sample into x, every entry of z = (t, q, qd, qdd, tau, wrenches) made an
+// Loads the sample into x, every entry of z = (t, q, qd, qdd, tau, wrenches, links) made an
 // independent variable by seed(value, index).
 template <class S, class Seed>
 void loadSample(const Sample& s, SampleOf<S>& x, Seed&& seed) {
@@ -54,6 +57,7 @@ void loadSample(const Sample& s, SampleOf<S>& x, Seed&& seed) {
   x.qdd.resize(nq);
   x.tau.resize(nq);
   x.wrenches.resize(6, nw);
+  x.links.resize(PEMO_COST_LINK_SIZE, s.links.cols());
   int m = 0;
   x.t = seed(s.t, m++);
   for (auto [out, in] : {std::pair{&x.q, &s.q}, std::pair{&x.qd, &s.qd}, std::pair{&x.qdd, &s.qdd},
@@ -61,6 +65,8 @@ void loadSample(const Sample& s, SampleOf<S>& x, Seed&& seed) {
     for (Eigen::Index i = 0; i < nq; ++i) (*out)[i] = seed((*in)[i], m++);
   for (Eigen::Index k = 0; k < nw; ++k)
     for (int c = 0; c < 6; ++c) x.wrenches(c, k) = seed(s.wrenches(c, k), m++);
+  for (Eigen::Index k = 0; k < s.links.cols(); ++k)
+    for (int c = 0; c < PEMO_COST_LINK_SIZE; ++c) x.links(c, k) = seed(s.links(c, k), m++);
   x.limits = &s.limits;
 }
 
@@ -75,6 +81,8 @@ void storeGradient(const Eigen::MatrixBase<D>& d, Gradient& g) {
     for (Eigen::Index i = 0; i < nq; ++i) (*out)[i] = d[m++];
   for (Eigen::Index k = 0; k < g.wrenches.cols(); ++k)
     for (int c = 0; c < 6; ++c) g.wrenches(c, k) = d[m++];
+  for (Eigen::Index k = 0; k < g.links.cols(); ++k)
+    for (int c = 0; c < PEMO_COST_LINK_SIZE; ++c) g.links(c, k) = d[m++];
 }
 
 }  // namespace detail
@@ -85,7 +93,8 @@ void storeGradient(const Eigen::MatrixBase<D>& d, Gradient& g) {
 template <class Derived>
 class AutoDiffCost : public Cost {
  public:
-  /// Up to this many sample quantities (nq <= 15 without wrenches, 7 with 5 wrenches) the
+  /// Up to this many sample quantities (nq <= 15 without wrenches, 7 with 5 wrenches, 9 with
+  /// one link) the
   /// gradient's derivative vectors live on the stack: no allocation per operation.
   static constexpr int kInline = 64;
   using Inline = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kInline, 1>>;
@@ -119,7 +128,7 @@ class AutoDiffCost : public Cost {
   }
 
   static int size(const Sample& s) {
-    return static_cast<int>(1 + 4 * s.q.size() + 6 * s.wrenches.cols());
+    return static_cast<int>(1 + 4 * s.q.size() + s.wrenches.size() + s.links.size());
   }
 
   template <bool Running, class AD>

@@ -41,7 +41,8 @@ struct CostCheck {
 /// Checks `cost` at options.samples random samples of the problem of `model` and `spec`: t
 /// uniform in [0, t_f] (t_f fixed or its initial guess), q uniform within the position limits
 /// (start ± π where a limit is infinite), q̇ within ± the velocity limits, q̈ within ± 4 q̇_max /
-/// t_f, τ and the wrenches from the inverse dynamics there; the terminal cost at t = t_f. The
+/// t_f, τ, the wrenches and the link kinematics from the model there; the terminal cost at
+/// t = t_f. Link quantities are perturbed one entry at a time like the others. The
 /// plugin's Hessian is checked when it supplies one.
 /// @throws pemo::PluginError when the plugin fails at a sample.
 CostCheck checkCostDerivatives(const multibody::Model& model, const TaskSpec& spec,

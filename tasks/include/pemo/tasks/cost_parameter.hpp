@@ -44,6 +44,9 @@ std::vector<CostParameter> declaredParameters(const std::string& label,
 struct ParameterLocations {
   std::string section;
   std::vector<std::pair<std::string, std::string>> keys;
+
+  /// Where @p key is: its own location, else "<section>.<key>".
+  std::string at(const std::string& key) const;
 };
 
 /// Checks @p paramsJson (a JSON object) against @p declared and returns it with the defaults of

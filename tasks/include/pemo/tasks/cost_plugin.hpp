@@ -42,6 +42,10 @@ class CostLibrary {
   using HessianFunction = decltype(pemo_cost_descriptor::running_hessian);
   HessianFunction runningHessian() const { return runningHessian_; }
   HessianFunction terminalHessian() const { return terminalHessian_; }
+  /// The function returning the links whose kinematics the cost reads; null when it reads
+  /// none (a descriptor of an earlier layout, or a null pointer).
+  using LinksFunction = decltype(pemo_cost_descriptor::links);
+  LinksFunction links() const { return links_; }
   /// The ABI version the plugin was built for (1 or PEMO_COST_ABI_VERSION).
   uint32_t abiVersion() const { return descriptor_->abi_version; }
   /// True when the plugin declares its parameters (ABI 2); then parameters() lists them.
@@ -56,11 +60,14 @@ class CostLibrary {
   std::string name_, version_, fingerprint_;
   HessianFunction runningHessian_ = nullptr;
   HessianFunction terminalHessian_ = nullptr;
+  LinksFunction links_ = nullptr;
   bool declaresParameters_ = false;
   std::vector<CostParameter> parameters_;
 };
 
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+/// Column k: the kinematics of link request k, laid out as cost_abi.h's PEMO_COST_LINK_*.
+using LinkMatrix = Eigen::Matrix<double, PEMO_COST_LINK_SIZE, Eigen::Dynamic>;
 
 /// The quantities at one sample time, host-side storage (make it with
 /// CostInstance::makeSample(), then fill it in place).
@@ -69,6 +76,7 @@ struct CostSample {
   Eigen::VectorXd q, qd, qdd;  ///< nq, [rad | m], [../s], [../s^2]
   Eigen::VectorXd tau;         ///< nq, [N m | N]
   WrenchMatrix wrench;         ///< 6 x wrenchJoints().size(): column k = (f [N], m [N m])
+  LinkMatrix link;             ///< 24 x links().size() (pose, velocity, acceleration; SI)
 };
 
 /// Partial derivatives of L or Phi with respect to CostSample's entries, same shapes.
@@ -76,11 +84,19 @@ struct CostGradient {
   double t = 0.0;
   Eigen::VectorXd q, qd, qdd, tau;
   WrenchMatrix wrench;
+  LinkMatrix link;
 };
 
-/// The sample quantities as one vector z = (t, q, qd, qdd, tau, wrench columns), the order of
-/// the cost Hessian: entry m of @p sample (a reference, to perturb it in place) and of
-/// @p gradient, and n_z = 1 + 4 nq + 6 wrench columns.
+/// A point on a link whose kinematics the cost reads (cost_abi.h's pemo_cost_link).
+struct CostLinkRequest {
+  std::string name;                           ///< URDF link
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< [m], link frame
+  std::string key;  ///< the cost parameter that named it; empty when none did
+};
+
+/// The sample quantities as one vector z = (t, q, qd, qdd, tau, wrench columns, link columns),
+/// the order of the cost Hessian: entry m of @p sample (a reference, to perturb it in place)
+/// and of @p gradient, and n_z = 1 + 4 nq + 6 wrench columns + 24 link columns.
 double& sampleEntry(CostSample& sample, int m);
 double gradientEntry(const CostGradient& gradient, int m);
 int sampleDimension(const CostSample& sample);
@@ -92,10 +108,12 @@ class CostInstance {
   /// Creates the cost with parameters @p paramsJson (a JSON object text; empty = none), the
   /// defaults of a declaring plugin's absent parameters filled in.
   /// Throws pemo::PluginError with the plugin's own reason if create fails, or if it asks for
-  /// the wrench of a joint the model does not have.
+  /// the wrench of a joint the model does not have; pemo::InputError at the request's
+  /// parameter (located by @p where when given) if it asks for a link the model does not have.
   static std::unique_ptr<CostInstance> create(std::shared_ptr<const CostLibrary> library,
                                               const std::string& paramsJson,
-                                              const CostModelInfo& model);
+                                              const CostModelInfo& model,
+                                              const ParameterLocations* where = nullptr);
   ~CostInstance();
   CostInstance(const CostInstance&) = delete;
   CostInstance& operator=(const CostInstance&) = delete;
@@ -112,6 +130,8 @@ class CostInstance {
   const std::vector<std::string>& wrenchJoints() const { return wrenchJoints_; }
   /// Model indices of wrenchJoints().
   const std::vector<int>& wrenchJointIndices() const { return wrenchIndices_; }
+  /// Points whose kinematics the cost reads, in CostSample::link column order.
+  const std::vector<CostLinkRequest>& links() const { return links_; }
   bool hasTerminal() const { return hasTerminal_; }
   /// The joint limits every sample carries (the model info's, ±inf where it had none).
   const pemo_cost_limits& limits() const { return limits_; }
@@ -127,8 +147,7 @@ class CostInstance {
   /// Phi at the final sample (t = t_f), like running(). Zero (and a zero gradient) if
   /// !hasTerminal().
   double terminal(const CostSample& finalSample, CostGradient& grad);
-  /// ∂²L/∂z² (`running`) or ∂²Φ/∂z² into @p hess (n_z square, z = (t, q, qd, qdd, tau,
-  /// wrench), n_z = 1 + 4 nq + 6 wrench joints) when the plugin supplies them; false (and @p hess
+  /// ∂²L/∂z² (`running`) or ∂²Φ/∂z² into @p hess (n_z square, z as sampleEntry()) when the plugin supplies them; false (and @p hess
   /// untouched) when it does not. Throws like running(). Allocates nothing unless it throws.
   bool secondDerivatives(bool running, const CostSample& sample, Eigen::MatrixXd& hess);
 
@@ -141,12 +160,14 @@ class CostInstance {
   void checkSample(const CostSample& sample) const;
   pemo_cost_sample view(const CostSample& sample) const;
   void setLimits(const CostModelInfo& model);
+  void setLinks(const CostModelInfo& model, const ParameterLocations* where);
 
   std::shared_ptr<const CostLibrary> library_;
   void* object_;
   int nq_;
   std::vector<std::string> wrenchJoints_;
   std::vector<int> wrenchIndices_;
+  std::vector<CostLinkRequest> links_;
   bool hasTerminal_ = false;
   Eigen::VectorXd positionLower_, positionUpper_, velocity_, effort_;
   pemo_cost_limits limits_{};

@@ -41,123 +41,10 @@
 #include <vector>
 
 #include "pemo/tasks/cost_abi.h"
+#include "pemo/tasks/cost_sdk_links.hpp"
+#include "pemo/tasks/cost_sdk_params.hpp"
 
 namespace pemo::sdk {
-
-/// Thrown (inside the plugin) for a bad parameter or a request the model cannot satisfy;
-/// its message reaches the user as the reason create failed.
-class ParamError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// Read-only view of the cost parameters (a JSON object from the problem file).
-/// Getters without a fallback make the key required.
-class Params {
- public:
-  /// @param json JSON object text; an empty text or "null" means no parameters.
-  explicit Params(const char* json) {
-    const std::string text = json ? json : "";
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-      json_ = nlohmann::json::object();
-      return;
-    }
-    try {
-      json_ = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::exception& e) {
-      throw ParamError(std::string("parameters are not valid JSON: ") + e.what());
-    }
-    if (json_.is_null()) json_ = nlohmann::json::object();
-    if (!json_.is_object()) throw ParamError("parameters must be a mapping of names to values");
-  }
-
-  bool has(const std::string& key) const { return json_.contains(key); }
-  const nlohmann::json& json() const { return json_; }
-
-  double number(const std::string& key) const { return toNumber(key, required(key)); }
-  double number(const std::string& key, double fallback) const {
-    return has(key) ? toNumber(key, json_.at(key)) : fallback;
-  }
-
-  long integer(const std::string& key) const { return toInteger(key, required(key)); }
-  long integer(const std::string& key, long fallback) const {
-    return has(key) ? toInteger(key, json_.at(key)) : fallback;
-  }
-
-  bool boolean(const std::string& key, bool fallback) const {
-    if (!has(key)) return fallback;
-    const auto& v = json_.at(key);
-    if (!v.is_boolean()) throw ParamError("parameter '" + key + "': expected true or false");
-    return v.get<bool>();
-  }
-
-  std::string string(const std::string& key) const { return toString(key, required(key)); }
-  std::string string(const std::string& key, const std::string& fallback) const {
-    return has(key) ? toString(key, json_.at(key)) : fallback;
-  }
-
-  /// A list of numbers; @p size > 0 demands exactly that many.
-  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback,
-                              std::size_t size = 0) const {
-    if (!has(key)) return fallback;
-    const auto& v = json_.at(key);
-    if (!v.is_array()) throw ParamError("parameter '" + key + "': expected a list of numbers");
-    if (size > 0 && v.size() != size)
-      throw ParamError("parameter '" + key + "': expected " + std::to_string(size) +
-                       " numbers, got " + std::to_string(v.size()));
-    std::vector<double> out;
-    out.reserve(v.size());
-    for (const auto& e : v) out.push_back(toNumber(key, e));
-    return out;
-  }
-
-  std::vector<std::string> strings(const std::string& key,
-                                   const std::vector<std::string>& fallback) const {
-    if (!has(key)) return fallback;
-    const auto& v = json_.at(key);
-    if (!v.is_array()) throw ParamError("parameter '" + key + "': expected a list of strings");
-    std::vector<std::string> out;
-    for (const auto& e : v) out.push_back(toString(key, e));
-    return out;
-  }
-
-  /// Throws ParamError naming the first key not in @p known, so typos in a problem file are
-  /// reported instead of silently falling back to a default.
-  void rejectUnknown(std::initializer_list<const char*> known) const { rejectUnknownIn(known); }
-  /// rejectUnknown() for any range of names (const char*).
-  template <class Names>
-  void rejectUnknownIn(const Names& known) const {
-    for (const auto& item : json_.items()) {
-      bool found = false;
-      for (const char* k : known) found = found || item.key() == k;
-      if (found) continue;
-      std::string list;
-      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      throw ParamError("unknown parameter '" + item.key() +
-                       "' (known: " + (list.empty() ? std::string("none") : list) + ")");
-    }
-  }
-
- private:
-  const nlohmann::json& required(const std::string& key) const {
-    if (!has(key)) throw ParamError("missing parameter '" + key + "'");
-    return json_.at(key);
-  }
-  static double toNumber(const std::string& key, const nlohmann::json& v) {
-    if (!v.is_number()) throw ParamError("parameter '" + key + "': expected a number");
-    return v.get<double>();
-  }
-  static long toInteger(const std::string& key, const nlohmann::json& v) {
-    if (!v.is_number_integer()) throw ParamError("parameter '" + key + "': expected an integer");
-    return v.get<long>();
-  }
-  static std::string toString(const std::string& key, const nlohmann::json& v) {
-    if (!v.is_string()) throw ParamError("parameter '" + key + "': expected a string");
-    return v.get<std::string>();
-  }
-
-  nlohmann::json json_;
-};
 
 /// The model as a cost sees it (copied at create; owned by the cost's side of the ABI).
 class ModelInfo {
@@ -172,6 +59,7 @@ class ModelInfo {
       rotations_.push_back(r);
       fixed_.push_back(info.joint_frame_fixed[j] != 0);
     }
+    for (uint32_t l = 0; l < info.n_links; ++l) links_.emplace_back(info.link_names[l]);
   }
 
   int nq() const { return static_cast<int>(names_.size()); }
@@ -190,12 +78,15 @@ class ModelInfo {
   const Eigen::Matrix3d& jointRotation(int j) const { return rotations_.at(j); }
   /// True if joint @p j's pre-motion frame does not move (its parent is the fixed root).
   bool jointFrameFixed(int j) const { return fixed_.at(j); }
+  /// The model's links, whose kinematics a cost may ask for (Cost::links()).
+  const std::vector<std::string>& linkNames() const { return links_; }
 
  private:
   std::vector<std::string> names_;
   Eigen::Vector3d gravity_;
   std::vector<Eigen::Matrix3d> rotations_;
   std::vector<bool> fixed_;
+  std::vector<std::string> links_;
 };
 
 /// A declared parameter: name, type (PEMO_COST_PARAM_*), default as JSON text (nullptr:
@@ -223,14 +114,17 @@ struct Limits {
 };
 
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using LinkMatrix = Eigen::Matrix<double, PEMO_COST_LINK_SIZE, Eigen::Dynamic>;
 
 /// One sample: t [s]; q, qd, qdd, tau (nq each, SI); wrenches column k = W (f [N], m [N m])
-/// of wrenchJoints()[k] in that joint's pre-motion frame; the joint limits in force.
-struct Sample {
+/// of wrenchJoints()[k] in that joint's pre-motion frame; the joint limits in force; links
+/// column k the kinematics of links()[k] (named by LinkParts).
+struct Sample : LinkParts<Sample> {
   double t;
   Eigen::Map<const Eigen::VectorXd> q, qd, qdd, tau;
   Eigen::Map<const WrenchMatrix> wrenches;
   Limits limits;
+  Eigen::Map<const LinkMatrix> links;
 
   explicit Sample(const pemo_cost_sample& s)
       : t(s.t),
@@ -239,34 +133,42 @@ struct Sample {
         qdd(s.qdd, s.nq),
         tau(s.tau, s.nq),
         wrenches(s.wrench, 6, s.n_wrench),
-        limits(s.limits, s.nq) {}
+        limits(s.limits, s.nq),
+        links(s.link, PEMO_COST_LINK_SIZE, s.n_link) {}
 };
 
 /// Partial derivatives of the value with respect to the Sample's entries, same shapes;
 /// all zero on entry, so a cost writes only what it depends on.
-struct Gradient {
+struct Gradient : LinkParts<Gradient> {
   double& t;
   Eigen::Map<Eigen::VectorXd> q, qd, qdd, tau;
   Eigen::Map<WrenchMatrix> wrenches;
+  Eigen::Map<LinkMatrix> links;
 
-  Gradient(pemo_cost_sample_grad& g, uint32_t nq, uint32_t nw)
+  Gradient(pemo_cost_sample_grad& g, uint32_t nq, uint32_t nw, uint32_t nl)
       : t(g.t),
         q(g.q, nq),
         qd(g.qd, nq),
         qdd(g.qdd, nq),
         tau(g.tau, nq),
-        wrenches(g.wrench, 6, nw) {}
+        wrenches(g.wrench, 6, nw),
+        links(g.link, PEMO_COST_LINK_SIZE, nl) {}
 };
 
 /// Second derivatives of the value with respect to the Sample's entries z = (t, q, qd, qdd,
-/// tau, wrenches column by column), all zero on entry; a cost writes the whole symmetric
-/// matrix, using the index helpers.
+/// tau, wrenches column by column, links column by column), all zero on entry; a cost writes
+/// the whole symmetric matrix, using the index helpers.
 struct Hessian {
-  Eigen::Map<Eigen::MatrixXd> matrix;  ///< n_z x n_z, n_z = 1 + 4 nq + 6 n_wrench
-  int nq;
+  Eigen::Map<Eigen::MatrixXd> matrix;  ///< n_z x n_z, n_z = 1 + 4 nq + 6 n_wrench + 24 n_link
+  int nq, nw;
 
-  Hessian(double* data, uint32_t nq_, uint32_t nw)
-      : matrix(data, 1 + 4 * nq_ + 6 * nw, 1 + 4 * nq_ + 6 * nw), nq(static_cast<int>(nq_)) {}
+  Hessian(double* data, uint32_t nq_, uint32_t nw_, uint32_t nl)
+      : matrix(data, size(nq_, nw_, nl), size(nq_, nw_, nl)),
+        nq(static_cast<int>(nq_)),
+        nw(static_cast<int>(nw_)) {}
+  static int size(uint32_t nq, uint32_t nw, uint32_t nl) {
+    return static_cast<int>(1 + 4 * nq + 6 * nw + PEMO_COST_LINK_SIZE * nl);
+  }
   static int t() { return 0; }
   int q(int i) const { return 1 + i; }
   int qd(int i) const { return 1 + nq + i; }
@@ -274,6 +176,8 @@ struct Hessian {
   int tau(int i) const { return 1 + 3 * nq + i; }
   /// Component c (0..5) of the wrench column k.
   int wrench(int k, int c) const { return 1 + 4 * nq + 6 * k + c; }
+  /// Entry c (PEMO_COST_LINK_* + 0..2) of the link column k.
+  int link(int k, int c) const { return 1 + 4 * nq + 6 * nw + PEMO_COST_LINK_SIZE * k + c; }
 };
 
 /// A cost J = Phi(final sample) + integral L(sample) dt. A derived class must have a
@@ -283,6 +187,8 @@ class Cost {
   virtual ~Cost() = default;
   /// Joints whose wrenches running/terminal read, in the order of Sample::wrenches' columns.
   virtual std::vector<std::string> wrenchJoints() const { return {}; }
+  /// Points whose kinematics running/terminal read, in the order of Sample::links' columns.
+  virtual std::vector<LinkRequest> links() const { return {}; }
   /// L at a sample; writes dL/d(entries) into @p grad.
   virtual double running(const Sample& sample, Gradient& grad) const = 0;
   virtual bool hasTerminal() const { return false; }
@@ -326,6 +232,8 @@ struct Instance {
   uint32_t nq = 0;
   std::vector<std::string> wrenchNames;
   std::vector<const char*> wrenchNamePtrs;
+  std::vector<LinkRequest> links;
+  std::vector<pemo_cost_link> linkRecords;
 };
 
 inline void checkSample(const Instance& in, const pemo_cost_sample* s) {
@@ -337,6 +245,9 @@ inline void checkSample(const Instance& in, const pemo_cost_sample* s) {
     throw std::invalid_argument("sample has " + std::to_string(s->n_wrench) +
                                 " wrenches, cost asked for " +
                                 std::to_string(in.wrenchNames.size()));
+  if (s->n_link != in.links.size())
+    throw std::invalid_argument("sample has " + std::to_string(s->n_link) +
+                                " links, cost asked for " + std::to_string(in.links.size()));
 }
 
 // The class's `parameters` array, if it declares one.
@@ -381,6 +292,10 @@ struct Adapter {
       in->nq = model->nq;
       in->wrenchNames = in->cost->wrenchJoints();
       for (const auto& n : in->wrenchNames) in->wrenchNamePtrs.push_back(n.c_str());
+      in->links = in->cost->links();
+      for (const auto& l : in->links)
+        in->linkRecords.push_back(
+            {l.name.c_str(), {l.offset.x(), l.offset.y(), l.offset.z()}, l.key.c_str()});
       *out = in.release();
     });
   }
@@ -393,12 +308,20 @@ struct Adapter {
       *names = in.wrenchNamePtrs.data();
     });
   }
+  static int links(void* self, uint32_t* count, const pemo_cost_link** out, char* err,
+                   std::size_t len) noexcept {
+    return guarded(err, len, [&] {
+      const auto& in = *static_cast<Instance*>(self);
+      *count = static_cast<uint32_t>(in.linkRecords.size());
+      *out = in.linkRecords.data();
+    });
+  }
   static int running(void* self, const pemo_cost_sample* s, double* value, pemo_cost_sample_grad* g,
                      char* err, std::size_t len) noexcept {
     return guarded(err, len, [&] {
       const auto& in = *static_cast<Instance*>(self);
       checkSample(in, s);
-      Gradient grad(*g, in.nq, s->n_wrench);
+      Gradient grad(*g, in.nq, s->n_wrench, s->n_link);
       *value = in.cost->running(Sample(*s), grad);
     });
   }
@@ -411,7 +334,7 @@ struct Adapter {
     return guarded(err, len, [&] {
       const auto& in = *static_cast<Instance*>(self);
       checkSample(in, s);
-      Gradient grad(*g, in.nq, s->n_wrench);
+      Gradient grad(*g, in.nq, s->n_wrench, s->n_link);
       *value = in.cost->terminal(Sample(*s), grad);
     });
   }
@@ -420,7 +343,7 @@ struct Adapter {
     return guarded(err, len, [&] {
       const auto& in = *static_cast<Instance*>(self);
       checkSample(in, s);
-      Hessian hess(h, in.nq, s->n_wrench);
+      Hessian hess(h, in.nq, s->n_wrench, s->n_link);
       *supplied = in.cost->runningHessian(Sample(*s), hess) ? 1 : 0;
     });
   }
@@ -429,7 +352,7 @@ struct Adapter {
     return guarded(err, len, [&] {
       const auto& in = *static_cast<Instance*>(self);
       checkSample(in, s);
-      Hessian hess(h, in.nq, s->n_wrench);
+      Hessian hess(h, in.nq, s->n_wrench, s->n_link);
       *supplied = in.cost->terminalHessian(Sample(*s), hess) ? 1 : 0;
     });
   }
@@ -459,7 +382,8 @@ struct Adapter {
         &PemoCostAdapter_::runningHessian,                                               \
         &PemoCostAdapter_::terminalHessian,                                              \
         ::pemo::sdk::detail::DeclaredParameters<ClassName>::count,                       \
-        ::pemo::sdk::detail::DeclaredParameters<ClassName>::table()};                    \
+        ::pemo::sdk::detail::DeclaredParameters<ClassName>::table(),                     \
+        &PemoCostAdapter_::links};                                                       \
     return &descriptor;                                                                  \
   }
 
