@@ -11,7 +11,15 @@ pemo_add_cost_plugin(test_abi_v1 SOURCES abi_v1/v1_cost.cpp OUTPUT_DIRECTORY ${b
 # ABI 1 with the second derivatives appended: the SDK's layout before ABI 2.
 pemo_add_cost_plugin(test_abi_v1_hessian SOURCES abi_v1/v1_hessian_cost.cpp
                      OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
-list(APPEND bad_targets pemo_cost_test_abi_v1 pemo_cost_test_abi_v1_hessian)
+# ABI 2 before the link kinematics were appended, built against that header.
+pemo_add_cost_plugin(test_abi_v2 SOURCES abi_v2/v2_cost.cpp OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+list(APPEND bad_targets pemo_cost_test_abi_v1 pemo_cost_test_abi_v1_hessian pemo_cost_test_abi_v2)
+# The tool-point acceleration example again, with automatic derivatives (and optionally none of
+# the second ones).
+pemo_add_cost_plugin(test_tool_acceleration_autodiff
+                     SOURCES tool_acceleration/tool_acceleration_autodiff.cpp
+                     OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
+list(APPEND bad_targets pemo_cost_test_tool_acceleration_autodiff)
 # Normalized effort and power with hand-written derivatives, beside the example's automatic ones.
 pemo_add_cost_plugin(test_effort_power_hand SOURCES effort_power/effort_power_hand.cpp
                      OUTPUT_DIRECTORY ${bad_dir} NO_INSTALL)
@@ -57,11 +65,14 @@ endif()
 # tests/consumer/ comes later in tests/CMakeLists.txt, so its prefix variable is not set yet;
 # the fixture itself is resolved by ctest at run time.
 if(EXISTS "${PROJECT_SOURCE_DIR}/tests/consumer/CMakeLists.txt")
-  foreach(example min_effort effort_power)
+  # The hand cost asks for the kinematics of a point on the arm's forearm.
+  set(tool_acceleration_parameters "-DPARAMETERS={link: forearm, offset: [0, 0, -0.3]}")
+  foreach(example min_effort effort_power tool_acceleration)
     add_test(NAME plugins.example_build_${example}
              COMMAND ${CMAKE_COMMAND}
                      -DPREFIX=${PROJECT_BINARY_DIR}/test-install
                      -DNAME=${example}
+                     ${${example}_parameters}
                      -DSOURCE=${PROJECT_SOURCE_DIR}/examples/plugins/${example}
                      -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/${example}-build
                      -DGENERATOR=${CMAKE_GENERATOR}

@@ -1,7 +1,7 @@
 # cmake -P script: build the example plugin NAME in SOURCE as a user would, against the pemo
 # installed in PREFIX, with no build type given (pemo_add_cost_plugin must optimize anyway),
 # install it into BINARY/prefix, and with the installed pemo list it, check its derivatives
-# and solve a problem with it.
+# and solve a problem with it (cost parameters PARAMETERS, a YAML flow mapping, if given).
 file(REMOVE_RECURSE "${BINARY}")
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${BINARY} -G ${GENERATOR}
                         -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
@@ -47,11 +47,14 @@ message(STATUS "${NAME} built and installed: ${plugin}")
 # the new cost, by path, with the installed pemo and the installed example arm. With Ipopt:
 # SLSQP stalls at stationarity 1e-6 on min_effort (not_optimal after its restarts), a finding
 # of pemo's optimality check.
+if(DEFINED PARAMETERS)
+  set(COST_PARAMETERS ", parameters: ${PARAMETERS}")
+endif()
 file(WRITE "${BINARY}/${NAME}.yaml" "model: {urdf: ${arm}}
 trajectory: {samples: 40, final_time: 2.0}
 start: {shoulder_flexion: -pi/4, shoulder_abduction: 0, elbow: 0}
 goal: {shoulder_flexion: pi/4, shoulder_abduction: 0, elbow: pi/4}
-cost: {plugin: ${plugin}}
+cost: {plugin: ${plugin}${COST_PARAMETERS}}
 solver: {backend: ipopt}
 ")
 execute_process(COMMAND ${pemo} plugins check ${plugin} --problem ${BINARY}/${NAME}.yaml

@@ -1,4 +1,7 @@
 /*
+ * ABI 2 of cost_abi.h before the link kinematics were appended, kept verbatim so a test builds
+ * a plugin against it: such plugins must keep loading.
+ *
  * The binary interface between pemo and a cost plugin.
  *
  * Plain C on purpose: a plugin may be built by another compiler or standard library than pemo,
@@ -23,8 +26,8 @@
  * PEMO_COST_DESCRIPTOR_V1_HESSIAN_SIZE bytes): every struct only grew at its end, so what an
  * ABI 1 plugin reads and writes is where it always was.
  */
-#ifndef PEMO_TASKS_COST_ABI_H
-#define PEMO_TASKS_COST_ABI_H
+#ifndef PEMO_TEST_COST_ABI_V2_H
+#define PEMO_TEST_COST_ABI_V2_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -190,4 +193,4 @@ PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(void);
   "; cxx11abi=" PEMO_COST_CXX11_ABI \
   "; ptr=" PEMO_COST_STR(__SIZEOF_POINTER__) "; abi=" PEMO_COST_STR(PEMO_COST_ABI_VERSION)
 
-#endif /* PEMO_TASKS_COST_ABI_H */
+#endif /* PEMO_TEST_COST_ABI_V2_H */
