@@ -21,9 +21,12 @@ pemo_add_task_test(test_tasks_hessian)
 pemo_add_task_test(test_tasks_exact_hessian SOURCES ${PROJECT_SOURCE_DIR}/tests/multibody/mb_random_model.cpp)
 target_include_directories(test_tasks_exact_hessian PRIVATE ${PROJECT_SOURCE_DIR}/tests/multibody)
 # A plugin without second derivatives (tests/plugins/abi_v1): the differences fallback.
+# And a link cost with automatic derivatives, with and without its second ones.
 target_compile_definitions(test_tasks_exact_hessian
-                           PRIVATE PEMO_TEST_V1_PLUGIN="$<TARGET_FILE:pemo_cost_test_abi_v1>")
-add_dependencies(test_tasks_exact_hessian pemo_cost_test_abi_v1)
+  PRIVATE PEMO_TEST_V1_PLUGIN="$<TARGET_FILE:pemo_cost_test_abi_v1>"
+          PEMO_TEST_TOOL_AUTODIFF_PLUGIN="$<TARGET_FILE:pemo_cost_test_tool_acceleration_autodiff>")
+add_dependencies(test_tasks_exact_hessian pemo_cost_test_abi_v1
+                 pemo_cost_test_tool_acceleration_autodiff)
 pemo_add_task_test(test_tasks_warm_start)
 pemo_add_task_test(test_tasks_multi_start)
 pemo_add_task_test(test_tasks_paper_arm)

@@ -100,6 +100,18 @@ std::vector<Case> cases() {
   const std::string v1 = std::string("cost.plugin=") + PEMO_TEST_V1_PLUGIN;
   all.push_back({"humanoid_arm/joint_load.yaml", {v1}, false, "v1_cost"});
   all.push_back({"humanoid_arm/joint_load.yaml", {v1, kFreeTime}, true, "v1_cost_free_refined"});
+  // Link kinematics in the cost: the plugin's Hessian in them (the example's hand-written one,
+  // the automatic one) or its gradient differenced, plus the kinematics' own curvature.
+  const std::string tool = "robots/ur5_tool_acceleration.yaml";
+  const std::string autodiff = std::string("cost.plugin=") + PEMO_TEST_TOOL_AUTODIFF_PLUGIN;
+  all.push_back({tool, {"trajectory.samples=30"}, false, "ur5_tool_acceleration"});
+  all.push_back(
+      {tool, {kFreeTime, "trajectory.samples=30"}, true, "ur5_tool_acceleration_free_refined"});
+  all.push_back({tool, {autodiff, "trajectory.samples=30"}, false, "ur5_tool_autodiff"});
+  all.push_back({tool,
+                 {autodiff, "cost.parameters.hessian=false", kFreeTime, "trajectory.samples=30"},
+                 true,
+                 "ur5_tool_without_plugin_hessian_free_refined"});
   for (const std::string robot : {"ur5", "panda", "talos_arm", "romeo_arm"}) {
     all.push_back({"robots/" + robot + "_time_optimal.yaml", {}, false, robot + "_time_optimal"});
     all.push_back({"robots/" + robot + "_joint_load.yaml", {}, false, robot + "_joint_load"});
