@@ -2,10 +2,13 @@
 // plugin with its reason, and exits 0; `pemo plugins check` and `solver.derivatives: check`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 
+#include "pemo/core/atomic_file.hpp"
 #include "run_command.hpp"
 
 namespace {
@@ -124,16 +127,57 @@ TEST(PluginCli, MisspelledParameterIsInvalidInput) {
       << r.err;
 }
 
-// ABI 1 plugins, of both layouts, still load and solve, with Ipopt's exact Hessian: from the
-// plugin's own second derivatives or, without them, from differences of its gradient.
-TEST(PluginCli, AbiOnePluginsStillSolve) {
-  for (const char* plugin : {"test_abi_v1", "test_abi_v1_hessian"}) {
+// ABI 1 plugins, of both layouts, and ABI 2 ones from before the link kinematics still load
+// and solve, with Ipopt's exact Hessian: from the plugin's own second derivatives or, without
+// them, from differences of its gradient.
+TEST(PluginCli, EarlierLayoutsStillSolve) {
+  for (const char* plugin : {"test_abi_v1", "test_abi_v1_hessian", "test_abi_v2"}) {
     const auto r =
         runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "solve", kPaperProblem, "--solver",
                  "ipopt", "--out", ::testing::TempDir() + "/" + plugin, "--set",
-                 std::string("cost.plugin=") + plugin, "trajectory.samples=30"});
+                 std::string("cost.plugin=") + plugin, "cost.parameters={}",
+                 "trajectory.samples=30"});
     EXPECT_EQ(r.exitStatus, 0) << plugin << "\n" << r.out << r.err;
   }
+}
+
+const std::string kToolProblem =
+    std::string(PEMO_SOURCE_DIR) + "/examples/robots/ur5_tool_acceleration.yaml";
+
+// The link-kinematics costs: the shipped example and its automatic-derivative twin pass the
+// check, their derivatives in the link quantities included.
+TEST(PluginCli, CheckPassesTheLinkCosts) {
+  for (const char* name : {"tool_acceleration", "test_tool_acceleration_autodiff"}) {
+    const auto r = runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "plugins", "check", name,
+                            "--problem", kToolProblem, "--set",
+                            "cost.parameters={link: tool0, offset: [0, 0.02, 0.1]}"});
+    EXPECT_EQ(r.exitStatus, 0) << name << "\n" << r.out << r.err;
+    EXPECT_EQ(r.out.find("MISMATCH"), std::string::npos) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("dL/dlink +[0-9.e+-]+ .* ok"))) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("d2L/dlink dz +[0-9.e+-]+ .* ok"))) << r.out;
+  }
+}
+
+// A link the model does not have is the problem file's error, at the parameter that named it.
+TEST(PluginCli, UnknownLinkIsInvalidInputAtItsParameter) {
+  const std::string file = ::testing::TempDir() + "/unknown_link.yaml";
+  std::string text = pemo::readTextFile(kToolProblem);
+  const std::string key = "    link: tool0\n";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "    link: tool9\n");
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  // The file lives elsewhere now: its URDF by absolute path.
+  const std::string urdf = "../../tests/data/robots/ur5_robot.urdf";
+  text.replace(text.find(urdf), urdf.size(),
+               std::string(PEMO_SOURCE_DIR) + "/tests/data/robots/ur5_robot.urdf");
+  std::ofstream(file) << text;
+  const auto r = runPemo({"solve", file, "--out", ::testing::TempDir() + "/unknown_link"});
+  EXPECT_EQ(r.exitStatus, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(file + ":" + std::to_string(line) +
+                       ": cost.parameters.link: unknown link 'tool9' (links: "),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace
