@@ -42,3 +42,6 @@ endif()
 # The pieces of the NLP are internal to the tasks module (tasks/src/nlp/).
 pemo_add_task_test(test_tasks_nlp_pieces)
 target_include_directories(test_tasks_nlp_pieces PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
+pemo_add_task_test(test_tasks_cost_links)
+target_include_directories(test_tasks_cost_links PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src
+                                                         ${PROJECT_SOURCE_DIR}/tests/support)
