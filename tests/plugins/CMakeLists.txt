@@ -41,6 +41,7 @@ add_dependencies(test_plugin_loader ${bad_targets} pemo_cost_plugins)
 
 pemo_add_gtest(test_plugin_costs SOURCES test_plugin_costs.cpp test_plugin_model_info.cpp
                test_plugin_check.cpp test_plugin_parameters.cpp test_plugin_autodiff.cpp
+               test_plugin_links.cpp
                LIBS pemo::tasks pemo::multibody)
 target_compile_definitions(test_plugin_costs PRIVATE ${plugin_defs})
 add_dependencies(test_plugin_costs pemo_cost_plugins ${bad_targets})
