@@ -79,9 +79,8 @@ void CostLinks::differentiate(const Eigen::Ref<const Eigen::VectorXd>& q,
                               const Eigen::Ref<const Eigen::VectorXd>& qdd, LinkMatrix& out,
                               Eigen::Ref<Eigen::MatrixXd> jacobian) {
   for (int k = 0; k < size(); ++k) {
-    multibody::computeFrameKinematicsDerivatives(model_, data_,
-                                                 frames_[static_cast<std::size_t>(k)], q, qd,
-                                                 qdd, kin_);
+    multibody::computeFrameKinematicsDerivatives(
+        model_, data_, frames_[static_cast<std::size_t>(k)], q, qd, qdd, kin_);
     store(k, out);
     storeJacobian(jacobian.middleRows(kRows * k, kRows));
   }

@@ -57,9 +57,9 @@ class CostLinks {
   std::vector<multibody::BodyFrame> frames_;
   multibody::Data data_;
   multibody::FrameKinematics kin_;
-  Eigen::VectorXd y_;             ///< (q, q̇, q̈), perturbed in place
-  Eigen::MatrixXd block_;         ///< 24 x 3 nq, one link's Jacobian
-  Eigen::VectorXd row_, plus_;    ///< weightedJacobian()'s result, and the one at +h
+  Eigen::VectorXd y_;           ///< (q, q̇, q̈), perturbed in place
+  Eigen::MatrixXd block_;       ///< 24 x 3 nq, one link's Jacobian
+  Eigen::VectorXd row_, plus_;  ///< weightedJacobian()'s result, and the one at +h
 };
 
 }  // namespace pemo::tasks::detail

@@ -132,19 +132,19 @@ void CostInstance::setLinks(const CostModelInfo& model, const ParameterLocations
   if (count > 0 && !requests) throw PluginError(library_->label() + ": links returned no list");
   for (uint32_t k = 0; k < count; ++k) {
     const pemo_cost_link& r = requests[k];
-    CostLinkRequest link{r.name ? r.name : "", {r.offset[0], r.offset[1], r.offset[2]},
-                         r.key ? r.key : ""};
+    CostLinkRequest link{
+        r.name ? r.name : "", {r.offset[0], r.offset[1], r.offset[2]}, r.key ? r.key : ""};
     if (!link.offset.allFinite())
       throw PluginError(library_->label() + ": link '" + link.name + "' has a non-finite offset");
     if (std::find(model.linkNames.begin(), model.linkNames.end(), link.name) ==
         model.linkNames.end()) {
       const std::string at = link.key.empty() ? library_->label() + ": links"
-                             : where      ? where->at(link.key)
-                                          : "cost.parameters." + link.key;
+                             : where          ? where->at(link.key)
+                                              : "cost.parameters." + link.key;
       std::string known;
       for (const auto& name : model.linkNames) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(at + ": unknown link '" + link.name + "' (links: " +
-                       (known.empty() ? "none" : known) + ")");
+      throw InputError(at + ": unknown link '" + link.name +
+                       "' (links: " + (known.empty() ? "none" : known) + ")");
     }
     links_.push_back(std::move(link));
   }

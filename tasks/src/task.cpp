@@ -37,9 +37,9 @@ Task loadParsedTask(ParsedProblem&& parsed, const std::string& path, PluginSearc
         checkCostParameters(library->name(), library->parameters(), task.spec.cost.parametersJson,
                             task.spec.cost.where);
   try {
-    task.cost = CostInstance::create(library, task.spec.cost.parametersJson,
-                                     costModelInfo(task.model, &task.spec.limits),
-                                     &task.spec.cost.where);
+    task.cost =
+        CostInstance::create(library, task.spec.cost.parametersJson,
+                             costModelInfo(task.model, &task.spec.limits), &task.spec.cost.where);
   } catch (const PluginError& e) {
     throw PluginError(path + ": cost.plugin: " + e.what());
   }

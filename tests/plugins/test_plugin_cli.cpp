@@ -132,11 +132,10 @@ TEST(PluginCli, MisspelledParameterIsInvalidInput) {
 // them, from differences of its gradient.
 TEST(PluginCli, EarlierLayoutsStillSolve) {
   for (const char* plugin : {"test_abi_v1", "test_abi_v1_hessian", "test_abi_v2"}) {
-    const auto r =
-        runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "solve", kPaperProblem, "--solver",
-                 "ipopt", "--out", ::testing::TempDir() + "/" + plugin, "--set",
-                 std::string("cost.plugin=") + plugin, "cost.parameters={}",
-                 "trajectory.samples=30"});
+    const auto r = runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "solve", kPaperProblem,
+                            "--solver", "ipopt", "--out", ::testing::TempDir() + "/" + plugin,
+                            "--set", std::string("cost.plugin=") + plugin, "cost.parameters={}",
+                            "trajectory.samples=30"});
     EXPECT_EQ(r.exitStatus, 0) << plugin << "\n" << r.out << r.err;
   }
 }
@@ -148,9 +147,9 @@ const std::string kToolProblem =
 // check, their derivatives in the link quantities included.
 TEST(PluginCli, CheckPassesTheLinkCosts) {
   for (const char* name : {"tool_acceleration", "test_tool_acceleration_autodiff"}) {
-    const auto r = runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "plugins", "check", name,
-                            "--problem", kToolProblem, "--set",
-                            "cost.parameters={link: tool0, offset: [0, 0.02, 0.1]}"});
+    const auto r =
+        runPemo({"--plugin-path", PEMO_TEST_BAD_PLUGIN_DIR, "plugins", "check", name, "--problem",
+                 kToolProblem, "--set", "cost.parameters={link: tool0, offset: [0, 0.02, 0.1]}"});
     EXPECT_EQ(r.exitStatus, 0) << name << "\n" << r.out << r.err;
     EXPECT_EQ(r.out.find("MISMATCH"), std::string::npos) << r.out;
     EXPECT_TRUE(std::regex_search(r.out, std::regex("dL/dlink +[0-9.e+-]+ .* ok"))) << r.out;

@@ -32,8 +32,8 @@ double relative(double a, double b) {
 }
 
 TEST(LinkCost, AbiTwoWithoutLinksLoadsAndEvaluates) {
-  const auto library = CostLibrary::load(std::string(PEMO_TEST_BAD_PLUGIN_DIR) +
-                                         "/pemo_cost_test_abi_v2.so");
+  const auto library =
+      CostLibrary::load(std::string(PEMO_TEST_BAD_PLUGIN_DIR) + "/pemo_cost_test_abi_v2.so");
   EXPECT_EQ(library->abiVersion(), 2u);
   EXPECT_EQ(library->descriptor().struct_size, PEMO_COST_DESCRIPTOR_V2_SIZE);
   EXPECT_EQ(library->links(), nullptr);
@@ -110,8 +110,8 @@ TEST(LinkCost, SolvesCertifiedWithBothBackends) {
     more.push_back(std::string("solver.backend=") + backend);
     auto task = toolTask(kHand, more);
     const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
-    ASSERT_TRUE(result.success(task.spec.verify.tolerance)) << backend << ": "
-                                                            << result.solve.message;
+    ASSERT_TRUE(result.success(task.spec.verify.tolerance))
+        << backend << ": " << result.solve.message;
     if (std::string(backend) == "ipopt") ipopt = result.cost;
   }
   // (The backends stop at different certified local optima here, 0.1 % apart: the cost is not

@@ -1,5 +1,6 @@
 // One evaluation of the whole trajectory problem runs the dynamics, their derivatives and the
-// cost plugin at every sample: none of it may touch the heap (counted by tests/support).
+// cost plugin (and the link kinematics it reads) at every sample: none of it may touch the heap
+// (counted by tests/support).
 
 #include <gtest/gtest.h>
 
@@ -13,8 +14,9 @@ namespace {
 
 TEST(TasksAllocation, EvaluationsDoNotAllocate) {
   for (const char* hessian : {"solver.hessian=partitioned_sr1", "solver.hessian=exact"})
-    for (const char* problem : {"humanoid_arm/joint_load.yaml", "humanoid_arm/time_optimal.yaml",
-                                "robots/panda_joint_load.yaml"}) {
+    for (const char* problem :
+         {"humanoid_arm/joint_load.yaml", "humanoid_arm/time_optimal.yaml",
+          "robots/panda_joint_load.yaml", "robots/ur5_tool_acceleration.yaml"}) {
       SCOPED_TRACE(std::string(problem) + " " + hessian);
       auto task = pemo::test::exampleTask(problem, {hessian});
       pemo::tasks::PointToPointProblem nlp(task.model, task.spec, *task.cost);

@@ -79,8 +79,8 @@ TEST(CostLinks, ArePoseVelocityAndAccelerationOfTheToolPoint) {
   pemo::multibody::Data data(model);
   pemo::multibody::computeForwardKinematics(model, data, s.q);
   const auto& frame = model.linkFrame("wrist_2_link");
-  const Eigen::Isometry3d link = data.framePose[static_cast<std::size_t>(frame.body)] *
-                                 frame.placement;
+  const Eigen::Isometry3d link =
+      data.framePose[static_cast<std::size_t>(frame.body)] * frame.placement;
   EXPECT_LE((at.col(0).segment<3>(PEMO_COST_LINK_POSITION) - link * kOffset).norm(), 1e-12);
   EXPECT_LE((rotation(at) - link.linear()).norm(), 1e-12);
 
@@ -95,9 +95,9 @@ TEST(CostLinks, ArePoseVelocityAndAccelerationOfTheToolPoint) {
                 .norm(),
             tol);
   const Eigen::Matrix3d rdot = (rotation(plus) - rotation(minus)) / (2 * h);
-  EXPECT_LE((part(at, PEMO_COST_LINK_ANGULAR_VELOCITY) - unskew(rdot * rotation(at).transpose()))
-                .norm(),
-            tol);
+  EXPECT_LE(
+      (part(at, PEMO_COST_LINK_ANGULAR_VELOCITY) - unskew(rdot * rotation(at).transpose())).norm(),
+      tol);
   EXPECT_LE((part(at, PEMO_COST_LINK_ANGULAR_ACCELERATION) -
              (part(plus, PEMO_COST_LINK_ANGULAR_VELOCITY) -
               part(minus, PEMO_COST_LINK_ANGULAR_VELOCITY)) /

@@ -94,8 +94,8 @@ void ExactHessian::addCostTerm(int k, bool running, double c) {
   pz_.block(curvature_.offsetTau(), 0, J, 3 * J) = state_.dtau[static_cast<std::size_t>(k)];
   const auto& dwrench = state_.dwrench[static_cast<std::size_t>(k)];
   pz_.block(curvature_.offsetWrench(), 0, dwrench.rows(), 3 * J) = dwrench;
-  if (links) pz_.block(curvature_.offsetLink(), 0, curvature_.linkSize(), 3 * J) =
-      cost_.linkJacobian();
+  if (links)
+    pz_.block(curvature_.offsetLink(), 0, curvature_.linkSize(), 3 * J) = cost_.linkJacobian();
   gl_.noalias() = pz_.transpose() * gz_;
   // The running term is c t_f w_k L, the terminal one c Φ.
   const double f = running ? cost_.weight(k) * state_.tf : 1.0;

@@ -6,8 +6,9 @@
 // sample k (linear in q̇ and τ). Its exact Hessian in y comes from the plugin's second
 // derivatives in its sample quantities (CostCurvature), the chain rule through dτ and dW, and
 // the multibody second derivatives Σ w_i ∇²τ_i + Σ μ ∇²W with the weights of the cost and the
-// rows, and for link kinematics ζ(y) the plugin reads, ∂ζ/∂y and Σ g ∇²ζ (CostLinks). y = (q, v / t_f, a / t_f², t_f) in the spline coordinates u_k = (q, v, a [, t_f]), so
-// B_k = Mᵀ ∇²Ψ M plus the curvature of that map times ∂Ψ/∂q̇ and ∂Ψ/∂q̈, and H = Σ A_kᵀ B_k A_k.
+// rows, and for link kinematics ζ(y) the plugin reads, ∂ζ/∂y and Σ g ∇²ζ (CostLinks). y = (q, v /
+// t_f, a / t_f², t_f) in the spline coordinates u_k = (q, v, a [, t_f]), so B_k = Mᵀ ∇²Ψ M plus the
+// curvature of that map times ∂Ψ/∂q̇ and ∂Ψ/∂q̈, and H = Σ A_kᵀ B_k A_k.
 
 #include <vector>
 

@@ -20,8 +20,7 @@ int hasTerminal(void*, int32_t* out, char*, size_t) {
   *out = 0;
   return PEMO_COST_OK;
 }
-int terminal(void*, const pemo_cost_sample*, double* value, pemo_cost_sample_grad*, char*,
-             size_t) {
+int terminal(void*, const pemo_cost_sample*, double* value, pemo_cost_sample_grad*, char*, size_t) {
   *value = 0.0;
   return PEMO_COST_OK;
 }

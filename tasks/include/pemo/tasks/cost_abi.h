@@ -78,11 +78,11 @@ typedef struct pemo_cost_link {
 /* One link's kinematics in a sample: PEMO_COST_LINK_SIZE doubles at these offsets, all
  * resolved in the root frame, linear ones of the point (the link frame's origin moved by the
  * request's offset). */
-#define PEMO_COST_LINK_POSITION 0             /* 3: [m] */
-#define PEMO_COST_LINK_ROTATION 3             /* 9: link frame in root, row-major */
-#define PEMO_COST_LINK_VELOCITY 12            /* 3: [m/s] */
-#define PEMO_COST_LINK_ANGULAR_VELOCITY 15    /* 3: [rad/s] */
-#define PEMO_COST_LINK_ACCELERATION 18        /* 3: [m/s^2], classical (d/dt of the velocity) */
+#define PEMO_COST_LINK_POSITION 0              /* 3: [m] */
+#define PEMO_COST_LINK_ROTATION 3              /* 9: link frame in root, row-major */
+#define PEMO_COST_LINK_VELOCITY 12             /* 3: [m/s] */
+#define PEMO_COST_LINK_ANGULAR_VELOCITY 15     /* 3: [rad/s] */
+#define PEMO_COST_LINK_ACCELERATION 18         /* 3: [m/s^2], classical (d/dt of the velocity) */
 #define PEMO_COST_LINK_ANGULAR_ACCELERATION 21 /* 3: [rad/s^2] */
 #define PEMO_COST_LINK_SIZE 24
 
@@ -172,9 +172,9 @@ typedef struct pemo_cost_descriptor {
    * (struct_size == PEMO_COST_DESCRIPTOR_V1_SIZE) and still loads; so does a NULL pointer. The
    * Hessian of L (running_hessian) or Phi (terminal_hessian) with respect to the sample's
    * quantities z = (t, q, qd, qdd, tau, wrench, link) in that order, n_z = 1 + 4 nq + 6 n_wrench
- * + PEMO_COST_LINK_SIZE n_link:
-   * hess is n_z * n_z doubles, column-major, zeroed by pemo; write the whole symmetric matrix.
-   * *supplied = 0 says the cost has none after all (pemo then differentiates the gradient). */
+   * + PEMO_COST_LINK_SIZE n_link: hess is n_z * n_z doubles, column-major, zeroed by pemo; write
+   * the whole symmetric matrix. *supplied = 0 says the cost has none after all (pemo then
+   * differentiates the gradient). */
   int (*running_hessian)(void* self, const pemo_cost_sample* sample, double* hess,
                          int32_t* supplied, char* err, size_t err_len);
   int (*terminal_hessian)(void* self, const pemo_cost_sample* final_sample, double* hess,

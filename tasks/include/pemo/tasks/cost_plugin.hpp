@@ -89,7 +89,7 @@ struct CostGradient {
 
 /// A point on a link whose kinematics the cost reads (cost_abi.h's pemo_cost_link).
 struct CostLinkRequest {
-  std::string name;                           ///< URDF link
+  std::string name;                                  ///< URDF link
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< [m], link frame
   std::string key;  ///< the cost parameter that named it; empty when none did
 };
@@ -147,8 +147,9 @@ class CostInstance {
   /// Phi at the final sample (t = t_f), like running(). Zero (and a zero gradient) if
   /// !hasTerminal().
   double terminal(const CostSample& finalSample, CostGradient& grad);
-  /// ∂²L/∂z² (`running`) or ∂²Φ/∂z² into @p hess (n_z square, z as sampleEntry()) when the plugin supplies them; false (and @p hess
-  /// untouched) when it does not. Throws like running(). Allocates nothing unless it throws.
+  /// ∂²L/∂z² (`running`) or ∂²Φ/∂z² into @p hess (n_z square, z as sampleEntry()) when the plugin
+  /// supplies them; false (and @p hess untouched) when it does not. Throws like running().
+  /// Allocates nothing unless it throws.
   bool secondDerivatives(bool running, const CostSample& sample, Eigen::MatrixXd& hess);
 
  private:

@@ -26,9 +26,10 @@ struct CostModelInfo {
 
 struct LimitSet;
 
-/// The cost's view of @p model: names (of joints and links), gravity, each joint's pre-motion frame orientation
-/// composed along the chain at q = 0 (exact for every q where the parent is the root), and
-/// @p limits (a problem's, after its `limits:` overrides) or, when null, the URDF's.
+/// The cost's view of @p model: names (of joints and links), gravity, each joint's pre-motion
+/// frame orientation composed along the chain at q = 0 (exact for every q where the parent is
+/// the root), and @p limits (a problem's, after its `limits:` overrides) or, when null, the
+/// URDF's.
 CostModelInfo costModelInfo(const multibody::Model& model, const LimitSet* limits = nullptr);
 
 }  // namespace pemo::tasks

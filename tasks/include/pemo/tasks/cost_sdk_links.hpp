@@ -37,9 +37,7 @@ class LinkParts {
   auto linkAngularVelocity(int k) { return part(k, PEMO_COST_LINK_ANGULAR_VELOCITY); }
   auto linkAcceleration(int k) const { return part(k, PEMO_COST_LINK_ACCELERATION); }
   auto linkAcceleration(int k) { return part(k, PEMO_COST_LINK_ACCELERATION); }
-  auto linkAngularAcceleration(int k) const {
-    return part(k, PEMO_COST_LINK_ANGULAR_ACCELERATION);
-  }
+  auto linkAngularAcceleration(int k) const { return part(k, PEMO_COST_LINK_ANGULAR_ACCELERATION); }
   auto linkAngularAcceleration(int k) { return part(k, PEMO_COST_LINK_ANGULAR_ACCELERATION); }
   /// The 3 x 3 rotation (stored row by row).
   auto linkRotation(int k) const {
@@ -49,8 +47,8 @@ class LinkParts {
   }
   auto linkRotation(int k) {
     using Scalar = typename std::decay_t<decltype(self().links)>::Scalar;
-    return Eigen::Map<Eigen::Matrix<Scalar, 3, 3, Eigen::RowMajor>>(
-        self().links.col(k).data() + PEMO_COST_LINK_ROTATION);
+    return Eigen::Map<Eigen::Matrix<Scalar, 3, 3, Eigen::RowMajor>>(self().links.col(k).data() +
+                                                                    PEMO_COST_LINK_ROTATION);
   }
 
  private:
