@@ -15,7 +15,8 @@ endif()
 if(TARGET pemo_tasks AND TARGET pemo_cost_plugins)
   pemo_add_benchmark(bench_plugins SOURCES bench_plugins.cpp LIBS pemo::tasks)
   target_compile_definitions(bench_plugins PRIVATE PEMO_BENCH_PLUGIN_DIR="${PEMO_BUILD_PLUGIN_DIR}"
-                             PEMO_BENCH_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/bad")
+                             PEMO_BENCH_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/bad"
+                             PEMO_BENCH_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   add_dependencies(bench_plugins pemo_cost_plugins pemo_cost_effort_power
                    pemo_cost_test_effort_power_hand)
 endif()
