@@ -6,9 +6,8 @@
 namespace pemo::tasks::detail {
 namespace {
 
-// As cost_curvature.cpp: central differences of an exact first derivative, error O(h²) times
-// the kinematics' third derivative plus rounding of eps |∂ζ| / h. The Jacobian is linear in q̇
-// and q̈ (constant in q̈ but for ∂a/∂q), so only the q directions truncate at all.
+// As cost_curvature.cpp: central differences of an exact first derivative in q, error O(h²)
+// times the kinematics' third derivative plus rounding of eps |∂ζ| / h.
 constexpr double kRelativeStep = 1e-5;
 
 constexpr int kRows = PEMO_COST_LINK_SIZE;
@@ -33,6 +32,7 @@ CostLinks::CostLinks(const multibody::Model& model, const CostInstance& cost)
   block_.resize(kRows, 3 * n);
   row_.resize(3 * n);
   plus_.resize(3 * n);
+  base_.resize(n);
 }
 
 void CostLinks::store(int k, LinkMatrix& out) const {
@@ -104,7 +104,11 @@ void CostLinks::addCurvature(const Eigen::Ref<const Eigen::VectorXd>& q,
   for (int k = 0; k < size(); ++k) {
     const auto w = weight.segment(kRows * k, kRows);
     if (w.isZero(0.0)) continue;  // the cost does not read this link here
-    for (int m = 0; m < 3 * n; ++m) {
+    // The rows of q by central differences in q; the rows of q̇ and q̈ follow by symmetry but
+    // for the (q̇, q̇) block, where ζ is quadratic in q̇ (the acceleration's velocity-product
+    // terms) and ∂ζ/∂q̇ linear: a one-sided difference of any step is exact there. ζ is linear in
+    // q̈, so its (q̈, q̇) and (q̈, q̈) blocks are zero.
+    for (int m = 0; m < n; ++m) {
       double& y = y_[m];
       const double y0 = y;
       const double h = kRelativeStep * std::max(1.0, std::abs(y0));
@@ -114,13 +118,24 @@ void CostLinks::addCurvature(const Eigen::Ref<const Eigen::VectorXd>& q,
       y = y0 - h;
       weightedJacobian(k, w);
       y = y0;
-      // Column m of the symmetric matrix; its transpose half is averaged below.
       const double scale = 0.5 / h;
       for (int i = 0; i < 3 * n; ++i) {
         const double d = scale * (plus_[i] - row_[i]);
-        hessian(i, m) += 0.5 * d;
-        hessian(m, i) += 0.5 * d;
+        // The (q, q) block is symmetric only to rounding: average it.
+        const double share = i < n ? 0.5 : 1.0;
+        hessian(i, m) += share * d;
+        hessian(m, i) += share * d;
       }
+    }
+    weightedJacobian(k, w);
+    base_ = row_.segment(n, n);
+    for (int m = n; m < 2 * n; ++m) {
+      double& y = y_[m];
+      const double y0 = y;
+      y = y0 + 1.0;
+      weightedJacobian(k, w);
+      y = y0;
+      hessian.col(m).segment(n, n) += row_.segment(n, n) - base_;
     }
   }
 }

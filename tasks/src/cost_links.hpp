@@ -3,8 +3,9 @@
 // The link kinematics a cost plugin asks for (CostInstance::links()), from the model's frame
 // kinematics: their values in a sample, their exact Jacobian in y = (q, q̇, q̈) for the chain
 // rule of the cost's gradient, and for the exact Lagrangian Hessian the kinematics' curvature
-// contracted with the cost's gradient, Σ_r g_r ∇²ζ_r(y), as central differences of that exact
-// Jacobian (the fallback cost_curvature.hpp uses for a plugin's own second derivatives).
+// contracted with the cost's gradient, Σ_r g_r ∇²ζ_r(y), as differences of that exact Jacobian
+// (central in q, as the fallback cost_curvature.hpp uses for a plugin's own second
+// derivatives; in q̇, where ∂ζ/∂q̇ is linear, exact).
 
 #include <vector>
 
@@ -60,6 +61,7 @@ class CostLinks {
   Eigen::VectorXd y_;           ///< (q, q̇, q̈), perturbed in place
   Eigen::MatrixXd block_;       ///< 24 x 3 nq, one link's Jacobian
   Eigen::VectorXd row_, plus_;  ///< weightedJacobian()'s result, and the one at +h
+  Eigen::VectorXd base_;        ///< its q̇ part at the unperturbed point
 };
 
 }  // namespace pemo::tasks::detail
