@@ -245,7 +245,7 @@ extern "C" PEMO_COST_EXPORT const pemo_cost_descriptor* pemo_cost_plugin_entry(v
       PEMO_VERSION_TEXT, PEMO_COST_BUILD_FINGERPRINT, &pp::create, &pp::destroy, &pp::wrenchJoints,
       &pp::running, &pp::hasTerminal, &pp::terminal,
       // No second derivatives: the exact Hessian differences the Python cost's gradients. The
-      // parameters (a handle) are pemo's own, not declared.
-      nullptr, nullptr, 0, nullptr};
+      // parameters (a handle) are pemo's own, not declared. No link kinematics.
+      nullptr, nullptr, 0, nullptr, nullptr};
   return &descriptor;
 }
