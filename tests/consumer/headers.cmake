@@ -3,7 +3,8 @@
 # plugin SDK is the exception: plugins see pemo through plain C structs only.
 cmake_policy(VERSION 3.22)
 file(GLOB_RECURSE headers RELATIVE "${PREFIX}/include" "${PREFIX}/include/pemo/*.hpp")
-set(exempt pemo/tasks/cost_sdk.hpp pemo/tasks/cost_autodiff.hpp pemo/core/eigen_abi.hpp)
+set(exempt pemo/tasks/cost_sdk.hpp pemo/tasks/cost_sdk_links.hpp pemo/tasks/cost_autodiff.hpp
+           pemo/core/eigen_abi.hpp)
 set(guarded 0)
 foreach(header IN LISTS headers)
   if(header IN_LIST exempt)
