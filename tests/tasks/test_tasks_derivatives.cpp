@@ -130,23 +130,6 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"tests/tasks/ur5_position_problem.yaml", {}, "ur5_point_box_free_tf"}),
     [](const auto& info) { return info.param.label; });
 
-// A cost on link kinematics (the squared acceleration of a tool point): pemo's chain rule
-// through the point's pose, velocity and acceleration, on ur5 and on the paper's arm.
-INSTANTIATE_TEST_SUITE_P(
-    LinkCost, TasksDerivatives,
-    ::testing::Values(Case{"robots/ur5_tool_acceleration.yaml",
-                           {"trajectory.samples=30"},
-                           "ur5_tool_acceleration_fixed_tf"},
-                      Case{"robots/ur5_tool_acceleration.yaml",
-                           {"trajectory.final_time={free: true, initial: 2.0}",
-                            "trajectory.samples=30"},
-                           "ur5_tool_acceleration_free_tf"},
-                      Case{"humanoid_arm/joint_load.yaml",
-                           {"cost.plugin=tool_acceleration",
-                            "cost.parameters={link: forearm, offset: [0.05, 0, -0.3]}"},
-                           "arm_tool_acceleration_fixed_tf"}),
-    [](const auto& info) { return info.param.label; });
-
 INSTANTIATE_TEST_SUITE_P(
     Panda, TasksDerivatives,
     ::testing::Values(
@@ -164,6 +147,23 @@ INSTANTIATE_TEST_SUITE_P(
              {"cost.plugin=vertical_torque", "cost.parameters={joint: panda_joint1}",
               "trajectory.final_time={free: true, initial: 2.5}"},
              "vertical_torque_free_tf"}),
+    [](const auto& info) { return info.param.label; });
+
+// A cost on link kinematics (the squared acceleration of a tool point): pemo's chain rule
+// through the point's pose, velocity and acceleration, on ur5 and on the paper's arm.
+INSTANTIATE_TEST_SUITE_P(
+    LinkCost, TasksDerivatives,
+    ::testing::Values(Case{"robots/ur5_tool_acceleration.yaml",
+                           {"trajectory.samples=30"},
+                           "ur5_tool_acceleration_fixed_tf"},
+                      Case{"robots/ur5_tool_acceleration.yaml",
+                           {"trajectory.final_time={free: true, initial: 2.0}",
+                            "trajectory.samples=30"},
+                           "ur5_tool_acceleration_free_tf"},
+                      Case{"humanoid_arm/joint_load.yaml",
+                           {"cost.plugin=tool_acceleration",
+                            "cost.parameters={link: forearm, offset: [0.05, 0, -0.3]}"},
+                           "arm_tool_acceleration_fixed_tf"}),
     [](const auto& info) { return info.param.label; });
 
 }  // namespace
