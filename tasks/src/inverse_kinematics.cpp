@@ -24,7 +24,16 @@ constexpr double kConverged = 1e-12;
 struct Attempt {
   Eigen::VectorXd q;
   double cost;
+  /// cos(angle) <= 0: the rotation residual sin(angle) axis vanishes at angle pi too, and a fit
+  /// that ends there has not reached the orientation however small its cost.
+  bool flipped;
 };
+
+// An attempt off the angle-pi branch beats any on it, then the smaller cost wins.
+bool better(const Attempt& a, const Attempt& b) {
+  if (a.flipped != b.flipped) return !a.flipped;
+  return a.cost < b.cost;
+}
 
 class Solver {
  public:
@@ -37,13 +46,14 @@ class Solver {
         kin_(model),
         lower_(lower),
         upper_(upper),
+        fitted_(poseLeastSquaresSize(target)),
         r_(poseResidualSize(target)),
         G_(poseResidualSize(target), model.nq()) {}
 
   double cost(const Eigen::VectorXd& q) {
     multibody::computeFrameJacobian(model_, data_, frame_, q, kin_);
     poseResidual(target_, kin_.pose, r_);
-    return 0.5 * r_.squaredNorm();
+    return 0.5 * r_.head(fitted_).squaredNorm();
   }
 
   Attempt run(Eigen::VectorXd q) {
@@ -52,8 +62,9 @@ class Solver {
     double damping = 1e-3;
     for (int it = 0; it < kIterations && f > 0.5 * kConverged * kConverged; ++it) {
       poseResidualJacobian(target_, kin_, G_);
-      const Eigen::VectorXd g = G_.transpose() * r_;
-      Eigen::MatrixXd A = G_.transpose() * G_;
+      const auto G = G_.topRows(fitted_);
+      const Eigen::VectorXd g = G.transpose() * r_.head(fitted_);
+      Eigen::MatrixXd A = G.transpose() * G;
       bool improved = false;
       for (int tries = 0; tries < 12 && !improved; ++tries) {
         Eigen::MatrixXd damped = A;
@@ -73,7 +84,8 @@ class Solver {
       if (!improved) break;
       cost(q);  // leave kin_ and r_ at q for the next Jacobian
     }
-    return {q, cost(q)};
+    const double c = cost(q);
+    return {q, c, target_.hasOrientation && r_[6] <= 0.0};
   }
 
   const Eigen::VectorXd& residual() const { return r_; }
@@ -85,6 +97,7 @@ class Solver {
   multibody::Data data_;
   multibody::FrameKinematics kin_;
   Eigen::VectorXd lower_, upper_;
+  int fitted_;  ///< the residual's entries the least squares drives to zero
   Eigen::VectorXd r_;
   Eigen::MatrixXd G_;
 };
@@ -103,7 +116,7 @@ IkResult solveInverseKinematics(const multibody::Model& model, const PoseTarget&
   Solver solver(model, target, lo, up);
   std::mt19937 rng(20261217);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Attempt best{guess, std::numeric_limits<double>::infinity()};
+  Attempt best{guess, std::numeric_limits<double>::infinity(), true};
   IkResult result;
   for (int start = 0; start < kStarts; ++start) {
     Eigen::VectorXd q0 = guess;
@@ -111,16 +124,18 @@ IkResult solveInverseKinematics(const multibody::Model& model, const PoseTarget&
     if (start > 1)
       for (int i = 0; i < n; ++i) q0[i] = lo[i] + (up[i] - lo[i]) * unit(rng);
     const Attempt a = solver.run(q0);
-    if (a.cost < best.cost) best = a;
-    if (best.cost <= 0.5 * kConverged * kConverged) break;
+    if (better(a, best)) best = a;
+    if (!best.flipped && best.cost <= 0.5 * kConverged * kConverged) break;
   }
   solver.cost(best.q);
   const Eigen::VectorXd& r = solver.residual();
   result.q = best.q;
   result.positionError = r.head<3>().norm();
   result.reached = true;
-  for (int i = 0; i < r.size(); ++i)
-    result.reached = result.reached && std::abs(r[i]) <= poseResidualBound(target, i) + 1e-9;
+  for (int i = 0; i < r.size(); ++i) {
+    const RowBounds bounds = poseResidualBounds(target, i);
+    result.reached = result.reached && r[i] >= bounds.lower - 1e-9 && r[i] <= bounds.upper + 1e-9;
+  }
   if (target.hasOrientation) {
     // The angle itself, not sin(angle) of the residual, which cannot tell 0 from pi.
     multibody::Data data(model);

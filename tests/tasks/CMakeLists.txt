@@ -39,3 +39,7 @@ endif()
 # The pieces of the NLP are internal to the tasks module (tasks/src/nlp/).
 pemo_add_task_test(test_tasks_nlp_pieces)
 target_include_directories(test_tasks_nlp_pieces PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
+
+# The pose residual and the inverse kinematics are internal too (tasks/src/).
+pemo_add_task_test(test_tasks_pose_error)
+target_include_directories(test_tasks_pose_error PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)

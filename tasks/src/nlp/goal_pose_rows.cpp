@@ -24,8 +24,8 @@ class GoalPoseRows final : public ConstraintSet {
     const int last = variables_.basis().numControlPoints() - 1;
     const auto& boundary = variables_.boundary();
     for (int row = 0; row < poseResidualSize(target_); ++row) {
-      const double bound = poseResidualBound(target_, row);
-      addRow(variables_.numSamples(), -bound, bound);
+      const RowBounds bounds = poseResidualBounds(target_, row);
+      addRow(variables_.numSamples(), bounds.lower, bounds.upper);
       for (int i = 0; i < J; ++i) addEntry(row, boundary.freeIndex(i, last));
     }
     for (int i = 0; i < J; ++i)

@@ -41,8 +41,8 @@ class ViaPoseRows final : public ConstraintSet {
       const int k = samples[v];
       vias_.push_back({&via.pose, targetFrame(c.model, via.pose), k, numRows()});
       for (int row = 0; row < poseResidualSize(via.pose); ++row) {
-        const double bound = poseResidualBound(via.pose, row);
-        addRow(k, -bound, bound);
+        const RowBounds bounds = poseResidualBounds(via.pose, row);
+        addRow(k, bounds.lower, bounds.upper);
         for (int j = 0; j < J; ++j)
           for (int r = 0; r <= p; ++r)
             if (variables_.column(j, k, r) >= 0)
@@ -56,10 +56,10 @@ class ViaPoseRows final : public ConstraintSet {
     if (vias_.empty()) return;
     data_ = std::make_unique<multibody::Data>(c.model);
     kin_ = std::make_unique<multibody::FrameKinematics>(c.model);
-    r_.resize(6);
+    r_.resize(7);
     w3_.resize(3);
-    w6_.resize(6);
-    G_.resize(6, J);
+    w7_.resize(7);
+    G_.resize(7, J);
     H_.resize(J, J);
     scratch_.resize(J, J);
   }
@@ -103,7 +103,7 @@ class ViaPoseRows final : public ConstraintSet {
     for (std::size_t v = 0; v < vias_.size(); ++v) {
       const Via& via = vias_[v];
       const int n = poseResidualSize(*via.target);
-      Eigen::VectorXd& weights = n == 3 ? w3_ : w6_;
+      Eigen::VectorXd& weights = n == 3 ? w3_ : w7_;
       weights = lambda.segment(via.firstRow, n);
       H_.setZero();
       if (!weights.isZero(0.0)) {
@@ -141,7 +141,7 @@ class ViaPoseRows final : public ConstraintSet {
   // their kinematics is not.
   std::unique_ptr<multibody::Data> data_;
   std::unique_ptr<multibody::FrameKinematics> kin_;
-  mutable Eigen::VectorXd r_, w3_, w6_;
+  mutable Eigen::VectorXd r_, w3_, w7_;
   mutable Eigen::MatrixXd G_, H_, scratch_;
 };
 
