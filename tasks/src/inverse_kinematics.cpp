@@ -24,16 +24,7 @@ constexpr double kConverged = 1e-12;
 struct Attempt {
   Eigen::VectorXd q;
   double cost;
-  /// cos(angle) <= 0: the rotation residual sin(angle) axis vanishes at angle pi too, and a fit
-  /// that ends there has not reached the orientation however small its cost.
-  bool flipped;
 };
-
-// An attempt off the angle-pi branch beats any on it, then the smaller cost wins.
-bool better(const Attempt& a, const Attempt& b) {
-  if (a.flipped != b.flipped) return !a.flipped;
-  return a.cost < b.cost;
-}
 
 class Solver {
  public:
@@ -46,14 +37,20 @@ class Solver {
         kin_(model),
         lower_(lower),
         upper_(upper),
-        fitted_(poseLeastSquaresSize(target)),
         r_(poseResidualSize(target)),
+        e_(poseResidualSize(target)),
         G_(poseResidualSize(target), model.nq()) {}
 
+  // The fit drives e = r - (0, 0, 0, 0, 0, 0, 1) to zero: the orientation's part of |e|^2 is
+  // sin^2 + (1 - cos)^2 = 2 (1 - cos) of the angle, whose only minimum is at 0. Without the
+  // cosine entry angle pi is a zero residual too, where most fits from random starts ended
+  // (tests/tasks/test_tasks_pose_error.cpp has such a pose).
   double cost(const Eigen::VectorXd& q) {
     multibody::computeFrameJacobian(model_, data_, frame_, q, kin_);
     poseResidual(target_, kin_.pose, r_);
-    return 0.5 * r_.head(fitted_).squaredNorm();
+    e_ = r_;
+    if (target_.hasOrientation) e_[6] -= 1.0;
+    return 0.5 * e_.squaredNorm();
   }
 
   Attempt run(Eigen::VectorXd q) {
@@ -62,9 +59,8 @@ class Solver {
     double damping = 1e-3;
     for (int it = 0; it < kIterations && f > 0.5 * kConverged * kConverged; ++it) {
       poseResidualJacobian(target_, kin_, G_);
-      const auto G = G_.topRows(fitted_);
-      const Eigen::VectorXd g = G.transpose() * r_.head(fitted_);
-      Eigen::MatrixXd A = G.transpose() * G;
+      const Eigen::VectorXd g = G_.transpose() * e_;
+      Eigen::MatrixXd A = G_.transpose() * G_;
       bool improved = false;
       for (int tries = 0; tries < 12 && !improved; ++tries) {
         Eigen::MatrixXd damped = A;
@@ -82,10 +78,9 @@ class Solver {
         }
       }
       if (!improved) break;
-      cost(q);  // leave kin_ and r_ at q for the next Jacobian
+      cost(q);  // leave kin_, r_ and e_ at q for the next Jacobian
     }
-    const double c = cost(q);
-    return {q, c, target_.hasOrientation && r_[6] <= 0.0};
+    return {q, cost(q)};
   }
 
   const Eigen::VectorXd& residual() const { return r_; }
@@ -97,8 +92,7 @@ class Solver {
   multibody::Data data_;
   multibody::FrameKinematics kin_;
   Eigen::VectorXd lower_, upper_;
-  int fitted_;  ///< the residual's entries the least squares drives to zero
-  Eigen::VectorXd r_;
+  Eigen::VectorXd r_, e_;
   Eigen::MatrixXd G_;
 };
 
@@ -116,7 +110,7 @@ IkResult solveInverseKinematics(const multibody::Model& model, const PoseTarget&
   Solver solver(model, target, lo, up);
   std::mt19937 rng(20261217);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Attempt best{guess, std::numeric_limits<double>::infinity(), true};
+  Attempt best{guess, std::numeric_limits<double>::infinity()};
   IkResult result;
   for (int start = 0; start < kStarts; ++start) {
     Eigen::VectorXd q0 = guess;
@@ -124,8 +118,8 @@ IkResult solveInverseKinematics(const multibody::Model& model, const PoseTarget&
     if (start > 1)
       for (int i = 0; i < n; ++i) q0[i] = lo[i] + (up[i] - lo[i]) * unit(rng);
     const Attempt a = solver.run(q0);
-    if (better(a, best)) best = a;
-    if (!best.flipped && best.cost <= 0.5 * kConverged * kConverged) break;
+    if (a.cost < best.cost) best = a;
+    if (best.cost <= 0.5 * kConverged * kConverged) break;
   }
   solver.cost(best.q);
   const Eigen::VectorXd& r = solver.residual();

@@ -23,10 +23,6 @@ int poseResidualSize(const PoseTarget& target) {
   return target.hasOrientation ? 7 : 3;
 }
 
-int poseLeastSquaresSize(const PoseTarget& target) {
-  return target.hasOrientation ? 6 : 3;
-}
-
 multibody::BodyFrame linkPointFrame(const multibody::Model& model, const std::string& link,
                                     const Eigen::Vector3d& point) {
   multibody::BodyFrame frame = model.linkFrame(link);

@@ -15,9 +15,6 @@ namespace pemo::tasks::detail {
 
 /// 3 (position) or 7 (and orientation) residual entries.
 int poseResidualSize(const PoseTarget& target);
-/// The residual's entries a least-squares fit drives to zero: 3, or 6 with an orientation (the
-/// last entry, cos(angle), only tells the angle's branch).
-int poseLeastSquaresSize(const PoseTarget& target);
 /// @p point [m] of @p link (in its frame) as a frame on the link's body.
 /// @throws InputError for an unknown link.
 multibody::BodyFrame linkPointFrame(const multibody::Model& model, const std::string& link,

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "inverse_kinematics.hpp"
 #include "pemo/multibody/data.hpp"
@@ -41,9 +42,10 @@ bool within(const PoseTarget& target, const Eigen::VectorXd& r, int row) {
 TEST(TasksPoseError, AnAngleNearPiViolatesTheRowsTheRotationRowsAloneWouldPass) {
   const PoseTarget target = rotatedTarget();
   ASSERT_EQ(detail::poseResidualSize(target), 7);
-  for (const Eigen::Vector3d& axis :
-       {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
-        Eigen::Vector3d(1.0, -2.0, 0.5).normalized()}) {
+  const std::vector<Eigen::Vector3d> axes{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                          Eigen::Vector3d::UnitZ(),
+                                          Eigen::Vector3d(1.0, -2.0, 0.5).normalized()};
+  for (const Eigen::Vector3d& axis : axes) {
     for (const double angle : {0.005, M_PI - 0.005, M_PI}) {
       SCOPED_TRACE("angle " + std::to_string(angle));
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
