@@ -27,6 +27,9 @@ add_dependencies(test_tasks_exact_hessian pemo_cost_test_abi_v1)
 pemo_add_task_test(test_tasks_warm_start)
 pemo_add_task_test(test_tasks_multi_start)
 pemo_add_task_test(test_tasks_paper_arm)
+# The pose residual and the inverse kinematics are internal to the tasks module (tasks/src/).
+pemo_add_task_test(test_tasks_pose_error)
+target_include_directories(test_tasks_pose_error PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
 
 # The allocation counter defines malloc itself (forwarding to glibc), which takes allocations
 # away from ASan while ASan's free() still gets the pointers: not under asan or fuzz.
@@ -39,7 +42,3 @@ endif()
 # The pieces of the NLP are internal to the tasks module (tasks/src/nlp/).
 pemo_add_task_test(test_tasks_nlp_pieces)
 target_include_directories(test_tasks_nlp_pieces PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
-
-# The pose residual and the inverse kinematics are internal too (tasks/src/).
-pemo_add_task_test(test_tasks_pose_error)
-target_include_directories(test_tasks_pose_error PRIVATE ${PROJECT_SOURCE_DIR}/tasks/src)
