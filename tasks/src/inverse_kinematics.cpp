@@ -38,12 +38,19 @@ class Solver {
         lower_(lower),
         upper_(upper),
         r_(poseResidualSize(target)),
+        e_(poseResidualSize(target)),
         G_(poseResidualSize(target), model.nq()) {}
 
+  // The fit drives e = r - (0, 0, 0, 0, 0, 0, 1) to zero: the orientation's part of |e|^2 is
+  // sin^2 + (1 - cos)^2 = 2 (1 - cos) of the angle, whose only minimum is at 0. Without the
+  // cosine entry angle pi is a zero residual too, where most fits from random starts ended
+  // (tests/tasks/test_tasks_pose_error.cpp has such a pose).
   double cost(const Eigen::VectorXd& q) {
     multibody::computeFrameJacobian(model_, data_, frame_, q, kin_);
     poseResidual(target_, kin_.pose, r_);
-    return 0.5 * r_.squaredNorm();
+    e_ = r_;
+    if (target_.hasOrientation) e_[6] -= 1.0;
+    return 0.5 * e_.squaredNorm();
   }
 
   Attempt run(Eigen::VectorXd q) {
@@ -52,7 +59,7 @@ class Solver {
     double damping = 1e-3;
     for (int it = 0; it < kIterations && f > 0.5 * kConverged * kConverged; ++it) {
       poseResidualJacobian(target_, kin_, G_);
-      const Eigen::VectorXd g = G_.transpose() * r_;
+      const Eigen::VectorXd g = G_.transpose() * e_;
       Eigen::MatrixXd A = G_.transpose() * G_;
       bool improved = false;
       for (int tries = 0; tries < 12 && !improved; ++tries) {
@@ -71,7 +78,7 @@ class Solver {
         }
       }
       if (!improved) break;
-      cost(q);  // leave kin_ and r_ at q for the next Jacobian
+      cost(q);  // leave kin_, r_ and e_ at q for the next Jacobian
     }
     return {q, cost(q)};
   }
@@ -85,7 +92,7 @@ class Solver {
   multibody::Data data_;
   multibody::FrameKinematics kin_;
   Eigen::VectorXd lower_, upper_;
-  Eigen::VectorXd r_;
+  Eigen::VectorXd r_, e_;
   Eigen::MatrixXd G_;
 };
 
@@ -119,8 +126,10 @@ IkResult solveInverseKinematics(const multibody::Model& model, const PoseTarget&
   result.q = best.q;
   result.positionError = r.head<3>().norm();
   result.reached = true;
-  for (int i = 0; i < r.size(); ++i)
-    result.reached = result.reached && std::abs(r[i]) <= poseResidualBound(target, i) + 1e-9;
+  for (int i = 0; i < r.size(); ++i) {
+    const RowBounds bounds = poseResidualBounds(target, i);
+    result.reached = result.reached && r[i] >= bounds.lower - 1e-9 && r[i] <= bounds.upper + 1e-9;
+  }
   if (target.hasOrientation) {
     // The angle itself, not sin(angle) of the residual, which cannot tell 0 from pi.
     multibody::Data data(model);
