@@ -26,7 +26,7 @@ double costAt(Task& task, const detail::SplineVariables& variables, const Eigen:
   state.qdd.resize(J, S);
   state.tau.resize(J, S);
   state.wrench = Eigen::MatrixXd::Zero(6 * static_cast<Eigen::Index>(wrenchJoints.size()), S);
-  detail::CostTerm cost(variables, task.spec, *task.cost);
+  detail::CostTerm cost(task.model, variables, task.spec, *task.cost);
   try {
     dynamics.begin(x, state);
     cost.begin(false);
