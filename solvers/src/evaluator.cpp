@@ -212,16 +212,8 @@ bool Evaluator::certifiedHere() {
   if (maxViolation(xValues_, c_) > options_.constraintTolerance) return false;
   if (checkSeconds_ > 0.2 * elapsed()) return false;
   const auto begin = std::chrono::steady_clock::now();
-  kkt_.x = xValues_;
-  kkt_.xLower = xLower_;
-  kkt_.xUpper = xUpper_;
-  kkt_.c = c_;
-  kkt_.cLower = cLower_;
-  kkt_.cUpper = cUpper_;
   kkt_.f = f_;
-  kkt_.gradient = grad_;
-  kkt_.entries = jacobian_;
-  kkt_.jacobian = jac_;
+  copyCachedPoint(kkt_);
   OptimalityTolerances tolerances;
   tolerances.active = options_.constraintTolerance;
   const bool certified = checkLeastSquares(kkt_, tolerances).certified;
@@ -272,7 +264,12 @@ bool Evaluator::finalPoint(const Eigen::VectorXd& x, KktPoint& point) {
     derivativesValid_ = grad_.allFinite() && jac_.allFinite();
     if (!derivativesValid_) return false;
   }
-  point.x = x;
+  copyCachedPoint(point);
+  return true;
+}
+
+void Evaluator::copyCachedPoint(KktPoint& point) const {
+  point.x = xValues_;
   point.xLower = xLower_;
   point.xUpper = xUpper_;
   point.c = c_;
@@ -281,7 +278,6 @@ bool Evaluator::finalPoint(const Eigen::VectorXd& x, KktPoint& point) {
   point.gradient = grad_;
   point.entries = jacobian_;
   point.jacobian = jac_;
-  return true;
 }
 
 }  // namespace pemo::solvers

@@ -111,6 +111,8 @@ class Evaluator {
   bool fail(StopReason reason, std::string message);
   bool allFinite(const Eigen::VectorXd& v, const char* what);
   bool certifiedHere();
+  // x, bounds, c, ∇f and J from the caches (which hold one point) into `point`; f is the caller's.
+  void copyCachedPoint(KktPoint& point) const;
 
   NlpProblem& problem_;
   const SolverOptions& options_;
