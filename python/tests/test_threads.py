@@ -1,19 +1,14 @@
-"""The GIL is released while pemo solves and runs dynamics batches: threads run in parallel."""
+"""The GIL is released while pemo solves and runs dynamics batches, and threads share nothing.
+The speed-up of solves in threads is measured by examples/python/parallel_solves.py, not here:
+a timing on a shared machine is a benchmark, not a test."""
 
-import hashlib
-import os
 import threading
 import time
 
 import numpy as np
-import pytest
 
 import pemo
 from conftest import ARM, ROBOTS
-
-
-def cpus():
-    return len(os.sched_getaffinity(0))
 
 
 def problem():
@@ -43,47 +38,18 @@ def test_main_thread_runs_while_a_solve_runs():
     assert longest < 0.5 * solve_time, (longest, solve_time)
 
 
-def wall(tasks):
-    """Wall time of running the callables `tasks` each in its own thread [s]."""
-    threads = [threading.Thread(target=t) for t in tasks]
-    start = time.perf_counter()
+def test_solves_of_one_problem_in_threads_share_nothing():
+    p = problem()
+    reference = pemo.solve(p)
+    results = []
+    threads = [threading.Thread(target=lambda: results.append(pemo.solve(p))) for _ in range(2)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    return time.perf_counter() - start
-
-
-def hash_ratio():
-    """Wall time of two threads hashing against one: work that releases the GIL without pemo,
-    so ~1 when the machine has two free cores, ~2 when other processes take them."""
-    data = bytes(16_000_000)
-
-    def work():
-        hashlib.sha256(data).digest()
-
-    return wall([work, work]) / wall([work])
-
-
-@pytest.mark.skipif(cpus() < 2, reason="needs 2 CPUs to run two solves at once")
-def test_two_threads_take_less_than_two_solves_in_a_row():
-    p = problem()
-    reference = pemo.solve(p)
-    singles, pairs = [], []
-    for _ in range(3):  # the fastest of three: other processes share the machine
-        singles.append(wall([lambda: pemo.solve(p)]))
-        results = []
-        pairs.append(wall([lambda: results.append(pemo.solve(p))] * 2))
-        for r in results:
-            assert r.objective == reference.objective  # nothing shared between the solves
-        if min(pairs) / min(singles) < 1.9:
-            return
-    hashed = min(hash_ratio() for _ in range(3))
-    if hashed > 1.6:
-        pytest.skip(f"no second core free: two threads of GIL-free hashing took {hashed:.2f}x "
-                    f"one (two solves {min(pairs):.3f} s, one {min(singles):.3f} s)")
-    pytest.fail(f"two solves in threads took {min(pairs):.3f} s, one {min(singles):.3f} s, "
-                f"while two threads of hashing took {hashed:.2f}x one")
+    assert len(results) == 2
+    for r in results:
+        assert r.objective == reference.objective
 
 
 def test_dynamics_batches_in_threads_agree():
