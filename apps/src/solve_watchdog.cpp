@@ -38,6 +38,13 @@ void onSignals(void (*handler)(int)) {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// The child and what it started (gnuplot): its process group, and the child itself should the
+// group not have been made.
+void signalChild(pid_t child, int signal) {
+  ::kill(-child, signal);
+  ::kill(child, signal);
+}
+
 pid_t waitFor(pid_t child, int& status, int flags) {
   pid_t done;
   do done = ::waitpid(child, &status, flags);
@@ -93,11 +100,18 @@ bool SolveWatchdog::forkSolver(double stopAt, double endAt) {
                 std::string("cannot start the process that solves within max_wall_time (fork: ") +
                     std::strerror(errno) + "); nothing was written");
   if (child == 0) {
+    // Its own process group: a terminal's SIGINT (or a kill of pemo's group) reaches pemo only,
+    // which forwards it once; reaching both, the forwarded copy was a second signal to the child,
+    // which ends it without writing the interrupted result.
+    ::setpgid(0, 0);
+    // A background group's writes to a terminal with `stty tostop` would stop it: let them pass.
+    std::signal(SIGTTOU, SIG_IGN);
     // A child that outlived a killed parent would write a result nobody waits for.
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(1);
     return true;
   }
+  ::setpgid(child, child);  // as the child does: whichever runs first
   supervise(child, before, stopAt, endAt);
   return false;
 }
@@ -117,15 +131,15 @@ void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double end
       // Stopped, the child can no longer touch the shared iterate; killed, it frees its memory
       // while the parent writes, which waiting for its end would not overlap (a large model's
       // teardown took 0.12 s).
-      ::kill(child, SIGSTOP);
+      signalChild(child, SIGSTOP);
       waited = waitFor(child, status, WUNTRACED);
       if (waited == child && !WIFSTOPPED(status)) break;  // it ended by itself meanwhile
       const bool solving = shared_->phase.load() == kSolving;
       if (!solving && now < endAt) {  // it began to write just now: let it
-        ::kill(child, SIGCONT);
+        signalChild(child, SIGCONT);
         continue;
       }
-      ::kill(child, SIGKILL);
+      signalChild(child, SIGKILL);
       child_ = child;
       outcome_ = solving ? Outcome::Stopped : Outcome::WriteLate;
       break;

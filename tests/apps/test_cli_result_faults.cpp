@@ -405,6 +405,21 @@ TEST_F(CliResultFaults, ASignalToAWatchedSolveStopsIt) {
   expectNoStrays({"chain.urdf", "chain.yaml"});
 }
 
+// A terminal's Ctrl-C (or `timeout`, or a kill of the group) signals pemo's whole process group:
+// the watched solve must still see one signal, not that one and pemo's forwarded copy (two
+// signals end a solve without writing the interrupted result).
+TEST_F(CliResultFaults, ASignalToAWatchedSolvesProcessGroupStopsItOnce) {
+  const auto problem = chainProblem(root, 20);
+  const auto r = runPemo({"solve", problem, "--solver", "ipopt", "--every", "0", "--set",
+                          "solver.options.max_wall_time=30", "--out", out.string()},
+                         "", "{ sleep 1; kill -TERM -$$; } & exec setsid ");
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("status"), "interrupted") << summary.at("message");
+  expectNoStrays({"chain.urdf", "chain.yaml"});
+}
+
 // A caller that ignores SIGCHLD (inherited across exec) must not make the watched solve's exit
 // status vanish: pemo waits for its child with SIGCHLD at its default.
 TEST_F(CliResultFaults, AWatchedSolveKeepsItsExitStatusWhenSigchldIsIgnored) {

@@ -51,9 +51,10 @@ class Evaluator {
   void restartFrom(const Eigen::VectorXd& x) { x0_ = x; }
   /// While on, iterationDone() stops the backend (StopReason::Certified) at the first iterate
   /// that is feasible to the constraint tolerance and that pemo's certificate holds at with
-  /// least-squares multipliers, and keeps it (certifiedPoint()). For restarts, whose tightened
-  /// tolerance only serves to get past the certificate: a backend that stopped just short of it
-  /// would otherwise run on to the tighter tolerance. Checks take at most a fifth of the time.
+  /// least-squares multipliers, and keeps it (certifiedPoint()). Solver::solve turns it on for
+  /// its restarts and the fallback after them: their tightened tolerance only serves to get past
+  /// the certificate, and a backend that stopped just short of it would otherwise run on to the
+  /// tighter tolerance. Checks take at most a fifth of the time.
   void setStopWhenCertified(bool on) { stopWhenCertified_ = on; }
   /// The iterate a Certified stop kept (size n).
   const Eigen::VectorXd& certifiedPoint() const { return certifiedX_; }
