@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -36,9 +37,13 @@ std::string limitMessage(double limit) {
 // Writes the result folder (the figures get what is left of `limit` plus half its slack, minus
 // a margin for the summary after them) and prints the closing lines.
 void writeAndReport(const tasks::Task& task, const tasks::TaskResult& result,
-                    const std::string& dir, double limit, Context& ctx) {
+                    const std::string& dir, double limit, Context& ctx,
+                    SolveWatchdog* watchdog = nullptr) {
   const double slack = std::max(1.0, 0.1 * limit);
-  const auto outputs = writeSolveOutputs(dir, task, result, ctx.log, limit + 0.5 * slack);
+  std::function<void(bool)> committing;
+  if (watchdog) committing = [watchdog](bool on) { watchdog->markCommitting(on); };
+  const auto outputs =
+      writeSolveOutputs(dir, task, result, ctx.log, limit + 0.5 * slack, committing);
   ctx.log.info(solveSummaryText(task, result, outputs));
   ctx.exitStatus = static_cast<int>(
       result.success(task.spec.verify.tolerance) ? ExitStatus::Solved : ExitStatus::NotSolved);
@@ -51,7 +56,7 @@ void solveAndWrite(tasks::Task& task, const solvers::SolverOptions& options, con
   markInterrupted(result);
   if (result.solve.status == solvers::SolveStatus::TimeLimit)
     result.solve.message = limitMessage(limit);
-  writeAndReport(task, result, dir, limit, ctx);
+  writeAndReport(task, result, dir, limit, ctx, watchdog);
 }
 
 void runSolve(const SolveArgs& args, Context& ctx) {

@@ -59,6 +59,11 @@ void testStallAt(int iteration) {
   for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
 }
 
+void testCommitDelay() {
+  if (const char* seconds = std::getenv("PEMO_TEST_COMMIT_DELAY"))
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(seconds)));
+}
+
 void setActivity(std::string what) {
   currentActivity() = std::move(what);
 }

@@ -30,6 +30,10 @@ void testSignalAt(const char* phase);
 /// of that iteration never returns, as a backend step that does not return to pemo.
 void testStallAt(int iteration);
 
+/// Test seam: with PEMO_TEST_COMMIT_DELAY=S in the environment, sleeps S seconds where the staged
+/// result is about to be renamed into place (the window the wall-time watchdog must not cut).
+void testCommitDelay();
+
 /// Names what the run is building now (with its size), for the one-line error when memory runs
 /// out: "sampling the dense grid (100001 points x 34 columns, 27 MiB)".
 void setActivity(std::string what);

@@ -65,7 +65,8 @@ int denseGridPoints(const tasks::TaskSpec& spec) {
 }
 
 SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
-                               const tasks::TaskResult& result, Log& log, double figureDeadline) {
+                               const tasks::TaskResult& result, Log& log, double figureDeadline,
+                               const std::function<void(bool)>& committing) {
   SolveOutputs out;
   const auto joints = task.model.jointNames();
   const int rows = denseGridPoints(task.spec);
@@ -152,7 +153,10 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
               summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   out.files.push_back((fs::path(dir) / "summary.json").string());
   checkSignal();
+  if (committing) committing(true);
+  testCommitDelay();
   stage.commit();
+  if (committing) committing(false);
   out.files.push_back((fs::path(dir) / ResultStage::kManifest).string());
   setActivity("finishing");
   return out;

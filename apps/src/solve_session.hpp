@@ -4,6 +4,7 @@
 /// The steps `pemo solve`, `pemo paper` and `pemo bench` share: load a problem with the
 /// user's plugin paths, solve it with progress lines, write its output folder.
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -52,9 +53,12 @@ struct SolveOutputs {
 /// (with the run id and the figures drawn and missing), then result.manifest. A signal that arrives
 /// while it writes (and not before) abandons the new result: `dir` keeps the previous one.
 /// @throws pemo::IoError naming the file that cannot be written; InterruptedWrite.
+/// `committing` (when set) is called with true before the staged result is renamed into place
+/// and with false after: the wall-time watchdog must not end the process in between.
 SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
                                const tasks::TaskResult& result, Log& log,
-                               double figureDeadline = std::numeric_limits<double>::infinity());
+                               double figureDeadline = std::numeric_limits<double>::infinity(),
+                               const std::function<void(bool)>& committing = {});
 
 /// The closing lines of `pemo solve`: status, t_f, objective, iterations, time, worst
 /// violation and the files written.

@@ -22,6 +22,7 @@ namespace {
 
 constexpr int kSolving = 0;
 constexpr int kWriting = 1;
+constexpr int kCommitting = 2;  // renaming the staged result into place: never interrupted
 
 volatile std::sig_atomic_t forwardTo = 0;
 
@@ -127,15 +128,19 @@ void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double end
     waited = waitFor(child, status, WNOHANG);
     if (waited == child || waited < 0) break;
     const double now = runElapsed();
-    if ((shared_->phase.load() == kSolving && now >= stopAt) || now >= endAt) {
+    const int phase = shared_->phase.load();
+    if (phase != kCommitting && ((phase == kSolving && now >= stopAt) || now >= endAt)) {
       // Stopped, the child can no longer touch the shared iterate; killed, it frees its memory
       // while the parent writes, which waiting for its end would not overlap (a large model's
       // teardown took 0.12 s).
       signalChild(child, SIGSTOP);
       waited = waitFor(child, status, WUNTRACED);
       if (waited == child && !WIFSTOPPED(status)) break;  // it ended by itself meanwhile
-      const bool solving = shared_->phase.load() == kSolving;
-      if (!solving && now < endAt) {  // it began to write just now: let it
+      const int stoppedIn = shared_->phase.load();
+      const bool solving = stoppedIn == kSolving;
+      // It began to write just now, or to rename the result into place (killed there, it could
+      // leave the folder changed although pemo says it is not): let it.
+      if ((!solving && now < endAt) || stoppedIn == kCommitting) {
         signalChild(child, SIGCONT);
         continue;
       }
@@ -175,6 +180,10 @@ void SolveWatchdog::record(const Eigen::VectorXd& x, int iteration) {
 
 void SolveWatchdog::markWriting() {
   shared_->phase.store(kWriting);
+}
+
+void SolveWatchdog::markCommitting(bool committing) {
+  shared_->phase.store(committing ? kCommitting : kWriting);
 }
 
 Eigen::VectorXd SolveWatchdog::lastIterate() const {

@@ -46,6 +46,9 @@ class SolveWatchdog {
   void record(const Eigen::VectorXd& x, int iteration);
   /// Child: the solve has returned; from now on the child writes the result.
   void markWriting();
+  /// Child: the staged result is being renamed into place (true) or that is done (false). The
+  /// parent does not stop or kill it meanwhile, so OUTDIR is never left half exchanged.
+  void markCommitting(bool committing);
 
   Outcome outcome() const { return outcome_; }
   int exitStatus() const { return exitStatus_; }

@@ -420,6 +420,19 @@ TEST_F(CliResultFaults, ASignalToAWatchedSolvesProcessGroupStopsItOnce) {
   expectNoStrays({"chain.urdf", "chain.yaml"});
 }
 
+// The watchdog never ends a child that is renaming its result into place (killed there, OUTDIR
+// could be left exchanged while pemo said it was unchanged, or foreign files left in the stage):
+// a commit that runs past limit + slack is waited for, and the result is complete.
+TEST_F(CliResultFaults, TheWatchdogLetsAResultBeingPutInPlaceFinish) {
+  const auto r = runPemo(solveArgs({"--set", "solver.options.max_wall_time=2"}), root.string(),
+                         "PEMO_TEST_COMMIT_DELAY=3.5 ");
+  EXPECT_EQ(r.exitStatus, 1) << r.err;  // solveArgs' iteration limit
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("status"), "iteration_limit");
+  expectNoStrays();
+}
+
 // A caller that ignores SIGCHLD (inherited across exec) must not make the watched solve's exit
 // status vanish: pemo waits for its child with SIGCHLD at its default.
 TEST_F(CliResultFaults, AWatchedSolveKeepsItsExitStatusWhenSigchldIsIgnored) {
