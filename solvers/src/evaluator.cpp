@@ -210,14 +210,11 @@ bool Evaluator::iterationDone(int iteration) {
 bool Evaluator::certifiedHere() {
   if (!valuesValid_ || !derivativesValid_ || xValues_ != xDerivatives_) return false;
   if (maxViolation(xValues_, c_) > options_.constraintTolerance) return false;
-  if (checkSeconds_ > 0.2 * elapsed()) return false;
-  const auto begin = std::chrono::steady_clock::now();
   kkt_.f = f_;
   copyCachedPoint(kkt_);
   OptimalityTolerances tolerances;
   tolerances.active = options_.constraintTolerance;
   const bool certified = checkLeastSquares(kkt_, tolerances).certified;
-  checkSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (certified) certifiedX_ = xValues_;
   return certified;
 }

@@ -54,7 +54,8 @@ class Evaluator {
   /// least-squares multipliers, and keeps it (certifiedPoint()). Solver::solve turns it on for
   /// its restarts and the fallback after them: their tightened tolerance only serves to get past
   /// the certificate, and a backend that stopped just short of it would otherwise run on to the
-  /// tighter tolerance. Checks take at most a fifth of the time.
+  /// tighter tolerance. Every iteration is checked: a budget in time would make which iterate
+  /// is kept depend on the machine's speed.
   void setStopWhenCertified(bool on) { stopWhenCertified_ = on; }
   /// The iterate a Certified stop kept (size n).
   const Eigen::VectorXd& certifiedPoint() const { return certifiedX_; }
@@ -138,7 +139,6 @@ class Evaluator {
   bool hasFinite_ = false;
 
   bool stopWhenCertified_ = false;
-  double checkSeconds_ = 0.0;  // spent in certifiedHere()
   KktPoint kkt_;
   Eigen::VectorXd certifiedX_;
 
