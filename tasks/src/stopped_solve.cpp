@@ -15,17 +15,9 @@ namespace {
 // J at x by one dynamics pass over the samples, values only: the state holds no derivative
 // blocks (J x 3J per sample), which a large model could not afford twice.
 double costAt(Task& task, const detail::SplineVariables& variables, const Eigen::VectorXd& x) {
-  const int J = task.model.nq();
   const int S = variables.numSamples();
-  const auto wrenchJoints = task.cost->wrenchJointIndices();
-  detail::SampleDynamics dynamics(task.model, variables, wrenchJoints);
-  detail::SampleState state;
-  state.D.resize(J, variables.basis().numControlPoints());
-  state.q.resize(J, S);
-  state.qd.resize(J, S);
-  state.qdd.resize(J, S);
-  state.tau.resize(J, S);
-  state.wrench = Eigen::MatrixXd::Zero(6 * static_cast<Eigen::Index>(wrenchJoints.size()), S);
+  detail::SampleDynamics dynamics(task.model, variables, task.cost->wrenchJointIndices());
+  detail::SampleState state = dynamics.makeState(false);
   detail::CostTerm cost(task.model, variables, task.spec, *task.cost);
   try {
     dynamics.begin(x, state);

@@ -15,7 +15,7 @@ SampleDynamics::SampleDynamics(const multibody::Model& model, const SplineVariab
   qdd_.resize(J);
 }
 
-SampleState SampleDynamics::makeState() const {
+SampleState SampleDynamics::makeState(bool derivatives) const {
   const int J = model_.nq();
   const int S = variables_.numSamples();
   SampleState state;
@@ -24,10 +24,12 @@ SampleState SampleDynamics::makeState() const {
   state.qd.resize(J, S);
   state.qdd.resize(J, S);
   state.tau.resize(J, S);
-  state.dtau.assign(static_cast<std::size_t>(S), Eigen::MatrixXd::Zero(J, 3 * J));
   const auto W = 6 * static_cast<Eigen::Index>(wrenchJoints_.size());
   state.wrench = Eigen::MatrixXd::Zero(W, S);
-  state.dwrench.assign(static_cast<std::size_t>(S), Eigen::MatrixXd::Zero(W, 3 * J));
+  if (derivatives) {
+    state.dtau.assign(static_cast<std::size_t>(S), Eigen::MatrixXd::Zero(J, 3 * J));
+    state.dwrench.assign(static_cast<std::size_t>(S), Eigen::MatrixXd::Zero(W, 3 * J));
+  }
   return state;
 }
 

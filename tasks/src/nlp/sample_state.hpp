@@ -39,8 +39,9 @@ class SampleDynamics {
   void begin(const Eigen::VectorXd& x, SampleState& state) const;
   /// Sample k into the state's column k, with dτ/d(q, q̇, q̈) when `derivatives`.
   const multibody::Data& evaluate(int k, bool derivatives, SampleState& state);
-  /// A state sized for this problem.
-  SampleState makeState() const;
+  /// A state sized for this problem; without `derivatives`, no dτ and wrench derivative blocks
+  /// (J x 3J per sample), for a values-only pass.
+  SampleState makeState(bool derivatives = true) const;
   /// The workspace, for what reads only its model constants.
   const multibody::Data& data() const { return data_; }
 
