@@ -89,8 +89,19 @@ FigureScript wrenchPart(const std::string& stem, const std::string& title,
   return {stem, s.str()};
 }
 
+// Points as an inline data block `name` (rows of comma-separated numbers), so the marks need
+// no file of their own beside the CSV.
+std::string dataBlock(const std::string& name, const std::vector<std::vector<double>>& rows) {
+  std::string block = name + " << EOD\n";
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) block += (c ? "," : "") + number(row[c]);
+    block += "\n";
+  }
+  return block + "EOD\n";
+}
+
 FigureScript angles(const std::vector<std::string>& joints, const tasks::LimitSet& limits,
-                    const std::string& csv, int every) {
+                    const std::string& csv, int every, const std::vector<JointMark>& marks) {
   const std::string stem = "joint_angles";
   std::ostringstream s;
   s << header(stem, "Joint angles and their limits (dashed)", "t [s]", "q [rad]");
@@ -109,6 +120,9 @@ FigureScript angles(const std::vector<std::string>& joints, const tasks::LimitSe
     const double pad = 0.05 * (high - low);
     s << "set yrange [" << number(low - pad) << ":" << number(high + pad) << "]\n";
   }
+  std::vector<std::vector<double>> points;
+  for (const JointMark& mark : marks) points.push_back({mark.time, mark.value, mark.joint + 1.0});
+  if (!points.empty()) s << dataBlock("$vias", points);
   s << "csv = " << gnuplotString(csv) << "\n"
     << "plot ";
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -116,6 +130,9 @@ FigureScript angles(const std::vector<std::string>& joints, const tasks::LimitSe
       << column("q." + joints[j]) << ") with lines lw 2 lt " << j + 1 << " title "
       << gnuplotString(joints[j]);
   }
+  // Each mark in its joint's colour (the third column is the joint's line type).
+  if (!points.empty())
+    s << ", \\\n     $vias using 1:2:3 with points pt 7 ps 1.3 lc variable title 'via points'";
   s << "\n";
   return {stem, s.str()};
 }
@@ -131,7 +148,8 @@ std::string gnuplotString(const std::string& text) {
 std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints,
                                           const tasks::LimitSet& limits,
                                           const std::string& wrenchJoint,
-                                          const std::string& csvPath, int every) {
+                                          const std::string& csvPath, int every,
+                                          const std::vector<JointMark>& marks) {
   static const char* const kForces[3] = {"fx", "fy", "fz"};
   static const char* const kMoments[3] = {"mx", "my", "mz"};
   return {
@@ -143,23 +161,25 @@ std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints
                  "f [N]", wrenchJoint, kForces, csvPath, every),
       wrenchPart("wrench_moments", "Coupling moments of joint " + wrenchJoint + " (its frame)",
                  "m [N m]", wrenchJoint, kMoments, csvPath, every),
-      angles(joints, limits, csvPath, every),
+      angles(joints, limits, csvPath, every, marks),
   };
 }
 
 std::vector<FigureScript> taskSpaceFigures(const tasks::TaskSpec& spec,
                                            const std::vector<std::string>& joints,
-                                           const std::vector<std::string>& links,
+                                           const std::vector<tasks::TaskLink>& links,
                                            const std::string& csvPath, int every) {
   std::vector<FigureScript> figures;
   if (spec.limits.acceleration.array().isFinite().any())
     figures.push_back(normalized("acceleration_normalized", "Normalized joint accelerations",
                                  "q̈ / q̈_max [-]", "qdd.", joints, spec.limits.acceleration, csvPath,
                                  every));
-  for (const auto& link : links) {
+  for (const auto& taskLink : links) {
+    const std::string& link = taskLink.name;
     const std::string stem = "link_" + link;
     std::ostringstream s;
-    s << header(stem, "Path of link " + link + " and its workspace bounds", "x [m]", "y [m]")
+    s << header(stem, "Path of link " + link + ", its targets and workspace bounds", "x [m]",
+                "y [m]")
       << "set zlabel 'z [m]'\nset view equal xyz\nset xyplane 0\n";
     std::ostringstream extra;
     for (const auto& bound : spec.workspace) {
@@ -183,6 +203,24 @@ std::vector<FigureScript> taskSpaceFigures(const tasks::TaskSpec& spec,
               << number(from.z()) << " to " << number(to.x()) << "," << number(to.y()) << ","
               << number(to.z()) << " nohead lc rgb 'gray'\n";
           }
+    }
+    // The positions the task sets for this very point (a target on another point of the link is
+    // not on this path).
+    std::vector<std::vector<double>> targets;
+    const auto mark = [&](const tasks::PoseTarget& target, const std::string& label) {
+      if (target.link != link || target.point != taskLink.point) return;
+      const Eigen::Vector3d& p = target.position;
+      targets.push_back({p.x(), p.y(), p.z()});
+      s << "set label " << gnuplotString(label) << " at " << number(p.x()) << "," << number(p.y())
+        << "," << number(p.z()) << " offset character 1,1 front\n";
+    };
+    if (spec.hasStartPose) mark(spec.startPose, "start");
+    if (spec.hasGoalPose) mark(spec.goalPose, "goal");
+    for (std::size_t v = 0; v < spec.viaPoints.size(); ++v)
+      mark(spec.viaPoints[v].pose, "via " + std::to_string(v + 1));
+    if (!targets.empty()) {
+      s << dataBlock("$targets", targets);
+      extra << ", $targets using 1:2:3 with points pt 7 ps 1.5 lc rgb 'black' title 'targets'";
     }
     s << "set isosamples 8\ncsv = " << gnuplotString(csvPath) << "\n"
       << "splot " << source(every) << "using (" << column("link." + link + ".x") << "):("

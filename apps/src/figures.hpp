@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "pemo/core/log.hpp"
+#include "pemo/tasks/task_links.hpp"
 #include "pemo/tasks/task_spec.hpp"
 
 namespace pemo::app {
@@ -21,23 +22,31 @@ struct FigureScript {
   std::string script;  ///< gnuplot source
 };
 
+/// A joint value the motion passes through (a joint via point), marked on the joint angles.
+struct JointMark {
+  double time = 0.0;   ///< [s]
+  int joint = 0;       ///< model index
+  double value = 0.0;  ///< [rad | m]
+};
+
 /// The figures of one solution read from `csvPath` (relative to the figure folder):
 /// normalized torques and velocities with the ±1 limit lines (paper Figs. 4, 6, 8), forces and
-/// moments of `wrenchJoint`'s wrench (Figs. 5, 7, 9), joint angles with their limits. Joints
-/// whose limit of a kind is infinite are left out of that kind's normalized plot. With
-/// `every` > 1 the curves use every `every`-th row only (figureDecimation()).
+/// moments of `wrenchJoint`'s wrench (Figs. 5, 7, 9), joint angles with their limits and
+/// `marks`. Joints whose limit of a kind is infinite are left out of that kind's normalized
+/// plot. With `every` > 1 the curves use every `every`-th row only (figureDecimation()).
 std::vector<FigureScript> solutionFigures(const std::vector<std::string>& joints,
                                           const tasks::LimitSet& limits,
                                           const std::string& wrenchJoint,
                                           const std::string& csvPath = "../trajectory.csv",
-                                          int every = 1);
+                                          int every = 1, const std::vector<JointMark>& marks = {});
 
-/// The task-space figures of a solution, for what the task has: the path of every link it names
-/// in 3-D (`link_<link>`, trajectory.csv's link columns) with its workspace planes and boxes,
-/// and q̈ / q̈_max of the joints with an acceleration limit.
+/// The task-space figures of a solution, for what the task has: the path of every link point it
+/// names in 3-D (`link_<link>`, trajectory.csv's link columns) with its workspace planes and
+/// boxes and the start, goal and via positions set for that point, and q̈ / q̈_max of the joints
+/// with an acceleration limit.
 std::vector<FigureScript> taskSpaceFigures(const tasks::TaskSpec& spec,
                                            const std::vector<std::string>& joints,
-                                           const std::vector<std::string>& links,
+                                           const std::vector<tasks::TaskLink>& links,
                                            const std::string& csvPath = "../trajectory.csv",
                                            int every = 1);
 

@@ -60,6 +60,19 @@ void markInterrupted(tasks::TaskResult& result) {
   result.solve.message = "interrupted by " + signalName(signal) + "; the last iterate is kept";
 }
 
+// The joint values of the joint via points, at their times on the solved trajectory.
+std::vector<JointMark> jointMarks(const tasks::TaskSpec& spec,
+                                  const spline::JointTrajectory& trajectory) {
+  std::vector<JointMark> marks;
+  for (const tasks::ViaPoint& via : spec.viaPoints) {
+    if (!via.isJoints()) continue;
+    for (Eigen::Index j = 0; j < via.q.size(); ++j)
+      if (!std::isnan(via.q(j)))
+        marks.push_back({via.time * trajectory.finalTime(), static_cast<int>(j), via.q(j)});
+  }
+  return marks;
+}
+
 int denseGridPoints(const tasks::TaskSpec& spec) {
   return spec.verify.density * (spec.trajectory.samples - 1) + 1;
 }
@@ -92,12 +105,10 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
        animationPage({task.model, result.trajectory, task.spec.limits.effort, task.spec.urdf,
                       task.spec.name + " (" + task.spec.solver + ")", packageRoots({})},
                      log)});
-  std::vector<std::string> linkNames;
-  for (const auto& link : links) linkNames.push_back(link.name);
   auto scripts = solutionFigures(joints, task.spec.limits, joints.front(), "../trajectory.csv",
-                                 figureDecimation(rows));
+                                 figureDecimation(rows), jointMarks(task.spec, result.trajectory));
   for (auto& script :
-       taskSpaceFigures(task.spec, joints, linkNames, "../trajectory.csv", figureDecimation(rows)))
+       taskSpaceFigures(task.spec, joints, taskLinks, "../trajectory.csv", figureDecimation(rows)))
     scripts.push_back(std::move(script));
   for (const auto& script : scripts)
     files.push_back({"figures/" + script.stem + ".gp", script.script});

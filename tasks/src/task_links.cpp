@@ -14,11 +14,12 @@ namespace pemo::tasks {
 std::vector<TaskLink> taskLinks(const multibody::Model& model, const TaskSpec& spec) {
   std::vector<TaskLink> links;
   if (spec.hasGoalPose)
-    links.push_back({spec.goalPose.link, detail::targetFrame(model, spec.goalPose)});
+    links.push_back(
+        {spec.goalPose.link, detail::targetFrame(model, spec.goalPose), spec.goalPose.point});
   const auto add = [&](const std::string& link, const Eigen::Vector3d& point) {
     const bool listed =
         std::any_of(links.begin(), links.end(), [&](const TaskLink& l) { return l.name == link; });
-    if (!listed) links.push_back({link, detail::linkPointFrame(model, link, point)});
+    if (!listed) links.push_back({link, detail::linkPointFrame(model, link, point), point});
   };
   if (spec.hasStartPose) add(spec.startPose.link, spec.startPose.point);
   for (const WorkspaceBound& bound : spec.workspace) add(bound.link, bound.point);

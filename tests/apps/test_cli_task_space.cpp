@@ -1,6 +1,7 @@
-// `pemo solve` on the ur5 task-space example, checked from the written trajectory.csv with
-// Orocos KDL (an independent forward kinematics, its chain built from urdfdom's parse): the
-// goal pose at t_f, the via point, the tool tip above the table, and the link columns.
+// `pemo solve` on the task-space examples, checked from the written trajectory.csv with Orocos
+// KDL (an independent forward kinematics, its chain built from urdfdom's parse): ur5's goal pose
+// at t_f, its via point, the tool tip above the table and the link columns; panda's start pose and
+// joint via point.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -70,6 +72,30 @@ CsvFile readCsvFile(const fs::path& path) {
   return csv;
 }
 
+// KDL's pose of the chain's tip at the joint values of one CSV row (NaN when KDL fails).
+Eigen::Isometry3d kdlPose(KDL::ChainFkSolverPos_recursive& fk,
+                          const std::vector<std::string>& joints, const CsvFile& csv,
+                          const std::vector<double>& row) {
+  KDL::JntArray q(static_cast<unsigned>(joints.size()));
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    q(static_cast<unsigned>(j)) = row[csv.column.at("q." + joints[j])];
+  KDL::Frame f;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (fk.JntToCart(q, f) < 0) pose.matrix().setConstant(std::nan(""));
+  for (int a = 0; a < 3; ++a) {
+    pose.translation()[a] = f.p[a];
+    for (int b = 0; b < 3; ++b) pose.linear()(a, b) = f.M(a, b);
+  }
+  return pose;
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   const fs::path dir =
       fs::temp_directory_path() / ("pemo_cli_task_space_" + std::to_string(::getpid()));
@@ -99,16 +125,7 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
   int rows = 0;
   for (const auto& x : csv.rows) {
-    KDL::JntArray q(6);
-    for (std::size_t j = 0; j < 6; ++j)
-      q(static_cast<unsigned>(j)) = x[column.at("q." + joints[j])];
-    KDL::Frame f;
-    ASSERT_GE(fk.JntToCart(q, f), 0);
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    for (int a = 0; a < 3; ++a) {
-      pose.translation()[a] = f.p[a];
-      for (int b = 0; b < 3; ++b) pose.linear()(a, b) = f.M(a, b);
-    }
+    const Eigen::Isometry3d pose = kdlPose(fk, joints, csv, x);
     const Eigen::Vector3d written(x[column.at("link.tool0.x")], x[column.at("link.tool0.y")],
                                   x[column.at("link.tool0.z")]);
     columnError = std::max(columnError, (written - pose.translation()).norm());
@@ -125,6 +142,61 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   EXPECT_LT(viaError, 1e-6);
   EXPECT_GE(lowestTip, 0.35 - 1e-6);
   EXPECT_TRUE(fs::exists(dir / "figures" / "link_tool0.svg"));
+  fs::remove_all(dir);
+}
+
+// The panda example starts at a hand pose (its joint start is pemo's inverse kinematics) and
+// passes a posture given for three joints half way: both checked from trajectory.csv with KDL,
+// with the fingertips above the table throughout, and both drawn as marks in the figures.
+TEST(CliTaskSpace, PandaPickExampleStartsAtItsHandPoseAndPassesItsPosture) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pemo_cli_panda_pick_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string problem =
+      (fs::path(PEMO_SOURCE_DIR) / "examples" / "robots" / "panda_pick.yaml").string();
+  const auto r =
+      pemo::test::runPemo({"-q", "solve", problem, "--solver", "ipopt", "--out", dir.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+
+  const auto urdf =
+      urdf::parseURDFFile(std::string(PEMO_SOURCE_DIR) + "/tests/data/robots/panda.urdf");
+  ASSERT_TRUE(urdf);
+  std::vector<std::string> joints;
+  const KDL::Chain chain = chainTo(*urdf, "panda_hand", joints);
+  ASSERT_EQ(joints.size(), 7u);
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  const CsvFile csv = readCsvFile(dir / "trajectory.csv");
+  ASSERT_GT(csv.rows.size(), 900u);
+  ASSERT_EQ(csv.rows.size() % 2, 1u);  // the middle row is at t_f / 2
+  const Eigen::Vector3d tip(0, 0, 0.1);
+
+  const Eigen::Isometry3d first = kdlPose(fk, joints, csv, csv.rows.front());
+  EXPECT_LT((first * tip - Eigen::Vector3d(0.5, -0.3, 0.05)).norm(), 1e-6);
+  // rpy (π, 0, 0): the hand's z axis points down, its x axis along the root's.
+  const Eigen::Matrix3d down = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix();
+  EXPECT_LT(Eigen::AngleAxisd(down.transpose() * first.linear()).angle(), 1e-6);
+
+  const auto& middle = csv.rows[csv.rows.size() / 2];
+  EXPECT_NEAR(middle[csv.column.at("t")], 0.5 * csv.rows.back()[csv.column.at("t")], 1e-12);
+  const std::map<std::string, double> posture{
+      {"panda_joint2", -0.2}, {"panda_joint4", -2.2}, {"panda_joint6", 2.0}};
+  for (const auto& [joint, value] : posture)
+    EXPECT_NEAR(middle[csv.column.at("q." + joint)], value, 1e-6) << joint;
+  double lowest = 1e300;
+  for (const auto& x : csv.rows) lowest = std::min(lowest, (kdlPose(fk, joints, csv, x) * tip).z());
+  EXPECT_GE(lowest, 0.02 - 1e-6);
+
+  const std::string path = readFile(dir / "figures" / "link_panda_hand.gp");
+  EXPECT_NE(path.find("set label 'start' at 0.5,-0.29999999999999999,0.050000000000000003"),
+            std::string::npos)
+      << path;
+  EXPECT_NE(path.find("$targets using 1:2:3 with points"), std::string::npos) << path;
+  const std::string angles = readFile(dir / "figures" / "joint_angles.gp");
+  for (const char* mark : {",-0.20000000000000001,2\n", ",-2.2000000000000002,4\n", ",2,6\n"})
+    EXPECT_NE(angles.find(mark), std::string::npos) << mark << " in\n" << angles;
+  for (const char* svg : {"link_panda_hand.svg", "joint_angles.svg"})
+    EXPECT_TRUE(fs::exists(dir / "figures" / svg)) << svg;
+  EXPECT_NE(readFile(dir / "figures" / "joint_angles.svg").find("via points"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -409,6 +409,35 @@ TEST(Figures, ScriptsReadOnlyColumnsTheCsvHasAndDrawTheLimits) {
       << figures[4].script;  // 3π/4, the elbow's upper limit
 }
 
+// A link's path figure marks the positions the task sets for the plotted point only: a via
+// position of another point on the same link is not on that path.
+TEST(Figures, ALinkPathMarksTheTargetsOfItsOwnPoint) {
+  pemo::tasks::TaskSpec spec;
+  spec.hasGoalPose = true;
+  spec.goalPose.link = "tool0";
+  spec.goalPose.position = Eigen::Vector3d(0.25, 0.5, 0.75);
+  pemo::tasks::ViaPoint onPath, offPath, joints;
+  onPath.pose.link = offPath.pose.link = "tool0";
+  onPath.pose.position = Eigen::Vector3d(1, 2, 3);
+  offPath.pose.position = Eigen::Vector3d(4, 5, 6);
+  offPath.pose.point = Eigen::Vector3d(0, 0, 0.05);
+  joints.q = Eigen::VectorXd::Constant(2, 0.5);
+  spec.viaPoints = {offPath, joints, onPath};
+  const auto figures = taskSpaceFigures(spec, {"a", "b"}, {{"tool0", {}, {}}});
+  ASSERT_EQ(figures.size(), 1u);
+  const std::string& script = figures[0].script;
+  EXPECT_NE(script.find("set label 'goal' at 0.25,0.5,0.75"), std::string::npos) << script;
+  EXPECT_NE(script.find("set label 'via 3' at 1,2,3"), std::string::npos) << script;
+  EXPECT_EQ(script.find("via 1"), std::string::npos) << script;
+  EXPECT_EQ(script.find("start"), std::string::npos) << script;
+  EXPECT_NE(script.find("$targets << EOD\n0.25,0.5,0.75\n1,2,3\nEOD\n"), std::string::npos)
+      << script;
+  const auto angles =
+      solutionFigures({"a", "b", "c"}, limits3(), "a", "../trajectory.csv", 1, {{0.5, 1, 0.25}});
+  EXPECT_NE(angles[4].script.find("$vias << EOD\n0.5,0.25,2\nEOD\n"), std::string::npos)
+      << angles[4].script;
+}
+
 class FigureFolder : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -19,6 +19,7 @@ namespace pemo::tasks {
 struct TaskLink {
   std::string name;  ///< the URDF link
   multibody::BodyFrame frame;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< [m] the point, in the link frame
 };
 
 /// The goal pose's link point, then the start pose's, the workspace bounds' and via points'
