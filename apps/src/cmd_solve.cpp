@@ -94,11 +94,12 @@ void runSolve(const SolveArgs& args, Context& ctx) {
   // result written from its last iterate. A tenth was too little for a small problem on a loaded
   // machine to get from its own stop at the limit (certificate, verification) to its write.
   const double slack = std::max(1.0, 0.1 * limit);
-  SolveWatchdog watchdog(task.spec.trajectory.controlPoints * task.model.nq() + 1);
+  SolveWatchdog watchdog(task.spec.trajectory.controlPoints * task.model.nq() + 1,
+                         task.spec.starts.count);
   if (watchdog.forkSolver(limit + 0.25 * slack, limit + slack)) {
     auto progress = options.onIteration;
     options.onIteration = [&watchdog, progress](const solvers::IterationInfo& info) {
-      if (info.x) watchdog.record(*info.x, info.iteration);
+      watchdog.record(info);
       return progress(info);
     };
     solveAndWrite(task, options, dir, limit, ctx, &watchdog);
@@ -115,14 +116,23 @@ void runSolve(const SolveArgs& args, Context& ctx) {
     case SolveWatchdog::Outcome::Stopped:
       break;
   }
-  const auto x = watchdog.lastIterate();
+  const auto iterate = watchdog.bestIterate(options.constraintTolerance);
   const int iterations = watchdog.iterations();
+  const int starts = task.spec.starts.count;
+  const std::string kept =
+      iterate.x.size() == 0 ? "it had reported no iterate: the result is the initial guess"
+      : starts > 1          ? "the result is the best of the " + std::to_string(starts) +
+                         " starts' last iterates (start " + std::to_string(iterate.start) + ")"
+                   : "the result is the last iterate it reported";
   auto result = tasks::stoppedTaskResult(
-      task, x, solvers::SolveStatus::TimeLimit,
-      limitMessage(limit) + " in a backend step that had not returned; " +
-          (x.size() != 0 ? "the result is the last iterate it reported"
-                         : "it had reported no iterate: the result is the initial guess"),
-      iterations, runElapsed() - solveStart);
+      task, iterate.x, solvers::SolveStatus::TimeLimit,
+      limitMessage(limit) + " in a backend step that had not returned; " + kept, iterations,
+      runElapsed() - solveStart);
+  if (starts > 1) {
+    result.bestStart = iterate.start;
+    result.starts = {
+        tasks::startRecord(tasks::startSpec(task.spec, iterate.start), iterate.start, result)};
+  }
   writeAndReport(task, result, dir, limit, ctx);
 }
 

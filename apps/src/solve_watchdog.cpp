@@ -24,6 +24,11 @@ constexpr int kSolving = 0;
 constexpr int kWriting = 1;
 constexpr int kCommitting = 2;  // renaming the staged result into place: never interrupted
 
+// The shared record's parts start on cache lines of their own.
+constexpr std::size_t lines(std::size_t bytes) {
+  return (bytes + 63) / 64 * 64;
+}
+
 volatile std::sig_atomic_t forwardTo = 0;
 
 extern "C" void forwardSignal(int signal) {
@@ -56,35 +61,51 @@ pid_t waitFor(pid_t child, int& status, int flags) {
 }  // namespace
 
 // Written by the child only, read by the parent only once the child is dead, except `phase`,
-// which the parent polls. Two slots, so that a child killed while copying an iterate leaves
-// the previous one whole.
+// which the parent polls. Then one StartRecord per start, then its two slots of iterates: two,
+// so that a child killed while copying an iterate leaves the previous one whole.
 struct SolveWatchdog::Shared {
   std::atomic<int> phase{kSolving};
-  std::atomic<int> latest{-1};  // the slot holding the last complete iterate, -1: none
   std::atomic<int> iterations{0};
-  int size[2] = {0, 0};
 };
 
-SolveWatchdog::SolveWatchdog(int capacity) : capacity_(std::max(capacity, 0)) {
+struct SolveWatchdog::StartRecord {
+  std::atomic<int> latest{-1};  // the slot holding the last complete iterate, -1: none
+  int size[2] = {0, 0};
+  double objective[2] = {0.0, 0.0};
+  double violation[2] = {0.0, 0.0};
+};
+
+SolveWatchdog::SolveWatchdog(int capacity, int starts)
+    : capacity_(std::max(capacity, 0)), starts_(std::max(starts, 1)) {
   static_assert(std::atomic<int>::is_always_lock_free, "shared between processes");
-  const std::size_t header = (sizeof(Shared) + 63) / 64 * 64;
-  bytes_ = header + 2 * sizeof(double) * static_cast<std::size_t>(capacity_);
+  const auto count = static_cast<std::size_t>(starts_);
+  bytes_ = lines(sizeof(Shared)) + count * lines(sizeof(StartRecord)) +
+           count * 2 * sizeof(double) * static_cast<std::size_t>(capacity_);
   void* memory = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (memory == MAP_FAILED) throw std::bad_alloc();
   shared_ = new (memory) Shared;
+  for (int k = 0; k < starts_; ++k) new (record(k)) StartRecord;
 }
 
 SolveWatchdog::~SolveWatchdog() {
   int status = 0;
   if (child_ > 0) ::waitpid(child_, &status, WNOHANG);  // else init reaps it after pemo
+  for (int k = 0; k < starts_; ++k) record(k)->~StartRecord();
   shared_->~Shared();
   ::munmap(shared_, bytes_);
 }
 
-double* SolveWatchdog::slot(int index) const {
-  const std::size_t header = (sizeof(Shared) + 63) / 64 * 64;
-  return reinterpret_cast<double*>(reinterpret_cast<char*>(shared_) + header) +
-         static_cast<std::size_t>(index) * static_cast<std::size_t>(capacity_);
+SolveWatchdog::StartRecord* SolveWatchdog::record(int start) const {
+  char* base = reinterpret_cast<char*>(shared_) + lines(sizeof(Shared));
+  return reinterpret_cast<StartRecord*>(base + static_cast<std::size_t>(start) *
+                                                   lines(sizeof(StartRecord)));
+}
+
+double* SolveWatchdog::slot(int start, int index) const {
+  char* base = reinterpret_cast<char*>(shared_) + lines(sizeof(Shared)) +
+               static_cast<std::size_t>(starts_) * lines(sizeof(StartRecord));
+  return reinterpret_cast<double*>(base) +
+         static_cast<std::size_t>(2 * start + index) * static_cast<std::size_t>(capacity_);
 }
 
 bool SolveWatchdog::forkSolver(double stopAt, double endAt) {
@@ -168,14 +189,18 @@ void SolveWatchdog::supervise(pid_t child, int before, double stopAt, double end
   exitStatus_ = WIFEXITED(status) ? WEXITSTATUS(status) : 3;
 }
 
-void SolveWatchdog::record(const Eigen::VectorXd& x, int iteration) {
-  if (x.size() > capacity_) return;
+void SolveWatchdog::record(const solvers::IterationInfo& info) {
+  if (!info.x || info.x->size() > capacity_ || info.start < 0 || info.start >= starts_) return;
+  const Eigen::VectorXd& x = *info.x;
   std::lock_guard<std::mutex> lock(recording_);
-  const int next = shared_->latest.load() == 0 ? 1 : 0;
-  std::copy(x.data(), x.data() + x.size(), slot(next));
-  shared_->size[next] = static_cast<int>(x.size());
-  shared_->latest.store(next);
-  if (iteration > 0) shared_->iterations.fetch_add(1);
+  StartRecord& start = *record(info.start);
+  const int next = start.latest.load() == 0 ? 1 : 0;
+  std::copy(x.data(), x.data() + x.size(), slot(info.start, next));
+  start.size[next] = static_cast<int>(x.size());
+  start.objective[next] = info.objective;
+  start.violation[next] = info.maxViolation;
+  start.latest.store(next);
+  if (info.iteration > 0) shared_->iterations.fetch_add(1);
 }
 
 void SolveWatchdog::markWriting() {
@@ -186,10 +211,19 @@ void SolveWatchdog::markCommitting(bool committing) {
   shared_->phase.store(committing ? kCommitting : kWriting);
 }
 
-Eigen::VectorXd SolveWatchdog::lastIterate() const {
-  const int latest = shared_->latest.load();
-  if (latest < 0) return {};
-  return Eigen::Map<const Eigen::VectorXd>(slot(latest), shared_->size[latest]);
+SolveWatchdog::Iterate SolveWatchdog::bestIterate(double tolerance) const {
+  int best = -1;
+  const auto better = [&](const StartRecord& a, const StartRecord& b) {
+    const double va = a.violation[a.latest], vb = b.violation[b.latest];
+    if ((va <= tolerance) != (vb <= tolerance)) return va <= tolerance;
+    return va <= tolerance ? a.objective[a.latest] < b.objective[b.latest] : va < vb;
+  };
+  for (int k = 0; k < starts_; ++k)
+    if (record(k)->latest.load() >= 0 && (best < 0 || better(*record(k), *record(best)))) best = k;
+  if (best < 0) return {};
+  const StartRecord& chosen = *record(best);
+  const int latest = chosen.latest.load();
+  return {Eigen::Map<const Eigen::VectorXd>(slot(best, latest), chosen.size[latest]), best};
 }
 
 int SolveWatchdog::iterations() const {

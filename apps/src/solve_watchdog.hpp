@@ -16,13 +16,15 @@
 #include <Eigen/Core>
 
 #include "pemo/core/eigen_abi.hpp"
+#include "pemo/solvers/solver_options.hpp"
 
 namespace pemo::app {
 
 class SolveWatchdog {
  public:
-  /// Maps the shared record for iterates of up to `capacity` variables (one page at least).
-  explicit SolveWatchdog(int capacity);
+  /// Maps the shared record for iterates of up to `capacity` variables of each of `starts`
+  /// starts (IterationInfo::start).
+  explicit SolveWatchdog(int capacity, int starts = 1);
   ~SolveWatchdog();
   SolveWatchdog(const SolveWatchdog&) = delete;
   SolveWatchdog& operator=(const SolveWatchdog&) = delete;
@@ -41,9 +43,10 @@ class SolveWatchdog {
   /// @throws pemo::Error (category Internal: exit status 3) when fork fails.
   bool forkSolver(double stopAt, double endAt);
 
-  /// Child: keeps x (at most capacity entries) as the last iterate; thread-safe, allocation-free.
-  /// `iteration` > 0 counts as one more iteration (iteration 0 is a backend's starting point).
-  void record(const Eigen::VectorXd& x, int iteration);
+  /// Child: keeps info.x (at most capacity entries; none: nothing kept) with its objective and
+  /// violation as the last iterate of start info.start; thread-safe, allocation-free. An
+  /// iteration > 0 counts as one more (iteration 0 is a backend's starting point).
+  void record(const solvers::IterationInfo& info);
   /// Child: the solve has returned; from now on the child writes the result.
   void markWriting();
   /// Child: the staged result is being renamed into place (true) or that is done (false). The
@@ -52,9 +55,15 @@ class SolveWatchdog {
 
   Outcome outcome() const { return outcome_; }
   int exitStatus() const { return exitStatus_; }
-  /// Parent, after Stopped: the last iterate the child recorded (empty: none) and the
-  /// iterations it had counted.
-  Eigen::VectorXd lastIterate() const;
+  /// An iterate recorded by the child, and the start that reported it.
+  struct Iterate {
+    Eigen::VectorXd x;  ///< empty: no start reported one
+    int start = 0;
+  };
+  /// Parent, after Stopped: of the starts' last iterates the one of least objective among
+  /// those violating no constraint by more than `tolerance` (absolute), else the least
+  /// violated; and the iterations the child had counted over all starts.
+  Iterate bestIterate(double tolerance) const;
   int iterations() const;
 
  private:
@@ -62,12 +71,15 @@ class SolveWatchdog {
   Shared* shared_ = nullptr;
   std::size_t bytes_ = 0;
   int capacity_ = 0;
+  int starts_ = 1;
   std::mutex recording_;  // several starts may report at once
   Outcome outcome_ = Outcome::Finished;
   pid_t child_ = 0;  // a killed child not yet reaped
   int exitStatus_ = 0;
 
-  double* slot(int index) const;
+  struct StartRecord;
+  StartRecord* record(int start) const;
+  double* slot(int start, int index) const;
   void supervise(pid_t child, int before, double stopAt, double endAt);
 };
 

@@ -101,7 +101,17 @@ TaskResult solveTaskFromStarts(Task& task, const solvers::SolverOptions& options
                   record.objective, record.iterations, record.solveTime);
     log.progress(line);
   };
-  auto results = solveTasks(starts, {options}, log, threads, report);
+  // Each start's progress says which start it is, so a watcher can keep them apart.
+  std::vector<solvers::SolverOptions> perStart(static_cast<std::size_t>(count), options);
+  if (options.onIteration)
+    for (int k = 0; k < count; ++k)
+      perStart[static_cast<std::size_t>(k)].onIteration =
+          [k, inner = options.onIteration](const solvers::IterationInfo& info) {
+            solvers::IterationInfo own = info;
+            own.start = k;
+            return inner(own);
+          };
+  auto results = solveTasks(starts, perStart, log, threads, report);
   const int best = bestResult(results, task.spec.verify.tolerance);
   const int chosen = best < 0 ? 0 : best;
   TaskResult out = std::move(results[chosen]);

@@ -39,6 +39,9 @@ pemo_add_cli_test(test_cli_animate SOURCES test_cli_animate.cpp
                   LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_animate pemo_cost_plugins)
 
+# The shared record of `pemo solve`'s wall-time watchdog, in one process.
+pemo_add_gtest(test_solve_watchdog SOURCES test_solve_watchdog.cpp LIBS pemo_app)
+
 # The interpolants of `pemo verify`, from the tool's library.
 pemo_add_gtest(test_piecewise_motion SOURCES test_piecewise_motion.cpp LIBS pemo_app)
 

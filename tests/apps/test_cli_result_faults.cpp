@@ -387,6 +387,27 @@ TEST_F(CliResultFaults, TheWatchdogWritesTheLastIterateOfAStuckSolve) {
   }
 }
 
+// Several starts stuck at once (SLSQP's run in parallel): the result is the best of their last
+// iterates, and the summary names that start.
+TEST_F(CliResultFaults, AStuckMultiStartSolveIsWrittenFromItsBestStart) {
+  const auto r = runPemo(solveArgs({"--solver", "slsqp", "--set", "solver.starts=2", "--set",
+                                    "solver.options.max_wall_time=1"}),
+                         root.string(), "PEMO_TEST_STALL_AT=3 ");
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("status"), "time_limit");
+  const int best = summary.at("best_start").get<int>();
+  EXPECT_NE(summary.at("message").get<std::string>().find(
+                "the best of the 2 starts' last iterates (start " + std::to_string(best) + ")"),
+            std::string::npos)
+      << summary.at("message");
+  ASSERT_EQ(summary.at("starts").size(), 1u);
+  EXPECT_EQ(summary.at("starts")[0].at("index"), best);
+  EXPECT_TRUE(summary.at("objective").is_number());
+  expectNoStrays();
+}
+
 // With a wall-time limit pemo solves in a child process: a SIGTERM sent to pemo reaches the
 // solve, which stops at its next iteration and writes the last iterate as interrupted.
 TEST_F(CliResultFaults, ASignalToAWatchedSolveStopsIt) {

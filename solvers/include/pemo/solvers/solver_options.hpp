@@ -33,6 +33,7 @@ struct IterationInfo {
   /// That point (size n), valid during the call only; nullptr before any evaluation. A caller
   /// that may have to report the last iterate itself (a watchdog) copies it.
   const Eigen::VectorXd* x = nullptr;
+  int start = 0;  ///< which start of a multi-start solve reports (tasks::solveTaskFromStarts)
 };
 
 /// Options every backend understands, plus checked backend-specific pass-through.
