@@ -59,26 +59,32 @@ Json poseJson(const tasks::Task& task, const tasks::PoseTarget& target,
                         tasks::poseError(task.model, target, result.trajectory.position(t)));
 }
 
-// Each via point and how far the solution passes from it at its time.
+// Each via point, when the solution passes it and how far from it. `time` is normalized, the
+// solved one for a free time (`free_time`, which started at `initial_time`).
 Json viaPointsJson(const tasks::Task& task, const tasks::TaskResult& result) {
   Json out = Json::array();
-  const auto errors = tasks::viaPointErrors(task.model, task.spec, result.trajectory);
+  const auto errors =
+      tasks::viaPointErrors(task.model, task.spec, result.trajectory, result.viaTimes);
   const auto joints = task.model.jointNames();
   for (std::size_t i = 0; i < errors.size(); ++i) {
     const auto& via = task.spec.viaPoints[i];
+    Json entry;
     if (via.isJoints()) {
       Json q = Json::object();
       for (std::size_t j = 0; j < joints.size(); ++j)
         if (!std::isnan(via.q[static_cast<Eigen::Index>(j)]))
           q[joints[j]] = jsonNumber(via.q[static_cast<Eigen::Index>(j)]);
-      out.push_back({{"time", jsonNumber(via.time)},
-                     {"q", q},
-                     {"tolerance", jsonNumber(via.jointTolerance)},
-                     {"joint_error", jsonNumber(errors[i].joints)}});
-      continue;
+      entry = {{"q", q},
+               {"tolerance", jsonNumber(via.jointTolerance)},
+               {"joint_error", jsonNumber(errors[i].joints)}};
+    } else {
+      entry = poseTargetJson(via.pose, errors[i].pose);
     }
-    Json entry = poseTargetJson(via.pose, errors[i].pose);
-    entry["time"] = jsonNumber(via.time);
+    const double tau = result.viaTimes[static_cast<Eigen::Index>(i)];
+    entry["time"] = jsonNumber(tau);
+    entry["time_s"] = jsonNumber(tau * result.trajectory.finalTime());
+    entry["free_time"] = via.freeTime;
+    if (via.freeTime) entry["initial_time"] = jsonNumber(via.time);
     out.push_back(entry);
   }
   return out;

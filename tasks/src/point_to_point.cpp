@@ -282,4 +282,13 @@ Eigen::VectorXd PointToPointProblem::variables(const spline::JointTrajectory& tr
   return variables_->of(trajectory);
 }
 
+Eigen::VectorXd PointToPointProblem::viaTimes(const Eigen::VectorXd& x) const {
+  if (x.size() != numVariables())
+    throw InputError("point-to-point problem: x has " + std::to_string(x.size()) +
+                     " entries, expected " + std::to_string(numVariables()));
+  Eigen::VectorXd times(static_cast<Eigen::Index>(spec_.viaPoints.size()));
+  variables_->viaTimes(x, times);
+  return times;
+}
+
 }  // namespace pemo::tasks

@@ -67,11 +67,13 @@ TaskResult stoppedTaskResult(Task& task, const Eigen::VectorXd& x, solvers::Solv
                     0.0,
                     {},
                     0,
-                    {}};
+                    {},
+                    Eigen::VectorXd(static_cast<Eigen::Index>(task.spec.viaPoints.size()))};
   result.solve.status = status;
   result.solve.solver = task.spec.solver;
   result.solve.message = std::move(message);
   result.solve.x = at;
+  variables.viaTimes(at, result.viaTimes);
   result.solve.iterations = iterations;
   result.solve.wallTime = elapsed;
   // The problem scales its objective by J at the guess (PointToPointProblem::objectiveScale).

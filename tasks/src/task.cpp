@@ -119,7 +119,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
   std::vector<RefinementRow> extra;
   PointToPointProblem first(task.model, spec, *task.cost, extra);
   const auto guess = first.trajectory(first.initialGuess());
-  TaskResult result{{}, guess, guess, {}, 0.0, 0, 0, 0, 0, 0.0, 0.0, {}, 0, {}};
+  TaskResult result{{}, guess, guess, {}, 0.0, 0, 0, 0, 0, 0.0, 0.0, {}, 0, {}, {}};
   Eigen::VectorXd x = first.initialGuess();
   // The previous round's problem, kept to carry its multipliers over to the next round's rows.
   std::unique_ptr<PointToPointProblem> previous;
@@ -164,6 +164,7 @@ TaskResult solveTask(Task& task, const solvers::SolverOptions& options, Log& log
     result.evaluationTime += problem.evaluationTime();
     result.cost = result.solve.objective / problem.objectiveScale();
     result.trajectory = problem.trajectory(result.solve.x);
+    result.viaTimes = problem.viaTimes(result.solve.x);
     result.verification = verifyTrajectory(task, result.trajectory);
     const double worst = result.verification.worst();
     if (!spec.verify.refine || !result.solve.success() || worst <= spec.verify.tolerance ||

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "pemo/core/error.hpp"
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
 #include "pose_error.hpp"
@@ -57,10 +59,16 @@ PoseError poseError(const multibody::Model& model, const PoseTarget& target,
 }
 
 std::vector<ViaError> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
-                                     const spline::JointTrajectory& trajectory) {
+                                     const spline::JointTrajectory& trajectory,
+                                     const Eigen::VectorXd& times) {
+  if (times.size() != static_cast<Eigen::Index>(spec.viaPoints.size()))
+    throw InputError("viaPointErrors: " + std::to_string(times.size()) + " times for " +
+                     std::to_string(spec.viaPoints.size()) + " via points");
   std::vector<ViaError> errors;
-  for (const ViaPoint& via : spec.viaPoints) {
-    const Eigen::VectorXd q = trajectory.position(via.time * trajectory.finalTime());
+  for (std::size_t v = 0; v < spec.viaPoints.size(); ++v) {
+    const ViaPoint& via = spec.viaPoints[v];
+    const Eigen::VectorXd q =
+        trajectory.position(times[static_cast<Eigen::Index>(v)] * trajectory.finalTime());
     ViaError error;
     if (via.isJoints()) {
       for (Eigen::Index i = 0; i < q.size(); ++i)

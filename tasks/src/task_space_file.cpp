@@ -110,6 +110,41 @@ PoseTarget poseFields(const YamlView& v, const multibody::Model& model) {
   return target;
 }
 
+// The normalized time of every entry of the `via_points` list (checked to be maps of the right
+// keys): its `time`, or for a free one (none given) its initial guess, evenly spaced between its
+// neighbours in the list (0, the given times, 1).
+std::vector<double> viaTimes(const YamlView& v) {
+  std::vector<double> times(v.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const YamlView e = v.at(i);
+    if (e.isMap() && e.has("q"))
+      e.expectMap({"q", "time", "tolerance"});
+    else
+      e.expectMap({"link", "point", "position", "orientation", "tolerance", "time"});
+    if (!e.has("time")) continue;
+    times[i] = e["time"].number();
+    if (!(times[i] > 0.0 && times[i] < 1.0)) e["time"].fail("normalized time must lie in (0, 1)");
+  }
+  for (std::size_t i = 0; i < times.size();) {
+    if (!std::isnan(times[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;  // free entries i..end-1 between two given times (or 0 and 1)
+    while (end < times.size() && std::isnan(times[end])) ++end;
+    const double a = i > 0 ? times[i - 1] : 0.0;
+    const double b = end < times.size() ? times[end] : 1.0;
+    const double step = (b - a) / static_cast<double>(end - i + 1);
+    if (step < kViaTimeGap)
+      v.at(i).fail("a free via time needs " + printed(kViaTimeGap) +
+                   " of normalized time to each neighbour, and its neighbours' times " +
+                   printed(a) + " and " + printed(b) + " leave no room for it");
+    for (std::size_t k = i; k < end; ++k) times[k] = a + step * static_cast<double>(k - i + 1);
+    i = end;
+  }
+  return times;
+}
+
 }  // namespace
 
 void readEnds(const YamlView& start, const YamlView& goal, const multibody::Model& model,
@@ -159,19 +194,21 @@ std::vector<ViaPoint> readViaPoints(const YamlView& v, const multibody::Model& m
                                     const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                     const LimitSet& limits, std::vector<SupportPoint>& supports) {
   if (!v.isSequence()) v.fail("expected a list of {link, position, time} or {q, time}");
+  const std::vector<double> times = viaTimes(v);
   std::vector<ViaPoint> vias;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const YamlView e = v.at(i);
-    if (e.isMap() && e.has("q"))
-      e.expectMap({"q", "time", "tolerance"});
-    else
-      e.expectMap({"link", "point", "position", "orientation", "tolerance", "time"});
     ViaPoint via;
-    via.time = e["time"].number();
-    if (!(via.time > 0.0 && via.time < 1.0)) e["time"].fail("normalized time must lie in (0, 1)");
-    for (const SupportPoint& s : supports)
-      if (std::abs(s.time - via.time) < 1e-9)
-        e["time"].fail("another support or via point is at this time");
+    via.time = times[i];
+    via.freeTime = !e.has("time");
+    for (const SupportPoint& s : supports) {
+      if (std::abs(s.time - via.time) >= 1e-9) continue;
+      if (via.freeTime)
+        e.fail("its initial time " + printed(via.time) +
+               " (evenly spaced between its neighbours) is another support or via point's; give "
+               "it a time");
+      e["time"].fail("another support or via point is at this time");
+    }
     const Eigen::VectorXd line = start + via.time * (goal - start);
     Eigen::VectorXd q;
     if (e.has("q")) {

@@ -114,7 +114,7 @@ TEST(TasksSolveTaskSpace, Ur5PoseViaPointAndTableHoldWithBothBackends) {
     EXPECT_LE(error.position, 1e-6);
     EXPECT_LE(error.orientation, 1e-6);
     EXPECT_LT(traj.velocity(tf).norm(), 1e-8) << "the goal is a rest";
-    const auto via = pemo::tasks::viaPointErrors(task.model, task.spec, traj);
+    const auto via = pemo::tasks::viaPointErrors(task.model, task.spec, traj, result.viaTimes);
     ASSERT_EQ(via.size(), 1u);
     EXPECT_LE(via[0].pose.position, 1e-6);
     const auto& plane = task.spec.workspace.at(0);
@@ -147,7 +147,8 @@ TEST(TasksSolveTaskSpace, Ur5PoseAndJointViaPointsHoldWithBothBackends) {
     EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
     const auto& vias = task.spec.viaPoints;
     ASSERT_EQ(vias.size(), 2u);
-    const auto errors = pemo::tasks::viaPointErrors(task.model, task.spec, result.trajectory);
+    const auto errors = pemo::tasks::viaPointErrors(task.model, task.spec, result.trajectory,
+                                                     result.viaTimes);
     EXPECT_LE(errors[0].pose.position, std::sqrt(3.0) * 0.001 + 1e-6);
     EXPECT_LE(errors[0].pose.orientation, 0.01 * std::sqrt(3.0) + 1e-6);
     EXPECT_LE(errors[1].joints, 1e-6);

@@ -15,6 +15,8 @@ std::vector<std::unique_ptr<ConstraintSet>> makeConstraintSets(const ConstraintC
   sets.push_back(makeWorkspaceRows(context));
   sets.push_back(makeViaPoseRows(context));
   sets.push_back(makeViaJointRows(context));
+  sets.push_back(makeFreeViaRows(context));
+  sets.push_back(makeViaOrderRows(context));
   return sets;
 }
 

@@ -47,6 +47,11 @@ std::unique_ptr<ConstraintSet> makeWorkspaceRows(const ConstraintContext& contex
 std::unique_ptr<ConstraintSet> makeViaPoseRows(const ConstraintContext& context);
 /// Via points given as joint values: q_i at their times (same file).
 std::unique_ptr<ConstraintSet> makeViaJointRows(const ConstraintContext& context);
+/// Via points without a given time, poses and joint values: their rows at q(τ), τ a variable
+/// (free_via_rows.cpp).
+std::unique_ptr<ConstraintSet> makeFreeViaRows(const ConstraintContext& context);
+/// Free via times in the file's order, kViaTimeGap apart (same file).
+std::unique_ptr<ConstraintSet> makeViaOrderRows(const ConstraintContext& context);
 
 /// Every kind, in the order of its rows at a sample. A kind the spec does not ask for has none.
 std::vector<std::unique_ptr<ConstraintSet>> makeConstraintSets(const ConstraintContext& context);

@@ -20,6 +20,7 @@ SampleState SampleDynamics::makeState(bool derivatives) const {
   const int S = variables_.numSamples();
   SampleState state;
   state.D.resize(J, variables_.basis().numControlPoints());
+  state.viaTimes.resize(static_cast<Eigen::Index>(variables_.spec().viaPoints.size()));
   state.q.resize(J, S);
   state.qd.resize(J, S);
   state.qdd.resize(J, S);
@@ -36,6 +37,7 @@ SampleState SampleDynamics::makeState(bool derivatives) const {
 void SampleDynamics::begin(const Eigen::VectorXd& x, SampleState& state) const {
   variables_.expand(x, state.D);
   state.tf = variables_.finalTime(x);
+  variables_.viaTimes(x, state.viaTimes);
 }
 
 const multibody::Data& SampleDynamics::evaluate(int k, bool derivatives, SampleState& state) {

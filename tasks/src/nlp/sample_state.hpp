@@ -19,6 +19,7 @@ namespace pemo::tasks::detail {
 struct SampleState {
   double tf = 0.0;                       ///< [s]
   Eigen::MatrixXd D;                     ///< all control points, J x n
+  Eigen::VectorXd viaTimes;              ///< normalized time of every via point (spec order)
   Eigen::MatrixXd q, qd, qdd;            ///< J x samples
   Eigen::MatrixXd tau;                   ///< J x samples
   std::vector<Eigen::MatrixXd> dtau;     ///< per sample J x 3J: [dτ/dq, dτ/dq̇, dτ/dq̈]
@@ -35,7 +36,7 @@ class SampleDynamics {
   SampleDynamics(const multibody::Model& model, const SplineVariables& variables,
                  const std::vector<int>& wrenchJoints);
 
-  /// Sets the state's D and t_f from x; throws InputError when x has the wrong size.
+  /// Sets the state's D, t_f and via times from x; throws InputError when x has the wrong size.
   void begin(const Eigen::VectorXd& x, SampleState& state) const;
   /// Sample k into the state's column k, with dτ/d(q, q̇, q̈) when `derivatives`.
   const multibody::Data& evaluate(int k, bool derivatives, SampleState& state);

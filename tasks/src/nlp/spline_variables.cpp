@@ -15,7 +15,8 @@ Eigen::VectorXd sampleGrid(int samples, const std::vector<RefinementRow>& extra,
                            const std::vector<ViaPoint>& vias) {
   std::vector<double> taus;
   for (int k = 0; k < samples; ++k) taus.push_back(static_cast<double>(k) / (samples - 1));
-  for (const auto& via : vias) taus.push_back(via.time);
+  for (const auto& via : vias)
+    if (!via.freeTime) taus.push_back(via.time);
   for (const auto& row : extra) {
     if (!(row.tau > 0.0 && row.tau < 1.0))
       throw InputError("refinement sample time outside (0, 1)");
@@ -41,8 +42,20 @@ SplineVariables::SplineVariables(const TaskSpec& spec, const std::vector<Refinem
   const bool freeTime = spec.trajectory.finalTime.free;
   size_ = boundary_.numFree() + (freeTime ? 1 : 0);
   finalTimeIndex_ = freeTime ? boundary_.numFree() : -1;
+  for (const ViaPoint& via : spec.viaPoints) viaTimeIndex_.push_back(via.freeTime ? size_++ : -1);
   lower_ = Eigen::VectorXd::Constant(size_, -kInf);
   upper_ = Eigen::VectorXd::Constant(size_, kInf);
+  // A free via time between its neighbours' given times (0 and 1 at the ends), kViaTimeGap
+  // away; two free neighbours keep their order by a row (the via order rows).
+  const auto& vias = spec.viaPoints;
+  for (std::size_t v = 0; v < vias.size(); ++v) {
+    if (!vias[v].freeTime) continue;
+    std::size_t before = v, after = v;
+    while (before > 0 && vias[before - 1].freeTime) --before;
+    while (after < vias.size() && vias[after].freeTime) ++after;
+    lower_[viaTimeIndex_[v]] = (before > 0 ? vias[before - 1].time : 0.0) + kViaTimeGap;
+    upper_[viaTimeIndex_[v]] = (after < vias.size() ? vias[after].time : 1.0) - kViaTimeGap;
+  }
   // The position hull: the control points of q within the limits bound q for every t.
   if (spec.constraints.positionHull)
     for (int v = 0; v < boundary_.numFree(); ++v) {
@@ -65,6 +78,12 @@ SplineVariables::SplineVariables(const TaskSpec& spec, const std::vector<Refinem
 
 double SplineVariables::finalTime(const Eigen::VectorXd& x) const {
   return finalTimeIndex_ >= 0 ? x[finalTimeIndex_] : spec_.trajectory.finalTime.value;
+}
+
+void SplineVariables::viaTimes(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> times) const {
+  for (std::size_t v = 0; v < viaTimeIndex_.size(); ++v)
+    times[static_cast<Eigen::Index>(v)] =
+        viaTimeIndex_[v] >= 0 ? x[viaTimeIndex_[v]] : spec_.viaPoints[v].time;
 }
 
 bool SplineVariables::uniformSample(int k) const {
@@ -115,7 +134,13 @@ Eigen::VectorXd SplineVariables::initial() const {
     }
   }
   if (finalTimeIndex_ >= 0) x[finalTimeIndex_] = spec_.trajectory.finalTime.value;
+  setInitialViaTimes(x);
   return x;
+}
+
+void SplineVariables::setInitialViaTimes(Eigen::VectorXd& x) const {
+  for (std::size_t v = 0; v < viaTimeIndex_.size(); ++v)
+    if (viaTimeIndex_[v] >= 0) x[viaTimeIndex_[v]] = spec_.viaPoints[v].time;
 }
 
 spline::JointTrajectory SplineVariables::trajectory(const Eigen::VectorXd& x) const {
@@ -128,6 +153,7 @@ Eigen::VectorXd SplineVariables::of(const spline::JointTrajectory& trajectory) c
   Eigen::VectorXd x(size_);
   x.head(boundary_.numFree()) = boundary_.restrict(trajectory.controlPoints());
   if (finalTimeIndex_ >= 0) x[finalTimeIndex_] = trajectory.finalTime();
+  setInitialViaTimes(x);
   return x;
 }
 

@@ -19,7 +19,8 @@ namespace pemo::tasks::detail {
 /// Two normalized times closer than this are the same sample.
 constexpr double kSameTime = 1e-12;
 
-/// x = (free control points, joint-major; t_f when free). The samples are the uniform grid of
+/// x = (free control points, joint-major; t_f when free; the normalized time of every via point
+/// without a given time, in the spec's order). The samples are the uniform grid of
 /// spec.trajectory.samples and the refinement times, sorted and merged; the pieces of the
 /// problem put their rows at these samples.
 class SplineVariables {
@@ -27,12 +28,17 @@ class SplineVariables {
   /// Throws InputError for a refinement time outside (0, 1).
   SplineVariables(const TaskSpec& spec, const std::vector<RefinementRow>& refinement);
 
+  const TaskSpec& spec() const { return spec_; }
   int size() const { return size_; }
   int numJoints() const { return boundary_.numJoints(); }
   /// Index of t_f in x, or -1 when t_f is fixed.
   int finalTimeIndex() const { return finalTimeIndex_; }
   /// t_f [s] at x.
   double finalTime(const Eigen::VectorXd& x) const;
+  /// Index in x of via point v's normalized time, or -1 when its time is given.
+  int viaTimeIndex(std::size_t v) const { return viaTimeIndex_[v]; }
+  /// The normalized time of every via point at x (spec order) into `times` (sized already).
+  void viaTimes(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> times) const;
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
 
@@ -67,16 +73,20 @@ class SplineVariables {
   /// so).
   Eigen::VectorXd initial() const;
   spline::JointTrajectory trajectory(const Eigen::VectorXd& x) const;
-  /// x of a trajectory on the same basis (the boundary entries are ignored).
+  /// x of a trajectory on the same basis (the boundary entries are ignored; free via times at
+  /// their initial guess).
   Eigen::VectorXd of(const spline::JointTrajectory& trajectory) const;
 
  private:
+  void setInitialViaTimes(Eigen::VectorXd& x) const;
+
   const TaskSpec& spec_;
   spline::BSplineBasis basis_;
   spline::BoundaryMap boundary_;
   spline::SampledBasis samples_;
   int size_ = 0;
   int finalTimeIndex_ = -1;
+  std::vector<int> viaTimeIndex_;
   Eigen::VectorXd lower_, upper_;
 };
 

@@ -1,6 +1,7 @@
-// Via points at their sample times. A link pose is the pose residual of q(τ) within its
-// tolerances, curved in q: its rows add their exact second derivatives, the residual's Hessian
-// in q mapped through the sample's basis row. Joint values are rows q_i(τ), linear in x.
+// Via points at their given times, which are samples. A link pose is the pose residual of q(τ)
+// within its tolerances, curved in q: its rows add their exact second derivatives, the
+// residual's Hessian in q mapped through the sample's basis row. Joint values are rows q_i(τ),
+// linear in x.
 
 #include <cmath>
 #include <string>
@@ -14,11 +15,16 @@
 namespace pemo::tasks::detail {
 namespace {
 
-// The sample of every via point's time (the sample grid holds them all).
+// The sample of every via point's given time (the sample grid holds them all); -1 for a free
+// time (free_via_rows.cpp).
 std::vector<int> viaSamples(const SplineVariables& variables, const TaskSpec& spec) {
   const auto& taus = variables.samples().taus;
   std::vector<int> samples;
   for (const ViaPoint& via : spec.viaPoints) {
+    if (via.freeTime) {
+      samples.push_back(-1);
+      continue;
+    }
     Eigen::Index k = 0;
     while (k < taus.size() && std::abs(taus[k] - via.time) >= kSameTime) ++k;
     if (k == taus.size())
@@ -37,7 +43,7 @@ class ViaPoseRows final : public ConstraintSet {
     const std::vector<int> samples = viaSamples(variables_, c.spec);
     for (std::size_t v = 0; v < c.spec.viaPoints.size(); ++v) {
       const ViaPoint& via = c.spec.viaPoints[v];
-      if (via.isJoints()) continue;
+      if (via.isJoints() || via.freeTime) continue;
       const int k = samples[v];
       vias_.push_back({&via.pose, targetFrame(c.model, via.pose), k, numRows()});
       for (int row = 0; row < poseResidualSize(via.pose); ++row) {
@@ -152,7 +158,7 @@ class ViaJointRows final : public ConstraintSet {
     const std::vector<int> samples = viaSamples(variables_, c.spec);
     for (std::size_t v = 0; v < c.spec.viaPoints.size(); ++v) {
       const ViaPoint& via = c.spec.viaPoints[v];
-      if (!via.isJoints()) continue;
+      if (!via.isJoints() || via.freeTime) continue;
       const int k = samples[v];
       for (int j = 0; j < variables_.numJoints(); ++j) {
         if (std::isnan(via.q[j])) continue;

@@ -30,7 +30,8 @@ struct PlacedSet;
 class HessianStrategy;
 }  // namespace detail
 
-/// Variables x = (free control points, joint-major; t_f when free). Constraint rows, per
+/// Variables x = (free control points, joint-major; t_f when free; the normalized times of the via
+/// points without a given time, in the spec's order). Constraint rows, per
 /// uniform sample τ_k of spec.trajectory.samples: q_i (positions, interior samples, finite limits
 /// only), q̇_i / q̇_max,i (interior samples), τ_i / τ_max,i (all samples), each when the spec
 /// samples that kind; at the refinement times only the rows asked for; then the velocity
@@ -88,8 +89,12 @@ class PointToPointProblem final : public solvers::NlpProblem {
   Eigen::VectorXd initialVariables() const;
   /// The trajectory that variables `x` describe.
   spline::JointTrajectory trajectory(const Eigen::VectorXd& x) const;
-  /// Variables of a trajectory on the same basis (the boundary entries are ignored).
+  /// Variables of a trajectory on the same basis (the boundary entries are ignored; free via
+  /// times at their initial guess).
   Eigen::VectorXd variables(const spline::JointTrajectory& trajectory) const;
+  /// Normalized time of every via point (spec order) at `x`: the given ones, and the free ones
+  /// from x. @throws pemo::InputError when x has the wrong size.
+  Eigen::VectorXd viaTimes(const Eigen::VectorXd& x) const;
   /// Sample times (normalized) of the constraints, sorted.
   const Eigen::VectorXd& sampleTaus() const;
   /// True when the spec samples this limit of this joint (its rows exist at sample times).

@@ -81,6 +81,9 @@ struct TaskResult {
   std::vector<StartRecord> starts;
   int bestStart = 0;
   std::vector<Continuation> continuations;  ///< restarts after early stops, every round
+  /// Normalized time of every via point (spec order) at the solution: the given ones, and the
+  /// solved free ones.
+  Eigen::VectorXd viaTimes;
   /// The solver succeeded (its point certified optimal by pemo's KKT check) and the dense grid
   /// shows no violation above the tolerance.
   bool success(double tolerance) const;

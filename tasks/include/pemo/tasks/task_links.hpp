@@ -49,8 +49,10 @@ struct ViaError {
   double joints = 0.0;  ///< [rad | m] largest |q_i(τ) - q_i| of a joint via point's joints
 };
 
-/// The error of every via point of @p spec on @p trajectory at its time.
+/// The error of every via point of @p spec on @p trajectory at its normalized time in @p times
+/// (spec order; TaskResult::viaTimes).
 std::vector<ViaError> viaPointErrors(const multibody::Model& model, const TaskSpec& spec,
-                                     const spline::JointTrajectory& trajectory);
+                                     const spline::JointTrajectory& trajectory,
+                                     const Eigen::VectorXd& times);
 
 }  // namespace pemo::tasks

@@ -93,10 +93,17 @@ struct WorkspaceBound {
   double offset = 0.0;                                ///< [m] plane: normal · p >= offset is kept
 };
 
+/// Smallest normalized time between a free via point and its neighbours (0, 1, the other via
+/// points in the file's order): two via points at one time would be one over-determined point.
+inline constexpr double kViaTimeGap = 0.01;
+
 /// What the motion passes through at a normalized time (a via point): a link pose (its point's
 /// position, optionally its orientation, within the pose's tolerances), or joint values.
 struct ViaPoint {
-  double time = 0.5;  ///< normalized time in (0, 1)
+  double time = 0.5;  ///< normalized time in (0, 1); with freeTime, the initial guess of it
+  /// The time is a variable of the problem (no `time` in the file), kept kViaTimeGap from its
+  /// neighbours in the file's order.
+  bool freeTime = false;
   /// The link pose; an empty `pose.link` makes this a joint via point.
   PoseTarget pose;
   /// [rad | m] model order, NaN for the joints it leaves free (a joint via point only).
