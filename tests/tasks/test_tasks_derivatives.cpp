@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -78,7 +79,10 @@ TEST_P(TasksDerivatives, GradientAndJacobianMatchCentralDifferencesAtRandomPoint
   for (int trial = 0; trial < 2; ++trial) {
     Eigen::VectorXd x = problem.initialGuess();
     for (int v = 0; v < x.size(); ++v) x[v] += noise(rng);
-    if (task.spec.trajectory.finalTime.free) x[x.size() - 1] = 0.7 + 0.3 * trial;
+    // t_f comes before the free via times.
+    const auto freeVias = std::count_if(task.spec.viaPoints.begin(), task.spec.viaPoints.end(),
+                                        [](const auto& via) { return via.freeTime; });
+    if (task.spec.trajectory.finalTime.free) x[x.size() - 1 - freeVias] = 0.7 + 0.3 * trial;
     SCOPED_TRACE("trial " + std::to_string(trial));
     checkDerivatives(problem, x);
   }
@@ -130,13 +134,22 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"tests/tasks/ur5_position_problem.yaml", {}, "ur5_point_box_free_tf"}),
     [](const auto& info) { return info.param.label; });
 
-// Via points: a tool pose with orientation (curved rows at its sample) and joint values.
+// Via points: a tool pose with orientation (curved rows at its sample) and joint values, at given
+// times and at free ones (rows at q(τ) with τ's column; with a free t_f; with a free goal).
 INSTANTIATE_TEST_SUITE_P(
     ViaPoints, TasksDerivatives,
     ::testing::Values(Case{"tests/tasks/ur5_via_problem.yaml", {}, "ur5_via_pose_and_joints"},
                       Case{"tests/tasks/ur5_via_problem.yaml",
                            {"trajectory.final_time={free: true, initial: 2.0}"},
-                           "ur5_via_pose_and_joints_free_tf"}),
+                           "ur5_via_pose_and_joints_free_tf"},
+                      Case{"tests/tasks/ur5_free_via_problem.yaml", {}, "ur5_free_via_times"},
+                      Case{"tests/tasks/ur5_free_via_problem.yaml",
+                           {"trajectory.final_time={free: true, initial: 2.0}"},
+                           "ur5_free_via_times_free_tf"},
+                      Case{"robots/ur5_pose.yaml",
+                           {"via_points=[{link: tool0, position: [0.5, 0.52, 0.55]}]",
+                            "trajectory.samples=30"},
+                           "ur5_free_via_time_goal_pose"}),
     [](const auto& info) { return info.param.label; });
 
 INSTANTIATE_TEST_SUITE_P(
@@ -174,5 +187,56 @@ INSTANTIATE_TEST_SUITE_P(
                             "cost.parameters={link: forearm, offset: [0.05, 0, -0.3]}"},
                            "arm_tool_acceleration_fixed_tf"}),
     [](const auto& info) { return info.param.label; });
+
+// The free via times of tests/tasks/ur5_free_via_problem.yaml (two free, then one at 0.7): the
+// last two variables, starting evenly spaced in (0, 0.7), bounded 0.01 inside (0, 0.7), with one
+// row keeping the second 0.01 after the first; its Jacobian is exact, and one broken entry of
+// τ's column is what the check above would catch.
+TEST(TasksDerivativesFreeVia, TimesAreBoundedOrderedVariablesWithAnExactColumn) {
+  auto task = pemo::test::taskFromFile(
+      std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_free_via_problem.yaml", {});
+  PointToPointProblem problem(task.model, task.spec, *task.cost);
+  const int n = problem.numVariables();
+  const Eigen::VectorXd x0 = problem.initialGuess();
+  EXPECT_NEAR(x0[n - 2], 0.7 / 3, 1e-12);
+  EXPECT_NEAR(x0[n - 1], 1.4 / 3, 1e-12);
+  for (const int v : {n - 2, n - 1}) {
+    EXPECT_DOUBLE_EQ(problem.variableLower()[v], 0.01);
+    EXPECT_DOUBLE_EQ(problem.variableUpper()[v], 0.69);
+  }
+  const Eigen::VectorXd times = problem.viaTimes(x0);
+  EXPECT_EQ(times, Eigen::Vector3d(0.7 / 3, 1.4 / 3, 0.7));
+
+  Eigen::VectorXd x = x0;
+  x[n - 2] = 0.31;  // the same span as 0.7/3 no more: the rows follow τ across spans
+  x[n - 1] = 0.52;
+  const auto structure = problem.jacobianStructure();
+  Eigen::VectorXd grad(n), jac(static_cast<Eigen::Index>(structure.size()));
+  problem.evalDerivatives(x, grad, jac);
+  Eigen::VectorXd c(problem.numConstraints()), cp = c, cm = c;
+  double f = 0.0;
+  problem.evalValues(x, f, c);
+  int order = -1;
+  for (int r = 0; r < problem.numConstraints(); ++r)
+    if (problem.constraintLower()[r] == 0.01 && std::isinf(problem.constraintUpper()[r])) order = r;
+  ASSERT_GE(order, 0) << "the order row";
+  EXPECT_NEAR(c[order], 0.52 - 0.31, 1e-15);
+  // τ's columns against central differences; broken by 1 %, they differ.
+  const double h = 1e-6;
+  for (const int v : {n - 2, n - 1}) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp[v] += h;
+    xm[v] -= h;
+    problem.evalValues(xp, f, cp);
+    problem.evalValues(xm, f, cm);
+    const Eigen::VectorXd fd = (cp - cm) / (2 * h);
+    Eigen::VectorXd exact = Eigen::VectorXd::Zero(problem.numConstraints());
+    for (std::size_t e = 0; e < structure.size(); ++e)
+      if (structure[e].col == v) exact[structure[e].row] = jac[static_cast<Eigen::Index>(e)];
+    ASSERT_GT(exact.cwiseAbs().maxCoeff(), 0.1) << "τ moves its rows";
+    EXPECT_LE((exact - fd).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
+    EXPECT_GT((1.01 * exact - fd).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
+  }
+}
 
 }  // namespace

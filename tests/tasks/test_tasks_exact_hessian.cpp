@@ -131,7 +131,7 @@ INSTANTIATE_TEST_SUITE_P(Problems, TasksExactHessian, ::testing::ValuesIn(cases(
 TEST(TasksExactHessianGoalPose, PoseRowsMatchDifferences) {
   for (const std::string file :
        {"examples/robots/ur5_pose.yaml", "tests/tasks/ur5_position_problem.yaml",
-        "tests/tasks/ur5_via_problem.yaml"}) {
+        "tests/tasks/ur5_via_problem.yaml", "tests/tasks/ur5_free_via_problem.yaml"}) {
     for (const bool alone : {true, false}) {
       std::vector<std::string> overrides{"solver.hessian=exact"};
       if (alone)
@@ -148,6 +148,34 @@ TEST(TasksExactHessianGoalPose, PoseRowsMatchDifferences) {
       }
       EXPECT_LE(relativeError(H, fd), kTolerance) << file << (alone ? " alone" : "");
     }
+  }
+}
+
+// Free via times (a pose and a joint value) with a free t_f, refined: the τ–τ and τ–control
+// point blocks are exact, and each of them broken by 1 % is caught.
+TEST(TasksExactHessianFreeVia, TimeBlocksMatchDifferencesAndABrokenOneFails) {
+  auto task = pemo::test::taskFromFile(
+      std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_free_via_problem.yaml",
+      {"solver.hessian=exact", "cost.plugin=time_optimal", "cost.parameters={}",
+       "trajectory.final_time={free: true, initial: 2.0}"});
+  PointToPointProblem problem(task.model, task.spec, *task.cost, kRefinement);
+  std::mt19937 rng(31);
+  const Point p = randomPoint(problem, rng);
+  const Eigen::MatrixXd H = denseHessian(problem, p.x, p.objFactor, p.lambda);
+  const Eigen::MatrixXd fd = differencedHessian(problem, p.x, p.objFactor, p.lambda);
+  ASSERT_LE(relativeError(H, fd), kTolerance);
+  const int n = problem.numVariables();
+  for (const int v : {n - 2, n - 1}) {  // the free via times
+    SCOPED_TRACE("variable " + std::to_string(v));
+    ASSERT_GT(std::abs(fd(v, v)), 1e-3 * fd.cwiseAbs().maxCoeff()) << "τ–τ is curved";
+    ASSERT_GT(fd.row(v).head(n - 3).cwiseAbs().maxCoeff(), 1e-3 * fd.cwiseAbs().maxCoeff());
+    Eigen::MatrixXd broken = H;
+    broken(v, v) *= 1.01;
+    EXPECT_GT(relativeError(broken, fd), kTolerance) << "τ–τ";
+    broken = H;
+    broken.row(v).head(n - 3) *= 1.01;
+    broken.col(v).head(n - 3) *= 1.01;
+    EXPECT_GT(relativeError(broken, fd), kTolerance) << "τ–control points";
   }
 }
 
