@@ -244,6 +244,45 @@ TEST(TasksProblemFile, JointViaPointsGiveSomeJointsAndShapeTheGuess) {
   EXPECT_DOUBLE_EQ(support.q[1], line[1]);
 }
 
+// Via points without a time: free, their guesses evenly spaced between the given neighbours'
+// times (0 and 1 at the ends), and the initial guess passes through them there.
+TEST(TasksProblemFile, ViaPointsWithoutATimeAreFreeAndSpacedBetweenTheirNeighbours) {
+  const auto parsed = parseProblemText(kValid +
+                                           "via_points:\n  - {q: {elbow: 1.0}}\n"
+                                           "  - {q: {elbow: 1.2}, time: 0.6}\n"
+                                           "  - {q: {elbow: 1.1}}\n  - {q: {elbow: 0.9}}\n",
+                                       kPath);
+  const auto& vias = parsed.spec.viaPoints;
+  ASSERT_EQ(vias.size(), 4u);
+  EXPECT_TRUE(vias[0].freeTime);
+  EXPECT_FALSE(vias[1].freeTime);
+  EXPECT_DOUBLE_EQ(vias[0].time, 0.3);
+  EXPECT_DOUBLE_EQ(vias[1].time, 0.6);
+  EXPECT_DOUBLE_EQ(vias[2].time, 0.6 + 0.4 / 3);
+  EXPECT_DOUBLE_EQ(vias[3].time, 0.6 + 0.8 / 3);
+  ASSERT_EQ(parsed.spec.supports.size(), 4u);
+  EXPECT_DOUBLE_EQ(parsed.spec.supports[0].time, 0.3);
+  EXPECT_DOUBLE_EQ(parsed.spec.supports[0].q[2], 1.0);
+}
+
+TEST(TasksProblemFile, FreeViaPointBadInput) {
+  // No room of 0.01 on each side between two given times (or given times out of order).
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, time: 0.5}\n  - {q: {elbow: 1}}\n"
+                            "  - {q: {elbow: 1.1}, time: 0.515}\n",
+                   {"via_points[1]", "no room"});
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, time: 0.6}\n  - {q: {elbow: 1}}\n"
+                            "  - {q: {elbow: 1.1}, time: 0.4}\n",
+                   {"via_points[1]", "no room"});
+  // Its guess falls on a support point's time.
+  expectInputError(kValid + "support_points:\n  - {time: 0.5, q: [0, 0.5, 0.5]}\n"
+                            "via_points:\n  - {q: {elbow: 1}}\n",
+                   {"via_points[0]", "initial time 0.5", "give it a time"});
+  // The support limit (control_points - 6) counts the free ones too.
+  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}}\n  - {q: {elbow: 1}}\n",
+                   {"via_points", "2 support points", "at most 1"},
+                   {"trajectory.control_points=7"});
+}
+
 TEST(TasksProblemFile, ViaPointBadInput) {
   expectInputError(kValid + "via_points:\n  - {q: {nope: 1.0}, time: 0.5}\n",
                    {"via_points[0].q.nope", "unknown joint"});

@@ -165,6 +165,62 @@ TEST(TasksSolveTaskSpace, Ur5PoseAndJointViaPointsHoldWithBothBackends) {
   }
 }
 
+// Free via times (tests/tasks/ur5_free_via_problem.yaml): a tool pose and a wrist value at free
+// times before two joints' values at 0.7. Both backends certify a solution that meets every via
+// point at its solved time, recomputed from the spline, keeps the free times in order and inside
+// (0, 0.7), and moves the pose's time far from its guess (0.7/3) to the same place.
+void expectFreeViaSolutions(const std::vector<std::string>& overrides) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  std::vector<Eigen::VectorXd> times;
+  std::vector<double> finalTimes;
+  for (const std::string backend : {"ipopt", "slsqp"}) {
+    SCOPED_TRACE(backend);
+    auto o = overrides;
+    o.push_back("solver.backend=" + backend);
+    auto task = pemo::test::taskFromFile(
+        std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_free_via_problem.yaml", o);
+    const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
+    ASSERT_TRUE(result.success(task.spec.verify.tolerance))
+        << result.solve.message << " worst " << result.verification.worst();
+    EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
+    const Eigen::VectorXd& tau = result.viaTimes;
+    ASSERT_EQ(tau.size(), 3);
+    EXPECT_EQ(tau[2], 0.7);
+    EXPECT_GE(tau[0], 0.01 - 1e-9);
+    EXPECT_GE(tau[1] - tau[0], 0.01 - 1e-9);
+    EXPECT_LE(tau[1], 0.69 + 1e-9);
+    EXPECT_GT(std::abs(tau[0] - task.spec.viaPoints[0].time), 0.1) << "the time moved";
+    const auto errors =
+        pemo::tasks::viaPointErrors(task.model, task.spec, result.trajectory, result.viaTimes);
+    EXPECT_LE(errors[0].pose.position, std::sqrt(3.0) * 0.001 + 1e-6);
+    EXPECT_LE(errors[0].pose.orientation, 0.01 * std::sqrt(3.0) + 1e-6);
+    const auto& traj = result.trajectory;
+    const double tf = traj.finalTime();
+    const pemo::tasks::TaskLink tool{"tool0", task.model.linkFrame("tool0")};
+    const Eigen::MatrixXd q0 = traj.position(tau[0] * tf);
+    const Eigen::Vector3d p = pemo::tasks::linkPositions(task.model, tool, q0).col(0);
+    EXPECT_LE((p - task.spec.viaPoints[0].pose.position).cwiseAbs().maxCoeff(), 0.001 + 1e-6);
+    EXPECT_LE(std::abs(traj.position(tau[1] * tf)[task.model.jointIndex("wrist_1_joint")] + 1.1),
+              0.01 + 1e-6);
+    EXPECT_NEAR(traj.position(0.7 * tf)[task.model.jointIndex("elbow_joint")], 0.5, 1e-6);
+    times.push_back(tau);
+    finalTimes.push_back(tf);
+  }
+  EXPECT_NEAR(times[0][0], times[1][0], 1e-3) << "both backends put the pose at one time";
+  EXPECT_NEAR(finalTimes[0], finalTimes[1], 1e-4 * finalTimes[0]);
+}
+
+TEST(TasksSolveTaskSpace, Ur5FreeViaTimesHoldWithBothBackends) {
+  expectFreeViaSolutions({});
+}
+
+// A free t_f and free via times together (τ is normalized: they are independent), time-optimal.
+TEST(TasksSolveTaskSpace, Ur5FreeViaTimesWithFreeFinalTimeHoldWithBothBackends) {
+  expectFreeViaSolutions({"cost.plugin=time_optimal", "cost.parameters={}",
+                          "trajectory.final_time={free: true, initial: 2.0}"});
+}
+
 // The ur5 via problem started from a tool pose (the tool's at the problem's joint start, to six
 // digits): the solve starts exactly at the inverse-kinematics solution, whose tool is there.
 TEST(TasksSolveTaskSpace, Ur5StartPoseIsHeldAtItsInverseKinematicsSolution) {

@@ -59,6 +59,21 @@ TEST_P(TasksStoppedSolve, TheResultAtAnIterateIsTheProblemsOwn) {
             task.spec.verify.density * (task.spec.trajectory.samples - 1) + 1);
 }
 
+// Free via times are variables too: the stopped result reports the iterate's.
+TEST(TasksStoppedSolveFreeVia, ReportsTheIteratesViaTimes) {
+  auto task = pemo::test::taskFromFile(std::string(PEMO_SOURCE_DIR) +
+                                       "/tests/tasks/ur5_free_via_problem.yaml");
+  pemo::tasks::PointToPointProblem problem(task.model, task.spec, *task.cost);
+  Eigen::VectorXd x = problem.initialGuess();
+  x[x.size() - 2] = 0.3;
+  x[x.size() - 1] = 0.45;
+  const auto result =
+      pemo::tasks::stoppedTaskResult(task, x, SolveStatus::TimeLimit, "stopped", 3, 1.0);
+  EXPECT_EQ(result.viaTimes, Eigen::Vector3d(0.3, 0.45, 0.7));
+  EXPECT_EQ(result.viaTimes, problem.viaTimes(x));
+  EXPECT_EQ(result.trajectory.controlPoints(), problem.trajectory(x).controlPoints());
+}
+
 TEST_P(TasksStoppedSolve, WithoutAnIterateTheResultIsTheInitialGuess) {
   auto task = pemo::test::exampleTask("humanoid_arm/" + GetParam() + ".yaml");
   pemo::tasks::PointToPointProblem problem(task.model, task.spec, *task.cost);

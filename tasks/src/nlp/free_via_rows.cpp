@@ -6,6 +6,7 @@
 // between τ and d_jc, and q'ᵀ H q' + gᵀ q'' on τ's diagonal. The order rows keep two free via
 // points that follow each other in the file kViaTimeGap apart.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -196,10 +197,15 @@ class FreeViaRows final : public ConstraintSet {
     return r >= 0 && r <= variables_.basis().degree() ? ders_(order, r) : 0.0;
   }
 
-  /// q, q', q'' at the via's τ, and a pose's frame kinematics there.
+  /// q, q', q'' at the via's τ, and a pose's frame kinematics there. A τ beyond [0, 1] (an
+  /// iterate outside its bounds, which a preconditioned SLSQP holds as rows it may screen out)
+  /// continues the end span's polynomial: defined, smooth and with exact derivatives, so the
+  /// solver sees the rows grow and steps back instead of the evaluation failing.
   void evaluate(const SampleState& state, const Via& via) const {
     const int p = variables_.basis().degree();
-    span_ = variables_.basis().evaluate(state.viaTimes[via.index], 2, ders_);
+    const double tau = state.viaTimes[via.index];
+    span_ = variables_.basis().findSpan(std::clamp(tau, 0.0, 1.0));
+    variables_.basis().basisDerivatives(span_, tau, 2, ders_);
     q_.setZero();
     dq_.setZero();
     ddq_.setZero();
