@@ -1,9 +1,10 @@
 // One evaluation of the whole trajectory problem runs the dynamics, their derivatives and the
-// cost plugin (and the link kinematics it reads) at every sample: none of it may touch the heap
-// (counted by tests/support).
+// cost plugin (and the link kinematics it reads) at every sample, and the rows of via points at
+// free times: none of it may touch the heap (counted by tests/support).
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "allocation_counter.hpp"
@@ -14,11 +15,14 @@ namespace {
 
 TEST(TasksAllocation, EvaluationsDoNotAllocate) {
   for (const char* hessian : {"solver.hessian=partitioned_sr1", "solver.hessian=exact"})
-    for (const char* problem :
-         {"humanoid_arm/joint_load.yaml", "humanoid_arm/time_optimal.yaml",
-          "robots/panda_joint_load.yaml", "robots/ur5_tool_acceleration.yaml"}) {
-      SCOPED_TRACE(std::string(problem) + " " + hessian);
-      auto task = pemo::test::exampleTask(problem, {hessian});
+    for (const std::string& problem :
+         {pemo::test::examplePath("humanoid_arm/joint_load.yaml"),
+          pemo::test::examplePath("humanoid_arm/time_optimal.yaml"),
+          pemo::test::examplePath("robots/panda_joint_load.yaml"),
+          pemo::test::examplePath("robots/ur5_tool_acceleration.yaml"),
+          std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_free_via_problem.yaml"}) {
+      SCOPED_TRACE(problem + " " + hessian);
+      auto task = pemo::test::taskFromFile(problem, {hessian});
       pemo::tasks::PointToPointProblem nlp(task.model, task.spec, *task.cost);
       const Eigen::VectorXd x = nlp.initialGuess();
       double f = 0.0;

@@ -17,9 +17,7 @@ namespace {
 using pemo::tasks::LimitKind;
 using pemo::tasks::PointToPointProblem;
 
-TEST(TasksWarmStart, MultipliersFollowTheirRowsNotTheirPositions) {
-  // joint_load: torque rows at the samples, then the velocity hull rows.
-  auto task = pemo::test::exampleTask("humanoid_arm/joint_load.yaml");
+void expectMultipliersFollowTheirRows(const pemo::tasks::Task& task) {
   const std::vector<pemo::tasks::RefinementRow> first{{0.123, LimitKind::Torque, 0},
                                                       {0.7005, LimitKind::Torque, 1}};
   std::vector<pemo::tasks::RefinementRow> second = first;
@@ -58,6 +56,14 @@ TEST(TasksWarmStart, MultipliersFollowTheirRowsNotTheirPositions) {
   EXPECT_GT((cNext.head(previous.numConstraints()) - cPrevious).lpNorm<Eigen::Infinity>(), 1e-3);
 
   EXPECT_THROW(next.multipliersFrom(previous, Eigen::VectorXd::Zero(3)), pemo::InputError);
+}
+
+TEST(TasksWarmStart, MultipliersFollowTheirRowsNotTheirPositions) {
+  // joint_load: torque rows at the samples, then the velocity hull rows.
+  expectMultipliersFollowTheirRows(pemo::test::exampleTask("humanoid_arm/joint_load.yaml"));
+  // Via points at free times: their rows and the order row are at no sample.
+  expectMultipliersFollowTheirRows(pemo::test::taskFromFile(
+      std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_free_via_problem.yaml"));
 }
 
 TEST(TasksWarmStart, IpoptFromItsOwnSolutionAndMultipliersTakesFarFewerIterations) {
