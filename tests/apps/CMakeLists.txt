@@ -54,6 +54,6 @@ endif()
 
 # The task-space example end to end, its targets recomputed from trajectory.csv with Orocos KDL.
 pemo_add_cli_test(test_cli_task_space SOURCES test_cli_task_space.cpp
-                  LIBS ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model)
+                  LIBS ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model nlohmann_json::nlohmann_json)
 target_include_directories(test_cli_task_space PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 add_dependencies(test_cli_task_space pemo_cost_plugins)

@@ -73,6 +73,13 @@ TEST_F(CliSolveErrors, ViaTimeOutsideTheOpenInterval) {
                 "via_points[0].time");
 }
 
+TEST_F(CliSolveErrors, FreeViaTimeWithoutRoomBetweenItsNeighbours) {
+  expectInvalid({"solve", ur5Pose(), "--set",
+                 "via_points=[{link: tool0, position: [0.5, 0.52, 0.55], time: 0.5}, "
+                 "{q: {elbow_joint: 0.5}}, {q: {elbow_joint: 0.6}, time: 0.51}]"},
+                "via_points[1]");
+}
+
 TEST_F(CliSolveErrors, StartPoseOfAnUnknownLink) {
   expectInvalid(
       {"solve", ur5Pose(), "--set", "start={link: no_such_link, position: [0.5, 0.1, 0.45]}"},

@@ -8,8 +8,10 @@
 
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
+#include <nlohmann/json.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -125,6 +127,36 @@ TEST(CliTaskSpace, Ur5PoseExampleMeetsItsTargetsByKdl) {
   EXPECT_LT(viaError, 1e-6);
   EXPECT_GE(lowestTip, 0.35 - 1e-6);
   EXPECT_TRUE(fs::exists(dir / "figures" / "link_tool0.svg"));
+  fs::remove_all(dir);
+}
+
+// summary.json of via points at free times: each one's solved normalized time and its seconds,
+// its guess, and its error there; a given time stays as given.
+TEST(CliTaskSpace, FreeViaTimesAreReportedSolvedInSummary) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("pemo_cli_free_via_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string problem =
+      (fs::path(PEMO_SOURCE_DIR) / "tests" / "tasks" / "ur5_free_via_problem.yaml").string();
+  const auto r =
+      pemo::test::runPemo({"-q", "solve", problem, "--solver", "ipopt", "--out", dir.string()});
+  ASSERT_EQ(r.exitStatus, 0) << r.err;
+  std::ifstream in(dir / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  const auto& vias = summary.at("via_points");
+  ASSERT_EQ(vias.size(), 3u);
+  const double tf = summary.at("final_time").get<double>();
+  for (const auto& via : vias)
+    EXPECT_NEAR(via.at("time_s").get<double>(), via.at("time").get<double>() * tf, 1e-12);
+  const auto& pose = vias[0];
+  EXPECT_TRUE(pose.at("free_time").get<bool>());
+  EXPECT_NEAR(pose.at("initial_time").get<double>(), 0.7 / 3, 1e-15);
+  EXPECT_GT(std::abs(pose.at("time").get<double>() - 0.7 / 3), 0.1) << "solved, not the guess";
+  EXPECT_LE(pose.at("position_error").get<double>(), std::sqrt(3.0) * 0.001 + 1e-6);
+  EXPECT_LE(vias[1].at("joint_error").get<double>(), 0.01 + 1e-6);
+  EXPECT_FALSE(vias[2].at("free_time").get<bool>());
+  EXPECT_EQ(vias[2].at("time").get<double>(), 0.7);
+  EXPECT_EQ(vias[2].count("initial_time"), 0u);
   fs::remove_all(dir);
 }
 

@@ -7,6 +7,7 @@
 
 #include "pemo/core/error.hpp"
 #include "pemo/tasks/multi_start.hpp"
+#include "pemo/tasks/point_to_point.hpp"
 #include "task_fixtures.hpp"
 
 namespace {
@@ -59,6 +60,27 @@ TEST(TasksMultiStart, KeepsTheBestStartAndListsEveryOneTheSameOnOneOrTwoThreads)
   const auto single = solveTask(plain, plain.spec.solverOptions, log);
   EXPECT_EQ(single.cost, serial.starts[0].objective);
   EXPECT_EQ(single.iterations, serial.starts[0].iterations);
+}
+
+// Free via times: a perturbed start moves the control points and starts at the same via times;
+// every start reports its own solved times.
+TEST(TasksMultiStart, StartsWithFreeViaTimesShareTheirInitialTimes) {
+  std::ostringstream sink;
+  pemo::Log log(pemo::Verbosity::Quiet, sink);
+  auto task = pemo::test::taskFromFile(
+      std::string(PEMO_SOURCE_DIR) + "/tests/tasks/ur5_free_via_problem.yaml",
+      {"solver.backend=ipopt", "solver.starts=2", "solver.start_perturbation=0.05"});
+  pemo::tasks::PointToPointProblem own(task.model, task.spec, *task.cost);
+  const auto perturbedSpec = pemo::tasks::startSpec(task.spec, 1);
+  pemo::tasks::PointToPointProblem perturbed(task.model, perturbedSpec, *task.cost);
+  const Eigen::VectorXd a = own.initialGuess(), b = perturbed.initialGuess();
+  EXPECT_EQ(a.tail(2), b.tail(2));
+  EXPECT_GT((a - b).cwiseAbs().maxCoeff(), 1e-3);
+  const auto result = solveTaskFromStarts(task, task.spec.solverOptions, log, 1);
+  ASSERT_EQ(result.starts.size(), 2u);
+  EXPECT_TRUE(result.success(task.spec.verify.tolerance));
+  ASSERT_EQ(result.viaTimes.size(), 3);
+  EXPECT_EQ(result.viaTimes, own.viaTimes(result.solve.x));
 }
 
 TEST(TasksMultiStart, OneStartIsThePlainSolve) {
