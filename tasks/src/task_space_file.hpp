@@ -37,9 +37,9 @@ void readEnds(const YamlView& start, const YamlView& goal, const multibody::Mode
 /// The `via_points` list: link poses {link, point, position, orientation, tolerance, time} or
 /// joint values {q: {joint: value, ...}, tolerance, time} (any subset of the joints). Without a
 /// `time` the time is free, its guess evenly spaced between the neighbours' (ViaPoint::freeTime).
-/// Each also becomes a support point of the initial guess at its (initial) time, a pose's joint values from inverse
-/// kinematics (from the straight line between @p start and @p goal there), the joints a joint
-/// via point leaves free on that line. @throws InputError naming the entry.
+/// Each also becomes a support point of the initial guess at its (initial) time, a pose's joint
+/// values from inverse kinematics (from the straight line between @p start and @p goal there), the
+/// joints a joint via point leaves free on that line. @throws InputError naming the entry.
 std::vector<ViaPoint> readViaPoints(const YamlView& v, const multibody::Model& model,
                                     const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                                     const LimitSet& limits, std::vector<SupportPoint>& supports);

@@ -8,8 +8,8 @@
 
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
-#include <nlohmann/json.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <filesystem>

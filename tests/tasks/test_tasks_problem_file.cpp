@@ -267,15 +267,18 @@ TEST(TasksProblemFile, ViaPointsWithoutATimeAreFreeAndSpacedBetweenTheirNeighbou
 
 TEST(TasksProblemFile, FreeViaPointBadInput) {
   // No room of 0.01 on each side between two given times (or given times out of order).
-  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, time: 0.5}\n  - {q: {elbow: 1}}\n"
-                            "  - {q: {elbow: 1.1}, time: 0.515}\n",
+  expectInputError(kValid +
+                       "via_points:\n  - {q: {elbow: 1}, time: 0.5}\n  - {q: {elbow: 1}}\n"
+                       "  - {q: {elbow: 1.1}, time: 0.515}\n",
                    {"via_points[1]", "no room"});
-  expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}, time: 0.6}\n  - {q: {elbow: 1}}\n"
-                            "  - {q: {elbow: 1.1}, time: 0.4}\n",
+  expectInputError(kValid +
+                       "via_points:\n  - {q: {elbow: 1}, time: 0.6}\n  - {q: {elbow: 1}}\n"
+                       "  - {q: {elbow: 1.1}, time: 0.4}\n",
                    {"via_points[1]", "no room"});
   // Its guess falls on a support point's time.
-  expectInputError(kValid + "support_points:\n  - {time: 0.5, q: [0, 0.5, 0.5]}\n"
-                            "via_points:\n  - {q: {elbow: 1}}\n",
+  expectInputError(kValid +
+                       "support_points:\n  - {time: 0.5, q: [0, 0.5, 0.5]}\n"
+                       "via_points:\n  - {q: {elbow: 1}}\n",
                    {"via_points[0]", "initial time 0.5", "give it a time"});
   // The support limit (control_points - 6) counts the free ones too.
   expectInputError(kValid + "via_points:\n  - {q: {elbow: 1}}\n  - {q: {elbow: 1}}\n",

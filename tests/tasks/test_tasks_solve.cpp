@@ -147,8 +147,8 @@ TEST(TasksSolveTaskSpace, Ur5PoseAndJointViaPointsHoldWithBothBackends) {
     EXPECT_TRUE(result.solve.optimality.certified) << result.solve.optimality.describe();
     const auto& vias = task.spec.viaPoints;
     ASSERT_EQ(vias.size(), 2u);
-    const auto errors = pemo::tasks::viaPointErrors(task.model, task.spec, result.trajectory,
-                                                     result.viaTimes);
+    const auto errors =
+        pemo::tasks::viaPointErrors(task.model, task.spec, result.trajectory, result.viaTimes);
     EXPECT_LE(errors[0].pose.position, std::sqrt(3.0) * 0.001 + 1e-6);
     EXPECT_LE(errors[0].pose.orientation, 0.01 * std::sqrt(3.0) + 1e-6);
     EXPECT_LE(errors[1].joints, 1e-6);

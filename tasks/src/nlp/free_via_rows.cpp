@@ -31,8 +31,8 @@ class FreeViaRows final : public ConstraintSet {
     for (std::size_t v = 0; v < c.spec.viaPoints.size(); ++v) {
       const ViaPoint& spec = c.spec.viaPoints[v];
       if (!spec.freeTime) continue;
-      Via via{&spec, {}, static_cast<Eigen::Index>(v), variables_.viaTimeIndex(v), numRows(), 0,
-              hessianEntries().size(), {}};
+      Via via{&spec,     {}, static_cast<Eigen::Index>(v), variables_.viaTimeIndex(v),
+              numRows(), 0,  hessianEntries().size(),      {}};
       if (spec.isJoints()) {
         for (int j = 0; j < J; ++j)
           if (!std::isnan(spec.q[j])) {
@@ -153,7 +153,8 @@ class FreeViaRows final : public ConstraintSet {
                   a.N * b.N * H_(a.joint, b.joint);
       const std::size_t tauRow = base + (pose ? triangle(L) : 0);
       for (const Active& a : active_)
-        values[tauRow + static_cast<std::size_t>(a.local)] += Hdq_[a.joint] * a.N + g_[a.joint] * a.dN;
+        values[tauRow + static_cast<std::size_t>(a.local)] +=
+            Hdq_[a.joint] * a.N + g_[a.joint] * a.dN;
       values[tauRow + static_cast<std::size_t>(L)] += dq_.dot(Hdq_) + g_.dot(ddq_);
     }
   }
@@ -215,7 +216,8 @@ class FreeViaRows final : public ConstraintSet {
       dq_ += d * ders_(1, r);
       ddq_ += d * ders_(2, r);
     }
-    if (!via.spec->isJoints()) multibody::computeFrameJacobian(model_, *data_, via.frame, q_, *kin_);
+    if (!via.spec->isJoints())
+      multibody::computeFrameJacobian(model_, *data_, via.frame, q_, *kin_);
   }
 
   /// G = ∂r/∂q of the via's rows into G_'s top rows (after evaluate()).
@@ -225,7 +227,8 @@ class FreeViaRows final : public ConstraintSet {
       return;
     }
     G_.topRows(via.rows).setZero();
-    for (int row = 0; row < via.rows; ++row) G_(row, via.joints[static_cast<std::size_t>(row)]) = 1.0;
+    for (int row = 0; row < via.rows; ++row)
+      G_(row, via.joints[static_cast<std::size_t>(row)]) = 1.0;
   }
 
   const multibody::Model& model_;
