@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import pemo
-from conftest import ARM, ROBOTS, cli_solve
+from conftest import ARM, ROBOTS, SOURCE, cli_solve
 
 
 @pytest.mark.parametrize("name,backend", [("time_optimal", "slsqp"), ("joint_load", "slsqp"),
@@ -139,3 +139,17 @@ def test_ur5_problem_from_a_dict():
     grid = np.linspace(0, result.final_time, 10 * (30 - 1) + 1)
     peak = np.max(np.abs(result.trajectory.tau(grid)) / model.limits["effort"])
     assert peak <= 1.0 + 1e-6
+
+
+def test_free_via_times_in_the_summary():
+    # A tool pose and a wrist value at free times (tests/tasks/ur5_free_via_problem.yaml): the
+    # result's summary holds their solved times, and the trajectory passes the wrist value there.
+    problem = pemo.Problem.from_file(str(SOURCE / "tests" / "tasks" / "ur5_free_via_problem.yaml"))
+    result = pemo.solve(problem, backend="ipopt")
+    assert result.success, result.message
+    vias = result.summary["via_points"]
+    assert [v["free_time"] for v in vias] == [True, True, False]
+    assert abs(vias[0]["time"] - vias[0]["initial_time"]) > 0.1
+    joint = problem.joint_names.index("wrist_1_joint")
+    wrist = result.trajectory.q(np.array([vias[1]["time_s"]]))[0][joint]
+    assert abs(wrist - (-1.1)) <= 0.01 + 1e-6

@@ -70,11 +70,12 @@ class FreeViaRows final : public ConstraintSet {
       data_ = std::make_unique<multibody::Data>(c.model);
       kin_ = std::make_unique<multibody::FrameKinematics>(c.model);
     }
+    const int rows = std::max(7, J);  // a pose's, or one per joint of joint values
     r_.resize(7);
-    w_.resize(7);
+    w_.resize(rows);
     w3_.resize(3);
     w7_.resize(7);
-    G_.resize(7, J);
+    G_.resize(rows, J);
     H_.resize(J, J);
     scratch_.resize(J, J);
     q_.resize(J);
