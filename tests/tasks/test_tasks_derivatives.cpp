@@ -221,21 +221,28 @@ TEST(TasksDerivativesFreeVia, TimesAreBoundedOrderedVariablesWithAnExactColumn) 
     if (problem.constraintLower()[r] == 0.01 && std::isinf(problem.constraintUpper()[r])) order = r;
   ASSERT_GE(order, 0) << "the order row";
   EXPECT_NEAR(c[order], 0.52 - 0.31, 1e-15);
-  // τ's columns against central differences; broken by 1 %, they differ.
+  // τ's columns against central differences; broken by 1 %, they differ. Beyond [0, 1] (an
+  // iterate of SLSQP holding τ's bounds as rows) the rows continue smoothly, still exact.
   const double h = 1e-6;
-  for (const int v : {n - 2, n - 1}) {
-    Eigen::VectorXd xp = x, xm = x;
-    xp[v] += h;
-    xm[v] -= h;
-    problem.evalValues(xp, f, cp);
-    problem.evalValues(xm, f, cm);
-    const Eigen::VectorXd fd = (cp - cm) / (2 * h);
-    Eigen::VectorXd exact = Eigen::VectorXd::Zero(problem.numConstraints());
-    for (std::size_t e = 0; e < structure.size(); ++e)
-      if (structure[e].col == v) exact[structure[e].row] = jac[static_cast<Eigen::Index>(e)];
-    ASSERT_GT(exact.cwiseAbs().maxCoeff(), 0.1) << "τ moves its rows";
-    EXPECT_LE((exact - fd).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
-    EXPECT_GT((1.01 * exact - fd).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
+  for (const double beyond : {0.0, 1.05}) {
+    if (beyond > 0.0) {
+      x[n - 1] = beyond;
+      problem.evalDerivatives(x, grad, jac);
+    }
+    for (const int v : {n - 2, n - 1}) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[v] += h;
+      xm[v] -= h;
+      problem.evalValues(xp, f, cp);
+      problem.evalValues(xm, f, cm);
+      const Eigen::VectorXd fd = (cp - cm) / (2 * h);
+      Eigen::VectorXd exact = Eigen::VectorXd::Zero(problem.numConstraints());
+      for (std::size_t e = 0; e < structure.size(); ++e)
+        if (structure[e].col == v) exact[structure[e].row] = jac[static_cast<Eigen::Index>(e)];
+      ASSERT_GT(exact.cwiseAbs().maxCoeff(), 0.1) << "τ moves its rows";
+      EXPECT_LE((exact - fd).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
+      EXPECT_GT((1.01 * exact - fd).cwiseAbs().maxCoeff(), 1e-6 * exact.cwiseAbs().maxCoeff());
+    }
   }
 }
 
