@@ -60,15 +60,17 @@ void markInterrupted(tasks::TaskResult& result) {
   result.solve.message = "interrupted by " + signalName(signal) + "; the last iterate is kept";
 }
 
-// The joint values of the joint via points, at their times on the solved trajectory.
-std::vector<JointMark> jointMarks(const tasks::TaskSpec& spec,
-                                  const spline::JointTrajectory& trajectory) {
+// The joint values of the joint via points, at their solved times.
+std::vector<JointMark> jointMarks(const tasks::TaskSpec& spec, const tasks::TaskResult& result) {
   std::vector<JointMark> marks;
-  for (const tasks::ViaPoint& via : spec.viaPoints) {
+  for (std::size_t v = 0; v < spec.viaPoints.size(); ++v) {
+    const tasks::ViaPoint& via = spec.viaPoints[v];
     if (!via.isJoints()) continue;
+    const auto index = static_cast<Eigen::Index>(v);
+    const double time = index < result.viaTimes.size() ? result.viaTimes(index) : via.time;
     for (Eigen::Index j = 0; j < via.q.size(); ++j)
       if (!std::isnan(via.q(j)))
-        marks.push_back({via.time * trajectory.finalTime(), static_cast<int>(j), via.q(j)});
+        marks.push_back({time * result.trajectory.finalTime(), static_cast<int>(j), via.q(j)});
   }
   return marks;
 }
@@ -106,7 +108,7 @@ SolveOutputs writeSolveOutputs(const std::string& dir, const tasks::Task& task,
                       task.spec.name + " (" + task.spec.solver + ")", packageRoots({})},
                      log)});
   auto scripts = solutionFigures(joints, task.spec.limits, joints.front(), "../trajectory.csv",
-                                 figureDecimation(rows), jointMarks(task.spec, result.trajectory));
+                                 figureDecimation(rows), jointMarks(task.spec, result));
   for (auto& script :
        taskSpaceFigures(task.spec, joints, taskLinks, "../trajectory.csv", figureDecimation(rows)))
     scripts.push_back(std::move(script));

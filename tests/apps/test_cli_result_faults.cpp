@@ -387,6 +387,28 @@ TEST_F(CliResultFaults, TheWatchdogWritesTheLastIterateOfAStuckSolve) {
   }
 }
 
+// With via points at free times x holds their times too (after the control points): a stuck
+// solve of such a problem is written from its last iterate, its via times read from it.
+TEST_F(CliResultFaults, AStuckSolveWithFreeViaTimesIsWrittenFromItsLastIterate) {
+  const auto problem = fs::path(PEMO_SOURCE_DIR) / "tests" / "tasks" / "ur5_free_via_problem.yaml";
+  const auto r = runPemo({"-q", "solve", problem.string(), "--solver", "ipopt", "--every", "0",
+                          "--set", "solver.options.max_wall_time=1", "--out", out.string()},
+                         root.string(), "PEMO_TEST_STALL_AT=3 ");
+  EXPECT_EQ(r.exitStatus, 1) << r.err;
+  completeResult();
+  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+  EXPECT_EQ(summary.at("status"), "time_limit");
+  EXPECT_NE(summary.at("message").get<std::string>().find("the last iterate it reported"),
+            std::string::npos)
+      << summary.at("message");
+  EXPECT_EQ(summary.at("iterations"), 3);
+  const auto& vias = summary.at("via_points");
+  ASSERT_EQ(vias.size(), 3u);
+  EXPECT_TRUE(vias[0].at("free_time").get<bool>());
+  EXPECT_GT(vias[0].at("time").get<double>(), 0.0);
+  EXPECT_LT(vias[0].at("time").get<double>(), vias[2].at("time").get<double>());
+}
+
 // Several starts stuck at once (SLSQP's run in parallel): the result is the best of their last
 // iterates, and the summary names that start.
 TEST_F(CliResultFaults, AStuckMultiStartSolveIsWrittenFromItsBestStart) {
