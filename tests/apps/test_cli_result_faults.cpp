@@ -62,7 +62,8 @@ class CliResultFaults : public ::testing::Test {
 
   // Checks that `out` is one complete result (plus the user's files `foreign`) and returns its
   // run id.
-  std::string completeResult(const std::set<std::string>& foreign = {}) const {
+  std::string completeResult(const std::set<std::string>& foreign = {},
+                             std::size_t figures = 5) const {
     std::string runId;
     const auto files = pemo::readResultManifest(out.string(), &runId);
     EXPECT_FALSE(runId.empty()) << "no manifest in " << out;
@@ -89,7 +90,7 @@ class CliResultFaults : public ::testing::Test {
       EXPECT_TRUE(listed.count("figures/" + svg.get<std::string>())) << svg;
     const auto drawn = summary.at("figures").at("drawn").size();
     const auto missing = summary.at("figures").at("missing").size();
-    EXPECT_EQ(drawn + missing, 5u);
+    EXPECT_EQ(drawn + missing, figures);
     return runId;
   }
 
@@ -395,7 +396,7 @@ TEST_F(CliResultFaults, AStuckSolveWithFreeViaTimesIsWrittenFromItsLastIterate) 
                           "--set", "solver.options.max_wall_time=1", "--out", out.string()},
                          root.string(), "PEMO_TEST_STALL_AT=3 ");
   EXPECT_EQ(r.exitStatus, 1) << r.err;
-  completeResult();
+  completeResult({}, 6);  // the five joint-space figures and the tool's path
   const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
   EXPECT_EQ(summary.at("status"), "time_limit");
   EXPECT_NE(summary.at("message").get<std::string>().find("the last iterate it reported"),
