@@ -43,9 +43,11 @@ constexpr const char* kPreconditionKey = "precondition";
 struct PemoDefaults {
   double screenMargin;
   bool precondition;
+  // Stop every run, not only the restarts, at the first iterate pemo certifies.
+  bool stopWhenCertified;
 };
-constexpr PemoDefaults kSlsqpDefaults{0.5, true};
-constexpr PemoDefaults kCcsaDefaults{0.0, false};
+constexpr PemoDefaults kSlsqpDefaults{0.5, true, true};
+constexpr PemoDefaults kCcsaDefaults{0.0, false, false};
 std::vector<OptionInfo> pemoOptions(const PemoDefaults& defaults) {
   std::ostringstream margin;
   margin << defaults.screenMargin;
@@ -300,6 +302,11 @@ class NloptSolver final : public Solver {
                                    .cwiseMin(evaluator.variableUpper());
     const int n = evaluator.numVariables();
     Eigen::VectorXd x = x0;
+    // SLSQP's stopping tests watch the change of f and x, and near the optimum of a
+    // time-optimal problem it goes on with small changes for tens of iterations (each a dense
+    // QP over the carried rows) after the certificate holds, or stops on them before it does
+    // (then a restart runs on from there): the certificate is the test that answers "optimal".
+    if (defaults_.stopWhenCertified) evaluator.setStopWhenCertified(true);
     ObjectiveData objective{&evaluator, nullptr, nullptr, Eigen::VectorXd(n), Eigen::VectorXd(n)};
     RowScreen screen(evaluator, screenMargin(options));
     std::vector<char> keep = screen.start(x0.data());
