@@ -74,6 +74,57 @@ test::ProblemSpec flatWhereTheFirstRunEnds() {
   return s;
 }
 
+// max x0 + x1 (a linear f, as a time-optimal one) on the disk x0^2 + x1^2 <= 4 (one-sided, so
+// always carried) with x0 in [-1, 1] (two-sided, left out at the start (0, 0), its center). The
+// optimum is (1, sqrt(3)); left alone, the first run heads for (sqrt(2), sqrt(2)).
+test::ProblemSpec linearCostPastALeftOutRow() {
+  test::ProblemSpec s;
+  s.n = 2;
+  s.m = 2;
+  s.xLower = Eigen::VectorXd::Constant(2, -10);
+  s.xUpper = Eigen::VectorXd::Constant(2, 10);
+  s.cLower = Eigen::Vector2d(-HUGE_VAL, -1);
+  s.cUpper = Eigen::Vector2d(4, 1);
+  s.x0 = Eigen::VectorXd::Zero(2);
+  s.jacobian = {{0, 0}, {0, 1}, {1, 0}};
+  s.values = [](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    f = -x[0] - x[1];
+    c << x.squaredNorm(), x[0];
+  };
+  s.derivatives = [](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                     Eigen::Ref<Eigen::VectorXd> jac) {
+    g << -1, -1;
+    jac << 2 * x[0], 2 * x[1], 1;
+  };
+  s.hessian = {{0, 0}, {1, 1}};
+  s.hessianValues = [](const Eigen::VectorXd&, double, const Eigen::VectorXd& lambda,
+                       Eigen::Ref<Eigen::VectorXd> h) { h.setConstant(2 * lambda[0]); };
+  return s;
+}
+
+// With a linear f nothing but the rows bounds SLSQP's steps, so a run ends at the first iterate
+// that violates a row it leaves out, and the next run carries that row. Without a Hessian pemo
+// cannot tell that f is linear, and the first run goes on past the row to its own end.
+TEST(SolversSlsqpScreen, WithALinearCostARunEndsWhereItCrossesARowItLeavesOut) {
+  int past[2] = {0, 0};
+  for (const bool hessian : {true, false}) {
+    test::SpecProblem problem(linearCostPastALeftOutRow());
+    problem.useHessian = hessian;
+    SolverOptions options;
+    int& count = past[hessian ? 0 : 1];
+    options.onIteration = [&count](const IterationInfo& it) {
+      if (it.x != nullptr && (*it.x)[0] > 1 + 1e-6) ++count;
+      return true;
+    };
+    const SolveResult result = makeSolver("slsqp")->solve(problem, options);
+    ASSERT_TRUE(result.success()) << toString(result.status) << " " << result.message;
+    EXPECT_NEAR(result.x[0], 1.0, 1e-6);
+    EXPECT_NEAR(result.x[1], std::sqrt(3.0), 1e-5);
+  }
+  EXPECT_LE(past[0], 2);
+  EXPECT_GT(past[1], past[0]);
+}
+
 class SolversNloptScreen : public ::testing::TestWithParam<std::string> {};
 
 TEST(SolversSlsqpScreen, ARunThatEndsInfeasibleAfterRowsJoinedStartsAgainWithEveryRow) {

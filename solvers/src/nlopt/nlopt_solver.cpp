@@ -105,11 +105,17 @@ SolveStatus mapStatus(nlopt_result code) {
 }
 
 struct ObjectiveData {
-  Evaluator* evaluator;
-  const VariableMap* map;
-  nlopt_opt opt;
+  Evaluator* evaluator = nullptr;
+  const VariableMap* map = nullptr;
+  nlopt_opt opt = nullptr;
   Eigen::VectorXd x, gradient;
   int evaluations = 0;
+  // When set, an iterate that violates a row the run leaves out ends the run (leftOutAt).
+  RowScreen* screen = nullptr;
+  const std::vector<char>* keep = nullptr;
+  double tolerance = 0.0;
+  bool leftOutViolated = false;
+  Eigen::VectorXd leftOutAt;
 };
 
 // NLopt has no iteration callback, so every objective evaluation counts as one iteration.
@@ -122,7 +128,24 @@ double objectiveCallback(unsigned, const double* y, double* grad, void* data) {
                   d.evaluator->iterationDone(++d.evaluations);
   if (!ok) nlopt_force_stop(d.opt);
   if (ok && grad != nullptr) d.map->gradientToY(d.gradient, grad);
+  // SLSQP asks for the gradient at the points it moves to (c there comes from the Evaluator's
+  // cache of this evaluation).
+  if (ok && grad != nullptr && d.screen != nullptr &&
+      d.screen->violatesLeftOut(d.x.data(), *d.keep, d.tolerance, !d.map->identity())) {
+    d.leftOutViolated = true;
+    d.leftOutAt = d.x;
+    nlopt_force_stop(d.opt);
+  }
   return f;
+}
+
+// True when f has no curvature at x: its Hessian (the Lagrangian's with zero multipliers)
+// vanishes, as for f = t_f. False without a Hessian.
+bool linearObjective(Evaluator& evaluator, const Eigen::VectorXd& x) {
+  if (!evaluator.hasHessian()) return false;
+  Eigen::VectorXd values(evaluator.hessianNonzeros());
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(evaluator.numConstraints());
+  return evaluator.hessianValues(x.data(), 1.0, none.data(), values.data()) && values.isZero(0.0);
 }
 
 // Multipliers for the Hessian at the start of the next run: least squares (pemo's
@@ -307,9 +330,25 @@ class NloptSolver final : public Solver {
     // QP over the carried rows) after the certificate holds, or stops on them before it does
     // (then a restart runs on from there): the certificate is the test that answers "optimal".
     if (defaults_.stopWhenCertified) evaluator.setStopWhenCertified(true);
-    ObjectiveData objective{&evaluator, nullptr, nullptr, Eigen::VectorXd(n), Eigen::VectorXd(n)};
+    ObjectiveData objective;
+    objective.evaluator = &evaluator;
+    objective.x.resize(n);
+    objective.gradient.resize(n);
     RowScreen screen(evaluator, screenMargin(options));
     std::vector<char> keep = screen.start(x0.data());
+    // With a linear f (time-optimal) nothing but the rows bounds a run's steps, so a run goes on
+    // ignoring the rows it leaves out once it has crossed them: ur5_time_optimal's first run
+    // took t_f to its lower bound, and its restart spent 65 of 72 iterations (each a dense QP
+    // over 231 rows) with left-out torque rows up to 1.9 N m beyond their limits before its end
+    // let them join. Such a run ends at the first iterate that violates a left-out row, and the
+    // next one goes on from there with the rows it brings near. Where f has curvature of its own
+    // (joint load) the first steps from the guess cross rows that the optimum does not need
+    // (ur5_joint_load: 170 rows after two iterations, then every row), so runs end as before.
+    if (linearObjective(evaluator, x0)) {
+      objective.screen = &screen;
+      objective.keep = &keep;
+      objective.tolerance = options.constraintTolerance;
+    }
     const auto outOfBudget = [](nlopt_result c) {
       return c == NLOPT_MAXEVAL_REACHED || c == NLOPT_MAXTIME_REACHED;
     };
@@ -333,8 +372,11 @@ class NloptSolver final : public Solver {
     };
     nlopt_result code;
     for (;;) {
+      objective.leftOutViolated = false;
       code = run();
-      if (!(code > 0 && !outOfBudget(code) && screen.extend(x.data(), keep, !map.identity())))
+      if (objective.leftOutViolated) x = objective.leftOutAt;
+      const bool ended = code > 0 && !outOfBudget(code);
+      if (!((ended || objective.leftOutViolated) && screen.extend(x.data(), keep, !map.identity())))
         break;
       if (scaled) lambda = multipliersAt(evaluator, x, options.constraintTolerance);
     }

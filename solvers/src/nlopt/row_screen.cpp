@@ -64,6 +64,17 @@ bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarr
   return added;
 }
 
+bool RowScreen::violatesLeftOut(const double* x, const std::vector<char>& keep, double tolerance,
+                                bool boundsCarried) {
+  if (!leftOut_ || !evaluate(x)) return false;
+  const auto rows = boundsCarried ? values_.size() : static_cast<Eigen::Index>(m_);
+  for (Eigen::Index j = 0; j < rows; ++j) {
+    if (keep[std::size_t(j)]) continue;
+    if (!(values_[j] >= lower_[j] - tolerance && values_[j] <= upper_[j] + tolerance)) return true;
+  }
+  return false;
+}
+
 bool RowScreen::shouldRetry(const double* x, double tolerance) {
   if (!leftOut_) return false;
   leftOut_ = false;  // the retry carries every row

@@ -34,6 +34,12 @@ class RowScreen {
   /// over it ends.
   bool extend(const double* x, std::vector<char>& keep, bool boundsCarried);
 
+  /// True when x violates a row that `keep` leaves out by more than `tolerance`: a row of c, or
+  /// a variable bound when the run carries the bounds as rows (boundsCarried). False when c(x)
+  /// cannot be evaluated (the Evaluator then stops the run).
+  bool violatesLeftOut(const double* x, const std::vector<char>& keep, double tolerance,
+                       bool boundsCarried);
+
   /// True when rows were left out and x violates a row by more than `tolerance` (or c(x) cannot
   /// be evaluated): the solve should start again from x0 with every row carried.
   bool shouldRetry(const double* x, double tolerance);
