@@ -284,6 +284,15 @@ ProblemSpec infeasible() {
   return s;
 }
 
+ProblemSpec boxedSpec(int n, int m, double lower, double upper) {
+  ProblemSpec s;
+  s.n = n;
+  s.m = m;
+  s.xLower = Eigen::VectorXd::Constant(n, lower);
+  s.xUpper = Eigen::VectorXd::Constant(n, upper);
+  return s;
+}
+
 std::vector<KnownProblem> knownProblems() {
   return {hs071(),  hs035(), rosenbrockDisk(), equalityLeastSquares(), manyInequalities(),
           annulus()};

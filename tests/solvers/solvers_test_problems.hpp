@@ -88,4 +88,7 @@ ProblemSpec infeasible();
 /// Every problem with a known optimum.
 std::vector<KnownProblem> knownProblems();
 
+/// A spec of n variables in [lower, upper] and m rows, the rest to be filled in.
+ProblemSpec boxedSpec(int n, int m, double lower, double upper);
+
 }  // namespace pemo::solvers::test

@@ -78,11 +78,7 @@ test::ProblemSpec flatWhereTheFirstRunEnds() {
 // always carried) with x0 in [-1, 1] (two-sided, left out at the start (0, 0), its center). The
 // optimum is (1, sqrt(3)); left alone, the first run heads for (sqrt(2), sqrt(2)).
 test::ProblemSpec linearCostPastALeftOutRow() {
-  test::ProblemSpec s;
-  s.n = 2;
-  s.m = 2;
-  s.xLower = Eigen::VectorXd::Constant(2, -10);
-  s.xUpper = Eigen::VectorXd::Constant(2, 10);
+  test::ProblemSpec s = test::boxedSpec(2, 2, -10, 10);
   s.cLower = Eigen::Vector2d(-HUGE_VAL, -1);
   s.cUpper = Eigen::Vector2d(4, 1);
   s.x0 = Eigen::VectorXd::Zero(2);
