@@ -74,8 +74,7 @@ def test_result_fields_and_trajectory_agree_with_the_csv(tmp_path):
     s = result.summary
     assert s["objective"] == result.objective and s["final_time"] == result.final_time
     assert s["success"] == result.success and s["iterations"] == result.iterations
-    # SLSQP stops at its first certified iterate, inside the limits to rounding (3.9e-16).
-    assert result.verified and result.solver_success and 0.0 <= result.max_violation < 1e-12
+    assert result.verified and result.solver_success and result.max_violation == 0.0
     assert result.solve_time > 0 and 0 < result.evaluation_time <= result.solve_time
     assert result.rounds == ref["rounds"] and result.evaluations == ref["evaluations"]
 

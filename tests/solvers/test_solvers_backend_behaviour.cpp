@@ -249,31 +249,5 @@ TEST_P(SolversEveryBackend, ListsItsOptions) {
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, SolversEveryBackend, ::testing::ValuesIn(solverNames()));
 
-// SLSQP stops each run at the first iterate pemo certifies: its own tests watch the change of f
-// and x, and with a tolerance of 1e-14 it would run on past that iterate. So the tolerance
-// changes neither where it stops nor how many iterations it takes, and no restart is needed.
-TEST(SolversSlsqp, EveryRunStopsAtTheFirstIterateTheCertificateHolds) {
-  int stoppedAtCertificate = 0;
-  for (const test::KnownProblem& known : test::knownProblems()) {
-    SCOPED_TRACE(known.name);
-    SolveResult results[2];
-    int k = 0;
-    for (const double tolerance : {1e-8, 1e-14}) {
-      test::SpecProblem problem(known.spec);
-      SolverOptions options;
-      options.tolerance = tolerance;
-      results[k++] = makeSolver("slsqp")->solve(problem, options);
-    }
-    const SolveResult& tight = results[1];
-    ASSERT_TRUE(tight.success()) << toString(tight.status) << " " << tight.message;
-    EXPECT_NEAR(tight.objective, known.fStar, 1e-6 * std::max(1.0, std::fabs(known.fStar)));
-    EXPECT_TRUE(tight.restarts.empty());
-    if (tight.message.find("certifies") == std::string::npos) continue;
-    ++stoppedAtCertificate;
-    EXPECT_LE(tight.iterations, results[0].iterations);
-  }
-  EXPECT_GE(stoppedAtCertificate, 3);
-}
-
 }  // namespace
 }  // namespace pemo::solvers

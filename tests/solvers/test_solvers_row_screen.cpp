@@ -121,6 +121,33 @@ TEST(SolversSlsqpScreen, WithALinearCostARunEndsWhereItCrossesARowItLeavesOut) {
   EXPECT_GT(past[1], past[0]);
 }
 
+// With a linear f SLSQP also stops each run at the first iterate pemo certifies: its own tests
+// watch the change of f and x, and with a tolerance of 1e-14 it would run on past that iterate.
+// So there the tolerance changes neither where it stops nor how many iterations it takes.
+// Without a Hessian pemo cannot tell that f is linear, and the tight run goes on.
+TEST(SolversSlsqpScreen, WithALinearCostEveryRunStopsAtTheFirstCertifiedIterate) {
+  for (const bool hessian : {true, false}) {
+    SCOPED_TRACE(hessian ? "with a Hessian" : "without");
+    SolveResult results[2];
+    int k = 0;
+    for (const double tolerance : {1e-8, 1e-14}) {
+      test::SpecProblem problem(linearCostPastALeftOutRow());
+      problem.useHessian = hessian;
+      SolverOptions options;
+      options.tolerance = tolerance;
+      results[k++] = makeSolver("slsqp")->solve(problem, options);
+      ASSERT_TRUE(results[k - 1].success()) << results[k - 1].message;
+    }
+    const bool certifiedStop = results[1].message.find("certifies") != std::string::npos;
+    EXPECT_EQ(certifiedStop, hessian) << results[1].message;
+    if (hessian) {
+      EXPECT_EQ(results[1].iterations, results[0].iterations);
+    } else {
+      EXPECT_GT(results[1].iterations, results[0].iterations);
+    }
+  }
+}
+
 class SolversNloptScreen : public ::testing::TestWithParam<std::string> {};
 
 TEST(SolversSlsqpScreen, ARunThatEndsInfeasibleAfterRowsJoinedStartsAgainWithEveryRow) {

@@ -43,7 +43,7 @@ constexpr const char* kPreconditionKey = "precondition";
 struct PemoDefaults {
   double screenMargin;
   bool precondition;
-  // Stop every run, not only the restarts, at the first iterate pemo certifies.
+  // With a linear f, stop every run, not only the restarts, at the first certified iterate.
   bool stopWhenCertified;
 };
 constexpr PemoDefaults kSlsqpDefaults{0.5, true, true};
@@ -325,11 +325,6 @@ class NloptSolver final : public Solver {
                                    .cwiseMin(evaluator.variableUpper());
     const int n = evaluator.numVariables();
     Eigen::VectorXd x = x0;
-    // SLSQP's stopping tests watch the change of f and x, and near the optimum of a
-    // time-optimal problem it goes on with small changes for tens of iterations (each a dense
-    // QP over the carried rows) after the certificate holds, or stops on them before it does
-    // (then a restart runs on from there): the certificate is the test that answers "optimal".
-    if (defaults_.stopWhenCertified) evaluator.setStopWhenCertified(true);
     ObjectiveData objective;
     objective.evaluator = &evaluator;
     objective.x.resize(n);
@@ -345,6 +340,13 @@ class NloptSolver final : public Solver {
     // (joint load) the first steps from the guess cross rows that the optimum does not need
     // (ur5_joint_load: 170 rows after two iterations, then every row), so runs end as before.
     if (linearObjective(evaluator, x0)) {
+      // SLSQP's own stopping tests watch the change of f and x, and near a time-optimal optimum
+      // it went on with small changes for tens of iterations (each a dense QP over the carried
+      // rows) after the certificate held, or stopped on them short of it, and a restart ran on
+      // from there (talos_arm_time_optimal: 162 iterations). With curvature in f the runs keep
+      // their own tests: stopped at certified iterates, vertical_torque's third round started
+      // elsewhere and, on the portable kernel path, stalled at a point no restart got past.
+      if (defaults_.stopWhenCertified) evaluator.setStopWhenCertified(true);
       objective.screen = &screen;
       objective.keep = &keep;
       objective.tolerance = options.constraintTolerance;
