@@ -266,11 +266,10 @@ bool isFallback(const pemo::tasks::Continuation& c) {
 }
 
 // From a 3 s guess preconditioned SLSQP stops short of stationarity in one of the refinement
-// rounds (round 5 since its runs end where they cross a row they leave out; round 1 before);
-// the restart from there, whose map keeps the problem's metric where the Lagrangian Hessian
-// vanishes (the motions no active limit holds), reaches a certified optimum. When that map
-// raised those directions to its floor, every restart stalled at stationarity 1.5e-3 and only
-// the fallback below got through.
+// rounds (round 5); the restart from there, whose map keeps the problem's metric where the
+// Lagrangian Hessian vanishes (the motions no active limit holds), reaches a certified optimum.
+// When that map raised those directions to its floor, every restart stalled at stationarity 1.5e-3
+// and only the fallback below got through.
 TEST(TasksSolveOptimality, AnEarlyStoppedPreconditionedSlsqpSolveIsCertifiedByItsRestart) {
   pemo::Log log;
   auto task = ur5StallTask("3.0", {});
