@@ -338,7 +338,8 @@ class NloptSolver final : public Solver {
     // let them join. Such a run ends at the first iterate that violates a left-out row, and the
     // next one goes on from there with the rows it brings near. Where f has curvature of its own
     // (joint load) the first steps from the guess cross rows that the optimum does not need
-    // (ur5_joint_load: 170 rows after two iterations, then every row), so runs end as before.
+    // (watched, ur5_joint_load's runs ended after two iterations each until every row was
+    // carried, and it took 4.7 times as long), so there a run ends only at its own stop.
     if (linearObjective(evaluator, x0)) {
       // SLSQP's own stopping tests watch the change of f and x, and near a time-optimal optimum
       // it went on with small changes for tens of iterations (each a dense QP over the carried
