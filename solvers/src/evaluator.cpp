@@ -219,6 +219,12 @@ bool Evaluator::certifiedHere() {
   return certified;
 }
 
+bool Evaluator::initialViolation(double& violation) {
+  if (!ensureValues(x0_.data())) return false;
+  violation = maxViolation(xValues_, c_);
+  return true;
+}
+
 double Evaluator::maxViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& c) const {
   double worst = 0.0;
   for (int i = 0; i < n_; ++i) {

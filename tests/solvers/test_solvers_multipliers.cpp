@@ -77,8 +77,8 @@ TEST(SolversNlopt, SlsqpReturnsNoMultipliersAndIgnoresADualStart) {
 
 TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
   // HS071 with its exact Hessian, so that nothing but the start differs between the solves. The
-  // pushes are made tiny here (pemo's 1e-2 suits refinement rounds, whose start is not optimal)
-  // so that the start stays at the solution.
+  // pushes are made tiny here (pemo's, at least 1e-4, suit refinement rounds, whose start is not
+  // optimal) so that the start stays at the solution.
   const KnownProblem known = test::hs071();
   SpecProblem cold(known.spec);
   cold.useHessian = true;
@@ -90,6 +90,7 @@ TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
   SolverOptions tight;
   tight.backendOptions["ipopt.warm_start_bound_push"] = "1e-9";
   tight.backendOptions["ipopt.warm_start_mult_bound_push"] = "1e-9";
+  tight.backendOptions["ipopt.warm_start_slack_bound_push"] = "1e-9";
   const auto solveFrom = [&](const DualStart& dual) {
     SpecProblem problem(restart);
     problem.useHessian = true;
@@ -105,6 +106,36 @@ TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
                                 << primalOnly.iterations << ", x with zero multipliers "
                                 << zeroDual.iterations;
   EXPECT_GE(zeroDual.iterations, 2 * warm.iterations + 2) << "the multipliers must matter";
+}
+
+TEST(SolversIpopt, WarmStartPushFollowsTheStartsViolation) {
+  // pemo's pushes follow the start's violation: from HS071's own solution (violation ~1e-9) they
+  // are at their floor, 1e-4, and the warm start takes fewer iterations than with every push at
+  // the ceiling, 1e-2, which a start as far off as a first refinement round's gets.
+  const KnownProblem known = test::hs071();
+  SpecProblem cold(known.spec);
+  cold.useHessian = true;
+  const SolveResult first = makeSolver("ipopt")->solve(cold, {});
+  ASSERT_EQ(first.status, SolveStatus::Solved) << first.backendMessage;
+  test::ProblemSpec restart = known.spec;
+  restart.x0 = first.x;
+  const DualStart dual{first.constraintMultipliers, first.boundMultipliers};
+  const auto solveWith = [&](const SolverOptions& options) {
+    SpecProblem problem(restart);
+    problem.useHessian = true;
+    return makeSolver("ipopt")->solve(problem, options, dual);
+  };
+  SolverOptions ceiling;
+  for (const char* name :
+       {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+        "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+    ceiling.backendOptions[std::string("ipopt.") + name] = "1e-2";
+  const SolveResult adaptive = solveWith({});
+  const SolveResult far = solveWith(ceiling);
+  ASSERT_EQ(adaptive.status, SolveStatus::Solved) << adaptive.backendMessage;
+  ASSERT_EQ(far.status, SolveStatus::Solved) << far.backendMessage;
+  EXPECT_NEAR(adaptive.objective, first.objective, 1e-7);
+  EXPECT_LT(adaptive.iterations, far.iterations) << "cold " << first.iterations;
 }
 
 TEST(SolversEveryBackendDual, DualStartOfTheWrongSizeIsRejectedBeforeTheBackendRuns) {

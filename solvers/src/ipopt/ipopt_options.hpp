@@ -12,11 +12,14 @@ namespace pemo::solvers::detail {
 
 /// Ipopt options pemo sets for a solve with a dual start (Solver::solve's DualStart): with
 /// warm_start_init_point Ipopt takes the multipliers from get_starting_point instead of its own
-/// estimate, warm_start_bound_push and warm_start_mult_bound_push say how far x (and the slacks,
-/// which default to the same push) and the bound multipliers are moved into the interior, and
+/// estimate, the bound pushes and fractions say how far x, the slacks and the bound multipliers
+/// are moved into the interior, and
 /// a small mu_init keeps a monotone barrier from starting on the central path of mu = 0.1.
 inline constexpr const char* kWarmStartInitPoint = "warm_start_init_point";
 inline constexpr const char* kWarmStartBoundPush = "warm_start_bound_push";
+inline constexpr const char* kWarmStartBoundFrac = "warm_start_bound_frac";
+inline constexpr const char* kWarmStartSlackBoundPush = "warm_start_slack_bound_push";
+inline constexpr const char* kWarmStartSlackBoundFrac = "warm_start_slack_bound_frac";
 inline constexpr const char* kWarmStartMultBoundPush = "warm_start_mult_bound_push";
 inline constexpr const char* kMuInit = "mu_init";
 

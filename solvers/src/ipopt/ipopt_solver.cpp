@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -102,18 +103,30 @@ bool wantsPreciseClocks(const SolverOptions& options) {
   return false;
 }
 
-// Warm-start values, chosen on the refinement rounds of the paper's tasks (docs/solvers.md,
-// "Multipliers and warm starts"). The new rows of a round are violated at its start, so the
-// start is not near-optimal: x, the slacks and the multipliers are moved 1e-2 into the interior,
-// as far as Ipopt's cold bound_push; pushes closer to the bounds took more iterations. mu_init
-// acts only with mu_strategy monotone (Ipopt's default whenever the problem gives a Hessian:
-// solver.hessian exact or partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the
-// start, and 1e-6 still spent about ten iterations on that barrier before the last one (1e-8:
-// time-optimal rounds 69 -> 54 iterations on the paper's arm, 97 -> 79 on TALOS' arm); with
-// limited-memory Ipopt picks mu adaptively and ignores it.
-constexpr double kWarmBoundPush = 1e-2;
-constexpr double kWarmMultBoundPush = 1e-2;
+// Warm-start values, chosen on the refinement rounds of the paper's tasks and the real robots
+// (docs/solvers.md, "Multipliers and warm starts"). A round's start violates its new rows, by
+// 7e-3 after a first round and by 1e-6 in a last one: x, the slacks and the bound multipliers
+// are moved into the interior by that violation (absolute and relative to the bounds' range),
+// within [kMinWarmPush, kMaxWarmPush]. A fixed 1e-2 left a start that was optimal but for 1e-6 as
+// far off as one 7e-3 away (each round took 16-17 iterations on TALOS' arm, 54 and 73 for the last
+// two of vertical_torque); pushes far below the violation stall the first steps at the other
+// rows' bounds (1e-6 for the 7e-3 round: 28 iterations instead of 17). mu_init acts only with
+// mu_strategy monotone (Ipopt's default whenever the problem gives a Hessian: solver.hessian
+// exact or partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the start, and 1e-6
+// still spent about ten iterations on that barrier before the last one (1e-8: time-optimal
+// rounds 69 -> 54 iterations on the paper's arm); with limited-memory Ipopt picks mu adaptively
+// and ignores it.
+constexpr double kMinWarmPush = 1e-4;
+constexpr double kMaxWarmPush = 1e-2;
 constexpr double kWarmMuInit = 1e-8;
+
+/// The warm start's push: the start's worst violation, within [kMinWarmPush, kMaxWarmPush]
+/// (the largest when the start cannot be evaluated; the solve then stops at its first step).
+double warmStartPush(Evaluator& evaluator) {
+  double violation = kMaxWarmPush;
+  evaluator.initialViolation(violation);
+  return std::clamp(violation, kMinWarmPush, kMaxWarmPush);
+}
 
 class IpoptSolver final : public Solver {
  public:
@@ -150,8 +163,12 @@ class IpoptSolver final : public Solver {
     for (const IpoptDefault& d : kIpoptDefaults) setIpoptOption(*app, d.name, d.value);
     if (!dual.empty()) {
       list.SetStringValue(kWarmStartInitPoint, "yes");
-      list.SetNumericValue(kWarmStartBoundPush, kWarmBoundPush);
-      list.SetNumericValue(kWarmStartMultBoundPush, kWarmMultBoundPush);
+      const double push = warmStartPush(evaluator);
+      list.SetNumericValue(kWarmStartBoundPush, push);
+      list.SetNumericValue(kWarmStartBoundFrac, push);
+      list.SetNumericValue(kWarmStartSlackBoundPush, push);
+      list.SetNumericValue(kWarmStartSlackBoundFrac, push);
+      list.SetNumericValue(kWarmStartMultBoundPush, push);
       list.SetNumericValue(kMuInit, kWarmMuInit);
     }
     // Pass-through last, so a user's ipopt.* overrides pemo's choices above, kIpoptDefaults too.

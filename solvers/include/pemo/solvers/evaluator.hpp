@@ -89,6 +89,11 @@ class Evaluator {
   /// The exception a hook threw, if stopReason() == Exception.
   std::exception_ptr exception() const { return exception_; }
 
+  /// The max violation (as maxViolation()) at the initial guess, evaluated through the value
+  /// cache (a backend's first evaluation there is then served from it); false when the values
+  /// there cannot be evaluated (stopReason() says why).
+  bool initialViolation(double& violation);
+
   /// Absolute max violation of the variable bounds by x and of the constraint bounds by c.
   double maxViolation(const Eigen::VectorXd& x, const Eigen::VectorXd& c) const;
 
