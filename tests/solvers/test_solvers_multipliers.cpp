@@ -108,34 +108,57 @@ TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
   EXPECT_GE(zeroDual.iterations, 2 * warm.iterations + 2) << "the multipliers must matter";
 }
 
+// HS071 solved cold with its exact Hessian, and a warm start from that solution with options.
+struct WarmFromSolution {
+  SolveResult cold;
+  SolveResult solve(const SolverOptions& options) const {
+    test::ProblemSpec restart = test::hs071().spec;
+    restart.x0 = cold.x;
+    SpecProblem problem(restart);
+    problem.useHessian = true;
+    return makeSolver("ipopt")->solve(problem, options,
+                                      {cold.constraintMultipliers, cold.boundMultipliers});
+  }
+};
+
+WarmFromSolution hs071Solved() {
+  SpecProblem cold(test::hs071().spec);
+  cold.useHessian = true;
+  return {makeSolver("ipopt")->solve(cold, {})};
+}
+
 TEST(SolversIpopt, WarmStartPushFollowsTheStartsViolation) {
   // pemo's pushes follow the start's violation: from HS071's own solution (violation ~1e-9) they
   // are at their floor, 1e-4, and the warm start takes fewer iterations than with every push at
   // the ceiling, 1e-2, which a start as far off as a first refinement round's gets.
-  const KnownProblem known = test::hs071();
-  SpecProblem cold(known.spec);
-  cold.useHessian = true;
-  const SolveResult first = makeSolver("ipopt")->solve(cold, {});
-  ASSERT_EQ(first.status, SolveStatus::Solved) << first.backendMessage;
-  test::ProblemSpec restart = known.spec;
-  restart.x0 = first.x;
-  const DualStart dual{first.constraintMultipliers, first.boundMultipliers};
-  const auto solveWith = [&](const SolverOptions& options) {
-    SpecProblem problem(restart);
-    problem.useHessian = true;
-    return makeSolver("ipopt")->solve(problem, options, dual);
-  };
+  const WarmFromSolution warm = hs071Solved();
+  ASSERT_EQ(warm.cold.status, SolveStatus::Solved) << warm.cold.backendMessage;
   SolverOptions ceiling;
   for (const char* name :
        {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
         "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
     ceiling.backendOptions[std::string("ipopt.") + name] = "1e-2";
-  const SolveResult adaptive = solveWith({});
-  const SolveResult far = solveWith(ceiling);
+  const SolveResult adaptive = warm.solve({});
+  const SolveResult far = warm.solve(ceiling);
   ASSERT_EQ(adaptive.status, SolveStatus::Solved) << adaptive.backendMessage;
   ASSERT_EQ(far.status, SolveStatus::Solved) << far.backendMessage;
-  EXPECT_NEAR(adaptive.objective, first.objective, 1e-7);
-  EXPECT_LT(adaptive.iterations, far.iterations) << "cold " << first.iterations;
+  EXPECT_NEAR(adaptive.objective, warm.cold.objective, 1e-7);
+  EXPECT_LT(adaptive.iterations, far.iterations) << "cold " << warm.cold.iterations;
+}
+
+TEST(SolversIpopt, WarmStartBeginsOnTheLastBarrierOfTheTolerance) {
+  // A warm start's barrier is the one a cold solve ends on (tolerance / 11): no iterations on a
+  // larger one first, as with 1e-8, ten times that.
+  const WarmFromSolution warm = hs071Solved();
+  ASSERT_EQ(warm.cold.status, SolveStatus::Solved) << warm.cold.backendMessage;
+  SolverOptions larger;
+  larger.backendOptions["ipopt.mu_init"] = "1e-8";
+  const SolveResult last = warm.solve({});
+  const SolveResult above = warm.solve(larger);
+  ASSERT_EQ(last.status, SolveStatus::Solved) << last.backendMessage;
+  ASSERT_EQ(above.status, SolveStatus::Solved) << above.backendMessage;
+  EXPECT_NEAR(last.objective, warm.cold.objective, 1e-7);
+  EXPECT_LT(last.iterations, above.iterations) << "cold " << warm.cold.iterations;
 }
 
 TEST(SolversEveryBackendDual, DualStartOfTheWrongSizeIsRejectedBeforeTheBackendRuns) {

@@ -112,13 +112,19 @@ bool wantsPreciseClocks(const SolverOptions& options) {
 // two of vertical_torque); pushes far below the violation stall the first steps at the other
 // rows' bounds (1e-6 for the 7e-3 round: 28 iterations instead of 17). mu_init acts only with
 // mu_strategy monotone (Ipopt's default whenever the problem gives a Hessian: solver.hessian
-// exact or partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the start, and 1e-6
-// still spent about ten iterations on that barrier before the last one (1e-8: time-optimal
-// rounds 69 -> 54 iterations on the paper's arm); with limited-memory Ipopt picks mu adaptively
-// and ignores it.
+// exact or partitioned_sr1), where Ipopt's 0.1 drives the iterate away from the start; a warm
+// round starts on the last barrier of a cold solve (warmStartMu), where 1e-8 spent 4 more
+// iterations per round on a barrier ten times that one (TALOS' arm 80 -> 74 iterations, the
+// paper's time_optimal 52 -> 47, ur5_time_optimal 53 -> 45); with limited-memory Ipopt picks mu
+// adaptively and ignores it.
 constexpr double kMinWarmPush = 1e-4;
 constexpr double kMaxWarmPush = 1e-2;
-constexpr double kWarmMuInit = 1e-8;
+
+/// Ipopt's last barrier parameter in monotone mode for tolerance @p tol: min(tol,
+/// compl_inf_tol) / (barrier_tol_factor + 1), with Ipopt's defaults 1e-4 and 10.
+double warmStartMu(double tol) {
+  return std::min(tol, 1e-4) / 11.0;
+}
 
 /// The warm start's push: the start's worst violation, within [kMinWarmPush, kMaxWarmPush]
 /// (the largest when the start cannot be evaluated; the solve then stops at its first step).
@@ -169,7 +175,7 @@ class IpoptSolver final : public Solver {
       list.SetNumericValue(kWarmStartSlackBoundPush, push);
       list.SetNumericValue(kWarmStartSlackBoundFrac, push);
       list.SetNumericValue(kWarmStartMultBoundPush, push);
-      list.SetNumericValue(kMuInit, kWarmMuInit);
+      list.SetNumericValue(kMuInit, warmStartMu(options.tolerance));
     }
     // Pass-through last, so a user's ipopt.* overrides pemo's choices above, kIpoptDefaults too.
     const std::size_t prefix = std::string(options::kIpoptPrefix).size();
