@@ -127,38 +127,37 @@ WarmFromSolution hs071Solved() {
   return {makeSolver("ipopt")->solve(cold, {})};
 }
 
-TEST(SolversIpopt, WarmStartPushFollowsTheStartsViolation) {
-  // pemo's pushes follow the start's violation: from HS071's own solution (violation ~1e-9) they
-  // are at their floor, 1e-4, and the warm start takes fewer iterations than with every push at
-  // the ceiling, 1e-2, which a start as far off as a first refinement round's gets.
+// The warm start from HS071's solution with pemo's options reaches the same optimum in fewer
+// iterations than with `other`.
+void expectFewerIterationsThan(const SolverOptions& other) {
   const WarmFromSolution warm = hs071Solved();
   ASSERT_EQ(warm.cold.status, SolveStatus::Solved) << warm.cold.backendMessage;
+  const SolveResult pemo = warm.solve({});
+  const SolveResult them = warm.solve(other);
+  ASSERT_EQ(pemo.status, SolveStatus::Solved) << pemo.backendMessage;
+  ASSERT_EQ(them.status, SolveStatus::Solved) << them.backendMessage;
+  EXPECT_NEAR(pemo.objective, warm.cold.objective, 1e-7);
+  EXPECT_LT(pemo.iterations, them.iterations) << "cold " << warm.cold.iterations;
+}
+
+TEST(SolversIpopt, WarmStartPushFollowsTheStartsViolation) {
+  // pemo's pushes follow the start's violation: from HS071's own solution (violation ~1e-9) they
+  // are at their floor, 1e-4, which takes fewer iterations than every push at the ceiling, 1e-2,
+  // which a start as far off as a first refinement round's gets.
   SolverOptions ceiling;
   for (const char* name :
        {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
         "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
     ceiling.backendOptions[std::string("ipopt.") + name] = "1e-2";
-  const SolveResult adaptive = warm.solve({});
-  const SolveResult far = warm.solve(ceiling);
-  ASSERT_EQ(adaptive.status, SolveStatus::Solved) << adaptive.backendMessage;
-  ASSERT_EQ(far.status, SolveStatus::Solved) << far.backendMessage;
-  EXPECT_NEAR(adaptive.objective, warm.cold.objective, 1e-7);
-  EXPECT_LT(adaptive.iterations, far.iterations) << "cold " << warm.cold.iterations;
+  expectFewerIterationsThan(ceiling);
 }
 
 TEST(SolversIpopt, WarmStartBeginsOnTheLastBarrierOfTheTolerance) {
   // A warm start's barrier is the one a cold solve ends on (tolerance / 11): no iterations on a
   // larger one first, as with 1e-8, ten times that.
-  const WarmFromSolution warm = hs071Solved();
-  ASSERT_EQ(warm.cold.status, SolveStatus::Solved) << warm.cold.backendMessage;
   SolverOptions larger;
   larger.backendOptions["ipopt.mu_init"] = "1e-8";
-  const SolveResult last = warm.solve({});
-  const SolveResult above = warm.solve(larger);
-  ASSERT_EQ(last.status, SolveStatus::Solved) << last.backendMessage;
-  ASSERT_EQ(above.status, SolveStatus::Solved) << above.backendMessage;
-  EXPECT_NEAR(last.objective, warm.cold.objective, 1e-7);
-  EXPECT_LT(last.iterations, above.iterations) << "cold " << warm.cold.iterations;
+  expectFewerIterationsThan(larger);
 }
 
 TEST(SolversEveryBackendDual, DualStartOfTheWrongSizeIsRejectedBeforeTheBackendRuns) {
