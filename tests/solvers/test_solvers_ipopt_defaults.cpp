@@ -74,6 +74,8 @@ TEST(SolversIpoptDefaults, ListedWithPemosValue) {
   EXPECT_EQ(defaults.at("linear_solver"), "pemo") << "pemo's LDLᵀ (docs/solvers.md)";
   ASSERT_EQ(defaults.count("mumps_pivot_order"), 1u);
   EXPECT_EQ(defaults.at("mumps_pivot_order"), "0") << "AMD (docs/solvers.md)";
+  ASSERT_EQ(defaults.count("ma27_pivtol"), 1u);
+  EXPECT_EQ(defaults.at("ma27_pivtol"), "1e-12") << "docs/solvers.md";
 }
 
 // pemo's LDLᵀ sits in Ipopt's MA27 slot, so Ipopt is told "ma27", and linear_system_scaling
@@ -86,6 +88,9 @@ TEST(SolversIpoptDefaults, PemoLinearSolverReachesIpoptAsTheMa27Slot) {
   ASSERT_EQ(received.count("linear_system_scaling"), 1u);
   EXPECT_EQ(received.at("linear_system_scaling").value, "none");
   EXPECT_EQ(received.at("linear_system_scaling").used, "yes");
+  ASSERT_EQ(received.count("ma27_pivtol"), 1u);
+  EXPECT_EQ(std::stod(received.at("ma27_pivtol").value), 1e-12);
+  EXPECT_EQ(received.at("ma27_pivtol").used, "yes") << "set but Ipopt never read it";
 }
 
 TEST(SolversIpoptDefaults, MumpsDefaultsReachIpoptWhenMumpsIsChosen) {

@@ -33,9 +33,14 @@ struct IpoptDefault {
 /// linear_solver pemo: pemo's own LDLᵀ (solvers/src/ldl) instead of MUMPS, whose per-front
 /// overhead dominates on the small KKT systems of pemo's tasks. mumps_pivot_order 0 (AMD)
 /// instead of MUMPS's automatic choice (7), for a user who picks mumps: it changes only the
-/// elimination order, not the pivoting. docs/solvers.md gives the measurements behind both.
-inline constexpr IpoptDefault kIpoptDefaults[] = {{"linear_solver", "pemo"},
-                                                  {"mumps_pivot_order", "0"}};
+/// elimination order, not the pivoting. ma27_pivtol 1e-12 instead of 1e-8, the threshold of
+/// the MA27 slot's pivoting (pemo's LDLᵀ): near a solution the rows of active constraints have
+/// pivots of 1e-11 to 1e-10 of their column, and each one refused moves its row and all its
+/// ancestors in the elimination tree into the dense block; Ipopt raises the tolerance itself
+/// (towards ma27_pivtolmax) when a solve comes out inaccurate. docs/solvers.md gives the
+/// measurements behind all three.
+inline constexpr IpoptDefault kIpoptDefaults[] = {
+    {"linear_solver", "pemo"}, {"mumps_pivot_order", "0"}, {"ma27_pivtol", "1e-12"}};
 
 inline constexpr const char* kLinearSolver = "linear_solver";
 inline constexpr const char* kLinearSystemScaling = "linear_system_scaling";
