@@ -77,8 +77,8 @@ TEST(SolversNlopt, SlsqpReturnsNoMultipliersAndIgnoresADualStart) {
 
 TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
   // HS071 with its exact Hessian, so that nothing but the start differs between the solves. The
-  // pushes are made tiny here (pemo's 1e-2 suits refinement rounds, whose start is not optimal)
-  // so that the start stays at the solution.
+  // pushes are made tiny here (pemo's, at least 1e-4, suit refinement rounds, whose start is not
+  // optimal) so that the start stays at the solution.
   const KnownProblem known = test::hs071();
   SpecProblem cold(known.spec);
   cold.useHessian = true;
@@ -90,6 +90,7 @@ TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
   SolverOptions tight;
   tight.backendOptions["ipopt.warm_start_bound_push"] = "1e-9";
   tight.backendOptions["ipopt.warm_start_mult_bound_push"] = "1e-9";
+  tight.backendOptions["ipopt.warm_start_slack_bound_push"] = "1e-9";
   const auto solveFrom = [&](const DualStart& dual) {
     SpecProblem problem(restart);
     problem.useHessian = true;
@@ -105,6 +106,58 @@ TEST(SolversIpopt, WarmStartFromItsOwnSolutionTakesFarFewerIterations) {
                                 << primalOnly.iterations << ", x with zero multipliers "
                                 << zeroDual.iterations;
   EXPECT_GE(zeroDual.iterations, 2 * warm.iterations + 2) << "the multipliers must matter";
+}
+
+// HS071 solved cold with its exact Hessian, and a warm start from that solution with options.
+struct WarmFromSolution {
+  SolveResult cold;
+  SolveResult solve(const SolverOptions& options) const {
+    test::ProblemSpec restart = test::hs071().spec;
+    restart.x0 = cold.x;
+    SpecProblem problem(restart);
+    problem.useHessian = true;
+    return makeSolver("ipopt")->solve(problem, options,
+                                      {cold.constraintMultipliers, cold.boundMultipliers});
+  }
+};
+
+WarmFromSolution hs071Solved() {
+  SpecProblem cold(test::hs071().spec);
+  cold.useHessian = true;
+  return {makeSolver("ipopt")->solve(cold, {})};
+}
+
+// The warm start from HS071's solution with pemo's options reaches the same optimum in fewer
+// iterations than with `other`.
+void expectFewerIterationsThan(const SolverOptions& other) {
+  const WarmFromSolution warm = hs071Solved();
+  ASSERT_EQ(warm.cold.status, SolveStatus::Solved) << warm.cold.backendMessage;
+  const SolveResult pemo = warm.solve({});
+  const SolveResult them = warm.solve(other);
+  ASSERT_EQ(pemo.status, SolveStatus::Solved) << pemo.backendMessage;
+  ASSERT_EQ(them.status, SolveStatus::Solved) << them.backendMessage;
+  EXPECT_NEAR(pemo.objective, warm.cold.objective, 1e-7);
+  EXPECT_LT(pemo.iterations, them.iterations) << "cold " << warm.cold.iterations;
+}
+
+TEST(SolversIpopt, WarmStartPushFollowsTheStartsViolation) {
+  // pemo's pushes follow the start's violation: from HS071's own solution (violation ~1e-9) they
+  // are at their floor, 1e-4, which takes fewer iterations than every push at the ceiling, 1e-2,
+  // which a start as far off as a first refinement round's gets.
+  SolverOptions ceiling;
+  for (const char* name :
+       {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+        "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+    ceiling.backendOptions[std::string("ipopt.") + name] = "1e-2";
+  expectFewerIterationsThan(ceiling);
+}
+
+TEST(SolversIpopt, WarmStartBeginsOnTheLastBarrierOfTheTolerance) {
+  // A warm start's barrier is the one a cold solve ends on (tolerance / 11): no iterations on a
+  // larger one first, as with 1e-8, ten times that.
+  SolverOptions larger;
+  larger.backendOptions["ipopt.mu_init"] = "1e-8";
+  expectFewerIterationsThan(larger);
 }
 
 TEST(SolversEveryBackendDual, DualStartOfTheWrongSizeIsRejectedBeforeTheBackendRuns) {
