@@ -94,6 +94,19 @@ class CliResultFaults : public ::testing::Test {
     return runId;
   }
 
+  // The summary of a complete result the watchdog wrote from the last iterate of a solve
+  // stuck at its third iteration (PEMO_TEST_STALL_AT=3).
+  nlohmann::json stuckAtThirdIterate(std::size_t figures = 5) const {
+    completeResult({}, figures);
+    auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
+    EXPECT_EQ(summary.at("status"), "time_limit");
+    EXPECT_NE(summary.at("message").get<std::string>().find("the last iterate it reported"),
+              std::string::npos)
+        << summary.at("message");
+    EXPECT_EQ(summary.at("iterations"), 3);
+    return summary;
+  }
+
   // Nothing beside the result folder but the folder, its lock file and the test's files `own`.
   void expectNoStrays(const std::set<std::string>& own = {}) const {
     for (const auto& entry : fs::directory_iterator(root)) {
@@ -375,13 +388,7 @@ TEST_F(CliResultFaults, TheWatchdogWritesTheLastIterateOfAStuckSolve) {
     EXPECT_EQ(r.exitStatus, 1) << r.err;
     EXPECT_GE(elapsed, limit);
     EXPECT_LE(elapsed, limit + 1.0) << r.err;
-    completeResult();
-    const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
-    EXPECT_EQ(summary.at("status"), "time_limit");
-    EXPECT_NE(summary.at("message").get<std::string>().find("the last iterate it reported"),
-              std::string::npos)
-        << summary.at("message");
-    EXPECT_EQ(summary.at("iterations"), 3);
+    const auto summary = stuckAtThirdIterate();
     EXPECT_TRUE(summary.at("objective").is_number());
     EXPECT_EQ(summary.at("spline").at("coefficients").size(), 3u);
     expectNoStrays();
@@ -396,13 +403,7 @@ TEST_F(CliResultFaults, AStuckSolveWithFreeViaTimesIsWrittenFromItsLastIterate) 
                           "--set", "solver.options.max_wall_time=1", "--out", out.string()},
                          root.string(), "PEMO_TEST_STALL_AT=3 ");
   EXPECT_EQ(r.exitStatus, 1) << r.err;
-  completeResult({}, 6);  // the five joint-space figures and the tool's path
-  const auto summary = nlohmann::json::parse(pemo::readTextFile((out / "summary.json").string()));
-  EXPECT_EQ(summary.at("status"), "time_limit");
-  EXPECT_NE(summary.at("message").get<std::string>().find("the last iterate it reported"),
-            std::string::npos)
-      << summary.at("message");
-  EXPECT_EQ(summary.at("iterations"), 3);
+  const auto summary = stuckAtThirdIterate(6);  // the joint-space figures and the tool's path
   const auto& vias = summary.at("via_points");
   ASSERT_EQ(vias.size(), 3u);
   EXPECT_TRUE(vias[0].at("free_time").get<bool>());
