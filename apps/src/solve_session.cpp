@@ -66,8 +66,7 @@ std::vector<JointMark> jointMarks(const tasks::TaskSpec& spec, const tasks::Task
   for (std::size_t v = 0; v < spec.viaPoints.size(); ++v) {
     const tasks::ViaPoint& via = spec.viaPoints[v];
     if (!via.isJoints()) continue;
-    const auto index = static_cast<Eigen::Index>(v);
-    const double time = index < result.viaTimes.size() ? result.viaTimes(index) : via.time;
+    const double time = result.viaTimes(static_cast<Eigen::Index>(v));
     for (Eigen::Index j = 0; j < via.q.size(); ++j)
       if (!std::isnan(via.q(j)))
         marks.push_back({time * result.trajectory.finalTime(), static_cast<int>(j), via.q(j)});
