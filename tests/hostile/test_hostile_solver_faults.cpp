@@ -57,6 +57,10 @@ TEST_P(HostileSolverFaults, ExitOneWithTheStatusAndTheLastIterateWritten) {
   const std::string message = summary.at("message");
   EXPECT_NE(message.find(f.message), std::string::npos) << message;
   EXPECT_GE(summary.at("evaluations").get<int>(), f.minEvaluations);
+  // Stopped before its first evaluation, the result can only be the guess, and must say so.
+  if (summary.at("evaluations").get<int>() == 0) {
+    EXPECT_NE(message.find("the result is the initial guess"), std::string::npos) << message;
+  }
   EXPECT_GE(summary.at("iterations").get<int>(), f.minIterations);
 
   // The last iterate: a complete, finite spline (every joint's control points) and t_f.
@@ -74,15 +78,17 @@ TEST_P(HostileSolverFaults, ExitOneWithTheStatusAndTheLastIterateWritten) {
 }
 
 // The misbehaving cost fails from its 11th evaluation (one is pemo's scaling at the guess).
-// The wall-time limit may strike before Ipopt's first iteration on a loaded machine; then the
-// last iterate is the start, which the test accepts.
+// The wall-time limit counts from pemo's start and may strike before Ipopt's first iteration on
+// a loaded machine; under the sanitizers the watchdog stopped the solving process (at the limit
+// plus a quarter of its slack) before it had reported an iterate or counted an evaluation.
+// Then the last iterate is the start, which the test accepts.
 const Fault kFaults[] = {
     {"cost_throws_mid_solve.yaml", "slsqp", "evaluation_error", "asked to throw in running", 9, 1},
     {"cost_throws_mid_solve.yaml", "ipopt", "evaluation_error", "asked to throw in running", 9, 1},
     {"cost_nan_mid_solve.yaml", "slsqp", "evaluation_error", "running returned nan", 9, 1},
     {"cost_nan_mid_solve.yaml", "ipopt", "evaluation_error", "running returned nan", 9, 1},
-    {"wall_time_limit.yaml", "slsqp", "time_limit", "wall-time limit of 0.005000 s reached", 1, 0},
-    {"wall_time_limit.yaml", "ipopt", "time_limit", "wall-time limit of 0.005000 s reached", 1, 0},
+    {"wall_time_limit.yaml", "slsqp", "time_limit", "wall-time limit of 0.005000 s reached", 0, 0},
+    {"wall_time_limit.yaml", "ipopt", "time_limit", "wall-time limit of 0.005000 s reached", 0, 0},
     {"unreachable_in_time.yaml", "ipopt", "infeasible", "point of local infeasibility", 1, 1},
 };
 
