@@ -37,17 +37,21 @@ const std::vector<OptionInfo> kStoppingOptions = {
 // point (inside the hole of the shared test annulus_lower_side), stopped at a non-KKT point, so
 // they carry every row unless told otherwise. Preconditioning (VariableMap says what it does)
 // gives SLSQP's BFGS matrix the curvature it otherwise has to learn; MMA and CCSAQ keep no such
-// matrix, so it is off for them.
+// matrix, so it is off for them. A scaled run's BFGS matrix starts from the curvature at the
+// run's start and then has to learn how it changes; rebuilding the map every few evaluations
+// (rescale_every) hands it the curvature where the run has got to.
 constexpr const char* kScreenMarginKey = "screen_margin";
 constexpr const char* kPreconditionKey = "precondition";
+constexpr const char* kRescaleEveryKey = "rescale_every";
 struct PemoDefaults {
   double screenMargin;
   bool precondition;
+  int rescaleEvery;
   // With a linear f, stop every run, not only the restarts, at the first certified iterate.
   bool stopWhenCertified;
 };
-constexpr PemoDefaults kSlsqpDefaults{0.5, true, true};
-constexpr PemoDefaults kCcsaDefaults{0.0, false, false};
+constexpr PemoDefaults kSlsqpDefaults{0.5, true, 30, true};
+constexpr PemoDefaults kCcsaDefaults{0.0, false, 0, false};
 std::vector<OptionInfo> pemoOptions(const PemoDefaults& defaults) {
   std::ostringstream margin;
   margin << defaults.screenMargin;
@@ -56,7 +60,10 @@ std::vector<OptionInfo> pemoOptions(const PemoDefaults& defaults) {
            "check the others after the run (0 = carry every row)"},
           {"nlopt.precondition", "integer", defaults.precondition ? "1" : "0",
            "1: run in variables scaled by the Lagrangian Hessian at each run's start, when the "
-           "problem has one; 0: in the problem's own"}};
+           "problem has one; 0: in the problem's own"},
+          {"nlopt.rescale_every", "integer", std::to_string(defaults.rescaleEvery),
+           "evaluations after which a scaled run ends at its first feasible iterate that lowered "
+           "f, and the next one starts there with the map rebuilt (0 = never)"}};
 }
 
 // Parameters MMA and CCSAQ read through nlopt_set_param (NLopt 2.7).
@@ -116,7 +123,39 @@ struct ObjectiveData {
   double tolerance = 0.0;
   bool leftOutViolated = false;
   Eigen::VectorXd leftOutAt;
+  // Rebuild watch (nlopt.rescale_every, 0 = off): the run's first evaluation (its start) and
+  // the iterate that ended it for a rebuilt map (rescaleAt).
+  RowScreen* rows = nullptr;
+  const std::vector<char>* carried = nullptr;
+  int rescaleEvery = 0;
+  int runStart = 0;
+  double startF = 0.0;
+  bool startFeasible = false;
+  bool rescaled = false;
+  Eigen::VectorXd rescaleAt;
 };
+
+// Ends the run at an iterate once it has taken rescaleEvery evaluations, stands feasible and
+// has lowered f (or the run started infeasible). NLopt's SLSQP, stopped or out of evaluations,
+// returns the best feasible point it has seen, and its iterates meet equality rows only in the
+// limit: on a pose goal that point was the guess, and every capped run started there again.
+// At an infeasible iterate the least-squares multipliers weighting H carry the violation, not
+// the curvature (a rebuilt talos_arm_joint_load run jumped to a violation of 294), and a run
+// that has not lowered f could be ended the same way again.
+void watchRescale(ObjectiveData& d, double f) {
+  const int done = d.evaluations - d.runStart;
+  if (done == 1) {
+    d.startF = f;
+    d.startFeasible = d.rows->meetsCarried(d.x.data(), *d.carried, d.tolerance, true);
+    return;
+  }
+  if (done < d.rescaleEvery || (d.startFeasible && !(f < d.startF)) ||
+      !d.rows->meetsCarried(d.x.data(), *d.carried, d.tolerance, true))
+    return;
+  d.rescaled = true;
+  d.rescaleAt = d.x;
+  nlopt_force_stop(d.opt);
+}
 
 // NLopt has no iteration callback, so every objective evaluation counts as one iteration.
 double objectiveCallback(unsigned, const double* y, double* grad, void* data) {
@@ -136,6 +175,9 @@ double objectiveCallback(unsigned, const double* y, double* grad, void* data) {
     d.leftOutAt = d.x;
     nlopt_force_stop(d.opt);
   }
+  if (ok && d.rescaleEvery > 0 && !d.leftOutViolated &&
+      (grad != nullptr || d.evaluations - d.runStart == 1))
+    watchRescale(d, f);
   return f;
 }
 
@@ -162,6 +204,24 @@ Eigen::VectorXd multipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x, do
   if (lambda.size() == 0 || !lambda.isZero(0.0)) return lambda;
   point.xLower.setConstant(-HUGE_VAL);
   point.xUpper.setConstant(HUGE_VAL);
+  return checkLeastSquares(point, tolerances).constraintMultipliers;
+}
+
+// Multipliers for a map rebuilt where the rebuild watch ended a run: least squares on the rows
+// the run carries, as if the rows it leaves out were inactive. Its steps cross left-out rows
+// that the optimum does not need (joint load), and weighted by what they would have to carry
+// there, H would describe a problem the run does not solve.
+Eigen::VectorXd carriedMultipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x,
+                                     const std::vector<char>& keep, double active) {
+  KktPoint point;
+  if (!evaluator.finalPoint(x, point)) return {};
+  for (Eigen::Index j = 0; j < point.c.size(); ++j) {
+    if (keep[std::size_t(j)]) continue;
+    point.cLower[j] = -HUGE_VAL;
+    point.cUpper[j] = HUGE_VAL;
+  }
+  OptimalityTolerances tolerances;
+  tolerances.active = active;
   return checkLeastSquares(point, tolerances).constraintMultipliers;
 }
 
@@ -214,6 +274,10 @@ class NloptSolver final : public Solver {
     if (key == kPreconditionKey && v != 0.0 && v != 1.0) {
       throw InputError("solver option 'nlopt." + key + "': '" + value + "' is not 0 or 1");
     }
+    if (key == kRescaleEveryKey && v < 0.0) {
+      throw InputError("solver option 'nlopt." + key + "': '" + value +
+                       "' is not a number of evaluations (0 = never)");
+    }
   }
 
   double screenMargin(const SolverOptions& options) const {
@@ -230,6 +294,12 @@ class NloptSolver final : public Solver {
     if (!precondition(options) || !evaluator.hasHessian()) return {};
     options.backendOptions[std::string(options::kNloptPrefix) + kPreconditionKey] = "0";
     return "from the initial guess, unscaled";
+  }
+
+  int rescaleEvery(const SolverOptions& options) const {
+    const std::string* every = options.backendOption(options::kNloptPrefix, kRescaleEveryKey);
+    return every == nullptr ? defaults_.rescaleEvery
+                            : static_cast<int>(parseNumber(kRescaleEveryKey, *every, true));
   }
 
   bool precondition(const SolverOptions& options) const {
@@ -262,7 +332,7 @@ class NloptSolver final : public Solver {
         nlopt_set_stopval(opt, v);
       else if (key == "maxeval")
         nlopt_set_maxeval(opt, static_cast<int>(v));
-      else if (key == kScreenMarginKey || key == kPreconditionKey)
+      else if (key == kScreenMarginKey || key == kPreconditionKey || key == kRescaleEveryKey)
         continue;  // read by doSolve
       else
         nlopt_set_param(opt, key.c_str(), v);
@@ -329,8 +399,11 @@ class NloptSolver final : public Solver {
     objective.evaluator = &evaluator;
     objective.x.resize(n);
     objective.gradient.resize(n);
+    objective.tolerance = options.constraintTolerance;
     RowScreen screen(evaluator, screenMargin(options));
+    objective.rows = &screen;
     std::vector<char> keep = screen.start(x0.data());
+    objective.carried = &keep;
     // With a linear f (time-optimal) nothing but the rows bounds a run's steps, so a run goes on
     // ignoring the rows it leaves out once it has crossed them: ur5_time_optimal's first run
     // took t_f to its lower bound, and its restart spent 65 of 72 iterations (each a dense QP
@@ -350,7 +423,6 @@ class NloptSolver final : public Solver {
       if (defaults_.stopWhenCertified) evaluator.setStopWhenCertified(true);
       objective.screen = &screen;
       objective.keep = &keep;
-      objective.tolerance = options.constraintTolerance;
     }
     const auto outOfBudget = [](nlopt_result c) {
       return c == NLOPT_MAXEVAL_REACHED || c == NLOPT_MAXTIME_REACHED;
@@ -358,20 +430,36 @@ class NloptSolver final : public Solver {
     const bool scaled = precondition(options);
     VariableMap map(n);
     Eigen::VectorXd lambda = dual.constraintMultipliers;
-    // One run from x; a run in scaled variables that fails (the Newton-sized first step of a
-    // strongly non-convex cost can leave the region where the rows' linearization holds) is
-    // repeated from the same point in the problem's own variables.
+    const int every = scaled ? rescaleEvery(options) : 0;
+    // One run from x, on as runs with the map rebuilt where the rebuild watch ended the last; a
+    // run in scaled variables that fails (the Newton-sized first step of a strongly non-convex
+    // cost can leave the region where the rows' linearization holds) is repeated from the same
+    // point in the problem's own variables.
     const auto run = [&] {
-      map.reset();
-      if (scaled && !map.build(evaluator, x, lambda)) return NLOPT_FORCED_STOP;
-      const Eigen::VectorXd from = x;
-      nlopt_result c = optimize(evaluator, options, keep, map, x, objective, result.backendMessage);
-      if (c < 0 && c != NLOPT_FORCED_STOP && !map.identity()) {
+      for (;;) {
         map.reset();
-        x = from;
-        c = optimize(evaluator, options, keep, map, x, objective, result.backendMessage);
+        if (scaled && !map.build(evaluator, x, lambda)) return NLOPT_FORCED_STOP;
+        const Eigen::VectorXd from = x;
+        objective.rescaleEvery = map.identity() ? 0 : every;
+        objective.runStart = objective.evaluations;
+        objective.rescaled = false;
+        nlopt_result c =
+            optimize(evaluator, options, keep, map, x, objective, result.backendMessage);
+        if (objective.rescaled) {
+          x = objective.rescaleAt.cwiseMax(evaluator.variableLower())
+                  .cwiseMin(evaluator.variableUpper());
+          screen.extend(x.data(), keep, true);
+          lambda = carriedMultipliersAt(evaluator, x, keep, options.constraintTolerance);
+          continue;
+        }
+        if (c < 0 && c != NLOPT_FORCED_STOP && !map.identity()) {
+          map.reset();
+          x = from;
+          objective.rescaleEvery = 0;
+          c = optimize(evaluator, options, keep, map, x, objective, result.backendMessage);
+        }
+        return c;
       }
-      return c;
     };
     nlopt_result code;
     for (;;) {

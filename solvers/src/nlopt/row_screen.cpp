@@ -66,10 +66,19 @@ bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarr
 
 bool RowScreen::violatesLeftOut(const double* x, const std::vector<char>& keep, double tolerance,
                                 bool boundsCarried) {
-  if (!leftOut_ || !evaluate(x)) return false;
+  return leftOut_ && evaluate(x) && violates(keep, false, tolerance, boundsCarried);
+}
+
+bool RowScreen::meetsCarried(const double* x, const std::vector<char>& keep, double tolerance,
+                             bool boundsCarried) {
+  return evaluate(x) && !violates(keep, true, tolerance, boundsCarried);
+}
+
+bool RowScreen::violates(const std::vector<char>& keep, bool carried, double tolerance,
+                         bool boundsCarried) const {
   const auto rows = boundsCarried ? values_.size() : static_cast<Eigen::Index>(m_);
   for (Eigen::Index j = 0; j < rows; ++j) {
-    if (keep[std::size_t(j)]) continue;
+    if ((keep[std::size_t(j)] != 0) != carried) continue;
     if (!(values_[j] >= lower_[j] - tolerance && values_[j] <= upper_[j] + tolerance)) return true;
   }
   return false;

@@ -44,10 +44,19 @@ class RowScreen {
   /// be evaluated): the solve should start again from x0 with every row carried.
   bool shouldRetry(const double* x, double tolerance);
 
+  /// True when x meets every row that `keep` carries to `tolerance`, the variable bounds too
+  /// when the run carries them as rows (boundsCarried). False when c(x) cannot be evaluated.
+  bool meetsCarried(const double* x, const std::vector<char>& keep, double tolerance,
+                    bool boundsCarried);
+
  private:
   bool evaluate(const double* x);  // values_ at x; false when c(x) cannot be evaluated
   bool screened(int row) const;
   bool near(int row) const;
+  // True when a row of values_ that `keep` marks as `carried` lies beyond a bound by more than
+  // tolerance (only the rows of c unless boundsCarried).
+  bool violates(const std::vector<char>& keep, bool carried, double tolerance,
+                bool boundsCarried) const;
 
   Evaluator& evaluator_;
   double margin_;
