@@ -1,6 +1,7 @@
 // SLSQP runs in variables scaled by the Lagrangian Hessian at each run's start
 // (nlopt.precondition): on an ill-conditioned problem it must end at the same certified optimum
-// as in the problem's own variables, in far fewer evaluations.
+// as in the problem's own variables, in far fewer evaluations; rebuilt on the way
+// (nlopt.rescale_every), in fewer still.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,11 +22,16 @@ constexpr int kN = 20;
 // from x = 0, x_i in [-10, 2] (active at the optimum for some i), one row Σ x_i in [-100, 5]
 // that is active and rows x_i - x_{i+1} in [-50, 50] that stay inactive:
 // the curvature spans six decades and the quartic term makes it change along the way.
-test::ProblemSpec illConditioned() {
+// A fixed rotation of R^kN.
+Eigen::MatrixXd rotation() {
   Eigen::MatrixXd seed(kN, kN);
   for (int i = 0; i < kN; ++i)
     for (int j = 0; j < kN; ++j) seed(i, j) = std::sin(1.0 + i + 7.0 * j);
-  const Eigen::MatrixXd Q = Eigen::HouseholderQR<Eigen::MatrixXd>(seed).householderQ();
+  return Eigen::HouseholderQR<Eigen::MatrixXd>(seed).householderQ();
+}
+
+test::ProblemSpec illConditioned() {
+  const Eigen::MatrixXd Q = rotation();
   Eigen::VectorXd eigenvalues(kN);
   for (int i = 0; i < kN; ++i) eigenvalues[i] = std::pow(10.0, -4.0 + 6.0 * i / (kN - 1));
   const Eigen::MatrixXd A = Q * eigenvalues.asDiagonal() * Q.transpose();
@@ -148,6 +154,132 @@ TEST(SolversSlsqpPrecondition, WhereTheHessianVanishesTheRunKeepsTheProblemsMetr
   EXPECT_NEAR(scaled.x[1], 1.0, 1e-6);
   EXPECT_EQ(scaled.iterations, plain.iterations);
   EXPECT_LT((scaled.x - plain.x).lpNorm<Eigen::Infinity>(), 1e-12);
+}
+
+// f = Σ w_i (e^(k u_i) - e^(3k) k u_i) / k² with u = Q x (Q the rotation above, w_i from 10^-2
+// to 10^2, k = 1.5), from x = 0, one inactive row Σ x_i in [-1000, 1000]: the curvature
+// Qᵀ diag(w_i e^(k u_i)) Q grows 90-fold on the way to u = 3, which a map built at the guess does
+// not know and BFGS has to learn step by step (30 evaluations); a map rebuilt every 5 or 10
+// evaluations hands it the curvature where the run has got to (16 and 20). Every 3 took 40: each
+// run's first steps are line-searched anew.
+SolveResult solveGrowingCurvature(const char* rescaleEvery) {
+  constexpr double k = 1.5;
+  const Eigen::MatrixXd Q = rotation();
+  Eigen::VectorXd w(kN);
+  for (int i = 0; i < kN; ++i) w[i] = std::pow(10.0, -2.0 + 4.0 * i / (kN - 1));
+  const double e3 = std::exp(3.0 * k);
+  test::ProblemSpec s;
+  s.n = kN;
+  s.m = 1;
+  s.xLower = Eigen::VectorXd::Constant(kN, -100);
+  s.xUpper = Eigen::VectorXd::Constant(kN, 100);
+  s.cLower = Eigen::VectorXd::Constant(1, -1000);
+  s.cUpper = Eigen::VectorXd::Constant(1, 1000);
+  s.x0 = Eigen::VectorXd::Zero(kN);
+  for (int i = 0; i < kN; ++i) s.jacobian.push_back({0, i});
+  s.values = [=](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    const Eigen::ArrayXd u = (Q * x).array();
+    f = (w.array() * ((k * u).exp() - e3 * k * u)).sum() / (k * k);
+    c[0] = x.sum();
+  };
+  s.derivatives = [=](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                      Eigen::Ref<Eigen::VectorXd> jac) {
+    const Eigen::ArrayXd u = (Q * x).array();
+    g = Q.transpose() * (w.array() * ((k * u).exp() - e3)).matrix() / k;
+    jac.setOnes();
+  };
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j <= i; ++j) s.hessian.push_back({i, j});
+  s.hessianValues = [=](const Eigen::VectorXd& x, double objFactor, const Eigen::VectorXd&,
+                        Eigen::Ref<Eigen::VectorXd> values) {
+    const Eigen::ArrayXd u = (Q * x).array();
+    const Eigen::MatrixXd H = Q.transpose() * (w.array() * (k * u).exp()).matrix().asDiagonal() * Q;
+    Eigen::Index n = 0;
+    for (int i = 0; i < kN; ++i)
+      for (int j = 0; j <= i; ++j) values[n++] = objFactor * H(i, j);
+  };
+  test::SpecProblem problem(s);
+  problem.useHessian = true;
+  SolverOptions options;
+  options.backendOptions["nlopt.rescale_every"] = rescaleEvery;
+  return makeSolver("slsqp")->solve(problem, options);
+}
+
+TEST(SolversSlsqpPrecondition, ARebuiltMapReachesTheSameOptimumInFewerEvaluations) {
+  const SolveResult once = solveGrowingCurvature("0");
+  ASSERT_TRUE(once.success()) << toString(once.status) << " " << once.message;
+  for (const char* every : {"5", "10"}) {
+    const SolveResult rebuilt = solveGrowingCurvature(every);
+    ASSERT_TRUE(rebuilt.success()) << toString(rebuilt.status) << " " << rebuilt.message;
+    EXPECT_TRUE(rebuilt.optimality.certified);
+    EXPECT_NEAR(rebuilt.objective, once.objective, 1e-6 * std::abs(once.objective));
+    EXPECT_LT((rebuilt.x - once.x).lpNorm<Eigen::Infinity>(), 1e-4);
+    EXPECT_LT(rebuilt.iterations, once.iterations)
+        << every << " rebuilt " << rebuilt.iterations << ", once " << once.iterations;
+  }
+}
+
+// f = (x - 2)² + (y - 1)² on the circle x² + y² = 1 from (-1, 0), its far side. SLSQP's steps
+// leave the circle, so the guess is the only point NLopt has seen feasible when the rebuild
+// watch ends a run at an iterate that meets the row to its tolerance, and NLopt returns the
+// guess: the next run has to go on from the iterate, or every run starts over.
+TEST(SolversSlsqpPrecondition, ARebuiltRunGoesOnFromTheIterateNotFromWhatNloptReturns) {
+  test::ProblemSpec s;
+  s.n = 2;
+  s.m = 1;
+  s.xLower = Eigen::VectorXd::Constant(2, -5);
+  s.xUpper = Eigen::VectorXd::Constant(2, 5);
+  s.cLower = Eigen::VectorXd::Constant(1, 1);
+  s.cUpper = Eigen::VectorXd::Constant(1, 1);
+  s.x0 = Eigen::Vector2d(-1, 0);
+  s.jacobian = {{0, 0}, {0, 1}};
+  s.values = [](const Eigen::VectorXd& x, double& f, Eigen::Ref<Eigen::VectorXd> c) {
+    f = std::pow(x[0] - 2, 2) + std::pow(x[1] - 1, 2);
+    c[0] = x.squaredNorm();
+  };
+  s.derivatives = [](const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> g,
+                     Eigen::Ref<Eigen::VectorXd> jac) {
+    g << 2 * (x[0] - 2), 2 * (x[1] - 1);
+    jac = 2 * x;
+  };
+  s.hessian = {{0, 0}, {1, 1}};
+  s.hessianValues = [](const Eigen::VectorXd&, double objFactor, const Eigen::VectorXd& lambda,
+                       Eigen::Ref<Eigen::VectorXd> values) {
+    values.setConstant(2 * objFactor + 2 * lambda[0]);
+  };
+  test::SpecProblem problem(s);
+  problem.useHessian = true;
+  SolverOptions options;
+  options.maxIterations = 500;
+  options.backendOptions["nlopt.rescale_every"] = "1";
+  int atGuess = 0, repeated = 0;
+  Eigen::VectorXd previous;
+  options.onIteration = [&](const IterationInfo& info) {
+    atGuess += *info.x == s.x0;
+    repeated += previous.size() == 2 && *info.x == previous && *info.x != s.x0;
+    previous = *info.x;
+    return true;
+  };
+  const SolveResult result = makeSolver("slsqp")->solve(problem, options);
+  ASSERT_TRUE(result.success()) << toString(result.status) << " " << result.message;
+  const Eigen::Vector2d optimum = Eigen::Vector2d(2, 1).normalized();
+  EXPECT_LT((result.x - optimum).lpNorm<Eigen::Infinity>(), 1e-5);
+  EXPECT_GE(repeated, 1) << "no run ended for a rebuilt map";  // a run starts where one ended
+  EXPECT_EQ(atGuess, 1);
+}
+
+TEST(SolversSlsqpPrecondition, RescaleEveryTakesACountOfEvaluations) {
+  for (const char* value : {"-1", "2.5", "often"}) {
+    test::SpecProblem problem(illConditioned());
+    SolverOptions options;
+    options.backendOptions["nlopt.rescale_every"] = value;
+    try {
+      makeSolver("slsqp")->solve(problem, options);
+      ADD_FAILURE() << value << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("nlopt.rescale_every"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SolversSlsqpPrecondition, OnlyZeroOrOneIsAccepted) {
