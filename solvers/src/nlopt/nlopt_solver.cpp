@@ -135,13 +135,14 @@ struct ObjectiveData {
   Eigen::VectorXd rescaleAt;
 };
 
-// Ends the run at an iterate once it has taken rescaleEvery evaluations, stands feasible and
-// has lowered f (or the run started infeasible). NLopt's SLSQP, stopped or out of evaluations,
-// returns the best feasible point it has seen, and its iterates meet equality rows only in the
-// limit: on a pose goal that point was the guess, and every capped run started there again.
-// At an infeasible iterate the least-squares multipliers weighting H carry the violation, not
-// the curvature (a rebuilt talos_arm_joint_load run jumped to a violation of 294), and a run
-// that has not lowered f could be ended the same way again.
+// Ends the run at an iterate (a point SLSQP asks a gradient at) once the run has taken
+// rescaleEvery evaluations, the iterate meets the rows the run carries (the left-out ones join
+// at the rebuild) and it has lowered f (or the run started infeasible). NLopt's SLSQP, stopped or
+// out of evaluations, returns the best feasible point it has seen, and its iterates meet equality
+// rows only in the limit: on a pose goal that point was the guess, and every capped run started
+// there again. At an infeasible iterate the least-squares multipliers weighting H carry the
+// violation, not the curvature (a rebuilt talos_arm_joint_load run jumped to a violation of 294),
+// and a run that has not lowered f could be ended the same way again.
 void watchRescale(ObjectiveData& d, double f) {
   const int done = d.evaluations - d.runStart;
   if (done == 1) {
@@ -204,24 +205,6 @@ Eigen::VectorXd multipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x, do
   if (lambda.size() == 0 || !lambda.isZero(0.0)) return lambda;
   point.xLower.setConstant(-HUGE_VAL);
   point.xUpper.setConstant(HUGE_VAL);
-  return checkLeastSquares(point, tolerances).constraintMultipliers;
-}
-
-// Multipliers for a map rebuilt where the rebuild watch ended a run: least squares on the rows
-// the run carries, as if the rows it leaves out were inactive. Its steps cross left-out rows
-// that the optimum does not need (joint load), and weighted by what they would have to carry
-// there, H would describe a problem the run does not solve.
-Eigen::VectorXd carriedMultipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x,
-                                     const std::vector<char>& keep, double active) {
-  KktPoint point;
-  if (!evaluator.finalPoint(x, point)) return {};
-  for (Eigen::Index j = 0; j < point.c.size(); ++j) {
-    if (keep[std::size_t(j)]) continue;
-    point.cLower[j] = -HUGE_VAL;
-    point.cUpper[j] = HUGE_VAL;
-  }
-  OptimalityTolerances tolerances;
-  tolerances.active = active;
   return checkLeastSquares(point, tolerances).constraintMultipliers;
 }
 
@@ -448,8 +431,11 @@ class NloptSolver final : public Solver {
         if (objective.rescaled) {
           x = objective.rescaleAt.cwiseMax(evaluator.variableLower())
                   .cwiseMin(evaluator.variableUpper());
+          // The rows the iterate brings near join here: a run that is ended this way never
+          // reaches its own end, where they would (joint load: 3000 evaluations with left-out
+          // torque rows crossed), and after the extension no row left out is active.
           screen.extend(x.data(), keep, true);
-          lambda = carriedMultipliersAt(evaluator, x, keep, options.constraintTolerance);
+          lambda = multipliersAt(evaluator, x, options.constraintTolerance);
           continue;
         }
         if (c < 0 && c != NLOPT_FORCED_STOP && !map.identity()) {
