@@ -434,7 +434,7 @@ class NloptSolver final : public Solver {
           // The rows the iterate brings near join here: a run that is ended this way never
           // reaches its own end, where they would (joint load: 3000 evaluations with left-out
           // torque rows crossed), and after the extension no row left out is active.
-          screen.extend(x.data(), keep, true);
+          screen.admit(x.data(), keep);
           lambda = multipliersAt(evaluator, x, options.constraintTolerance);
           continue;
         }

@@ -50,7 +50,7 @@ std::vector<char> RowScreen::start(const double* x) {
   return keep;
 }
 
-bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarried) {
+bool RowScreen::add(const double* x, std::vector<char>& keep, bool boundsCarried) {
   const auto rows = static_cast<int>(values_.size());
   bool added = false;
   const bool evaluated = evaluate(x);
@@ -60,8 +60,17 @@ bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarr
     // A bound NLopt enforced itself needs no further run; it is kept for a run that carries it.
     added = added || j < m_ || boundsCarried;
   }
+  return added;
+}
+
+bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarried) {
+  const bool added = add(x, keep, boundsCarried);
   if (added && ++rounds_ >= kMaxRounds) keep.assign(keep.size(), 1);
   return added;
+}
+
+void RowScreen::admit(const double* x, std::vector<char>& keep) {
+  add(x, keep, true);
 }
 
 bool RowScreen::violatesLeftOut(const double* x, const std::vector<char>& keep, double tolerance,

@@ -34,6 +34,11 @@ class RowScreen {
   /// over it ends.
   bool extend(const double* x, std::vector<char>& keep, bool boundsCarried);
 
+  /// Adds the rows that x brings within the margin, as extend does, but counts no round: for a
+  /// run that ends on the way (a rebuilt variable map) and goes on anyway. The round cap would
+  /// otherwise carry every row after three rebuilds, and every QP after them would be over all.
+  void admit(const double* x, std::vector<char>& keep);
+
   /// True when x violates a row that `keep` leaves out by more than `tolerance`: a row of c, or
   /// a variable bound when the run carries the bounds as rows (boundsCarried). False when c(x)
   /// cannot be evaluated (the Evaluator then stops the run).
@@ -53,6 +58,9 @@ class RowScreen {
   bool evaluate(const double* x);  // values_ at x; false when c(x) cannot be evaluated
   bool screened(int row) const;
   bool near(int row) const;
+  // Adds the rows near x (all when c(x) cannot be evaluated); true when one of them is a row of
+  // c, or a bound with boundsCarried.
+  bool add(const double* x, std::vector<char>& keep, bool boundsCarried);
   // True when a row of values_ that `keep` marks as `carried` lies beyond a bound by more than
   // tolerance (only the rows of c unless boundsCarried).
   bool violates(const std::vector<char>& keep, bool carried, double tolerance,
