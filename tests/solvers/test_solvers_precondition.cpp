@@ -109,6 +109,15 @@ TEST(SolversSlsqpPrecondition, WithoutAHessianTheRunIsTheUnscaledOne) {
   EXPECT_EQ(scaled.x, plain.x);
 }
 
+// SLSQP on s with its Hessian, one backend option set.
+SolveResult solveWithHessian(const test::ProblemSpec& s, const std::string& key, const char* value,
+                             SolverOptions options = {}) {
+  test::SpecProblem problem(s);
+  problem.useHessian = true;
+  options.backendOptions[key] = value;
+  return makeSolver("slsqp")->solve(problem, options);
+}
+
 // f = 50 x² + y⁴ / 4 - y from (0, 0), one inactive row x + y in [-1000, 1000]: x starts at its
 // optimum and H = diag(100, 3y²) vanishes in y there, so the map knows no curvature in y.
 SolveResult solveFlatInY(const char* precondition) {
@@ -135,11 +144,7 @@ SolveResult solveFlatInY(const char* precondition) {
                        Eigen::Ref<Eigen::VectorXd> values) {
     values << objFactor * 100, objFactor * 3 * x[1] * x[1];
   };
-  test::SpecProblem problem(s);
-  problem.useHessian = true;
-  SolverOptions options;
-  options.backendOptions["nlopt.precondition"] = precondition;
-  return makeSolver("slsqp")->solve(problem, options);
+  return solveWithHessian(s, "nlopt.precondition", precondition);
 }
 
 // Where H vanishes the map keeps the problem's own metric: raised to the map's floor (1e-6 of x's
@@ -198,11 +203,7 @@ SolveResult solveGrowingCurvature(const char* rescaleEvery) {
     for (int i = 0; i < kN; ++i)
       for (int j = 0; j <= i; ++j) values[n++] = objFactor * H(i, j);
   };
-  test::SpecProblem problem(s);
-  problem.useHessian = true;
-  SolverOptions options;
-  options.backendOptions["nlopt.rescale_every"] = rescaleEvery;
-  return makeSolver("slsqp")->solve(problem, options);
+  return solveWithHessian(s, "nlopt.rescale_every", rescaleEvery);
 }
 
 TEST(SolversSlsqpPrecondition, ARebuiltMapReachesTheSameOptimumInFewerEvaluations) {
@@ -247,11 +248,8 @@ TEST(SolversSlsqpPrecondition, ARebuiltRunGoesOnFromTheIterateNotFromWhatNloptRe
                        Eigen::Ref<Eigen::VectorXd> values) {
     values.setConstant(2 * objFactor + 2 * lambda[0]);
   };
-  test::SpecProblem problem(s);
-  problem.useHessian = true;
   SolverOptions options;
   options.maxIterations = 500;
-  options.backendOptions["nlopt.rescale_every"] = "1";
   int atGuess = 0, repeated = 0;
   Eigen::VectorXd previous;
   options.onIteration = [&](const IterationInfo& info) {
@@ -260,7 +258,7 @@ TEST(SolversSlsqpPrecondition, ARebuiltRunGoesOnFromTheIterateNotFromWhatNloptRe
     previous = *info.x;
     return true;
   };
-  const SolveResult result = makeSolver("slsqp")->solve(problem, options);
+  const SolveResult result = solveWithHessian(s, "nlopt.rescale_every", "1", options);
   ASSERT_TRUE(result.success()) << toString(result.status) << " " << result.message;
   const Eigen::Vector2d optimum = Eigen::Vector2d(2, 1).normalized();
   EXPECT_LT((result.x - optimum).lpNorm<Eigen::Infinity>(), 1e-5);
