@@ -50,7 +50,7 @@ std::vector<char> RowScreen::start(const double* x) {
   return keep;
 }
 
-bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarried) {
+bool RowScreen::add(const double* x, std::vector<char>& keep, bool boundsCarried) {
   const auto rows = static_cast<int>(values_.size());
   bool added = false;
   const bool evaluated = evaluate(x);
@@ -60,16 +60,34 @@ bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarr
     // A bound NLopt enforced itself needs no further run; it is kept for a run that carries it.
     added = added || j < m_ || boundsCarried;
   }
+  return added;
+}
+
+bool RowScreen::extend(const double* x, std::vector<char>& keep, bool boundsCarried) {
+  const bool added = add(x, keep, boundsCarried);
   if (added && ++rounds_ >= kMaxRounds) keep.assign(keep.size(), 1);
   return added;
 }
 
+void RowScreen::admit(const double* x, std::vector<char>& keep) {
+  add(x, keep, true);
+}
+
 bool RowScreen::violatesLeftOut(const double* x, const std::vector<char>& keep, double tolerance,
                                 bool boundsCarried) {
-  if (!leftOut_ || !evaluate(x)) return false;
+  return leftOut_ && evaluate(x) && violates(keep, false, tolerance, boundsCarried);
+}
+
+bool RowScreen::meetsCarried(const double* x, const std::vector<char>& keep, double tolerance,
+                             bool boundsCarried) {
+  return evaluate(x) && !violates(keep, true, tolerance, boundsCarried);
+}
+
+bool RowScreen::violates(const std::vector<char>& keep, bool carried, double tolerance,
+                         bool boundsCarried) const {
   const auto rows = boundsCarried ? values_.size() : static_cast<Eigen::Index>(m_);
   for (Eigen::Index j = 0; j < rows; ++j) {
-    if (keep[std::size_t(j)]) continue;
+    if ((keep[std::size_t(j)] != 0) != carried) continue;
     if (!(values_[j] >= lower_[j] - tolerance && values_[j] <= upper_[j] + tolerance)) return true;
   }
   return false;
