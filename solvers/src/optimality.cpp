@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "nnls.hpp"
+#include "nnls/nnls.hpp"
 
 namespace pemo::solvers {
 

@@ -7,6 +7,9 @@ pemo_add_benchmark(bench_spline SOURCES bench_spline.cpp LIBS pemo::spline)
 pemo_add_benchmark(bench_solvers SOURCES bench_solvers.cpp LIBS pemo::solvers)
 # pemo's LDLᵀ is internal to the solvers module; its benchmark links the module's object library.
 pemo_add_benchmark(bench_ldl SOURCES bench_ldl.cpp LIBS pemo_solvers_ldl)
+# Likewise the certificate's least squares, beside the refactorizing algorithm of its tests.
+pemo_add_benchmark(bench_nnls SOURCES bench_nnls.cpp ../solvers/nnls_reference.cpp
+                   LIBS pemo_solvers_nnls)
 if(TARGET pemo_multibody AND orocos_kdl_FOUND)
   pemo_add_benchmark(bench_multibody SOURCES bench_multibody.cpp
                      LIBS pemo::multibody ${orocos_kdl_LIBRARIES})

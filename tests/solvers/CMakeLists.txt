@@ -23,6 +23,9 @@ pemo_add_gtest(test_solvers_ldl
           test_solvers_ldl_storage.cpp
           ldl_test_support.cpp
   LIBS pemo_solvers_ldl Eigen3::Eigen)
+# Likewise the certificate's sign-constrained least squares, against the plain algorithm.
+pemo_add_gtest(test_solvers_nnls SOURCES test_solvers_nnls.cpp nnls_reference.cpp
+               LIBS pemo_solvers_nnls Eigen3::Eigen)
 pemo_add_gtest(test_solvers_ma27_slot SOURCES test_solvers_ma27_slot.cpp
                LIBS pemo_solvers_ldl Eigen3::Eigen)
 

@@ -1,11 +1,11 @@
-#include "nnls.hpp"
+#include "nnls_reference.hpp"
 
 #include <algorithm>
-#include <vector>
+#include <random>
 
 #include <Eigen/QR>
 
-namespace pemo::solvers::detail {
+namespace pemo::solvers::test {
 
 namespace {
 
@@ -27,32 +27,28 @@ Eigen::VectorXd passiveSolution(const Eigen::MatrixXd& A, const Eigen::VectorXd&
 
 }  // namespace
 
-Eigen::VectorXd signConstrainedLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
-                                            const std::vector<char>& free) {
+Eigen::VectorXd referenceSignConstrainedLeastSquares(const Eigen::MatrixXd& A,
+                                                     const Eigen::VectorXd& b,
+                                                     const std::vector<char>& free) {
   const Eigen::Index k = A.cols();
-  Eigen::VectorXd norms = A.colwise().norm().transpose();
+  const Eigen::VectorXd norms = A.colwise().norm().transpose();
   Eigen::MatrixXd scaled = A;
-  std::vector<char> usable(static_cast<std::size_t>(k));
-  for (Eigen::Index c = 0; c < k; ++c) {
-    usable[static_cast<std::size_t>(c)] = norms[c] > 0.0;
+  for (Eigen::Index c = 0; c < k; ++c)
     if (norms[c] > 0.0) scaled.col(c) /= norms[c];
-  }
-  auto isFree = [&](Eigen::Index c) { return free[static_cast<std::size_t>(c)] != 0; };
-  auto isUsable = [&](Eigen::Index c) { return usable[static_cast<std::size_t>(c)] != 0; };
-
+  auto at = [](const std::vector<char>& flags, Eigen::Index c) {
+    return flags[static_cast<std::size_t>(c)] != 0;
+  };
   std::vector<char> passive(static_cast<std::size_t>(k), 0);
   for (Eigen::Index c = 0; c < k; ++c)
-    passive[static_cast<std::size_t>(c)] = isFree(c) && isUsable(c);
+    passive[static_cast<std::size_t>(c)] = at(free, c) && norms[c] > 0;
   Eigen::VectorXd y = passiveSolution(scaled, b, passive);
-  // Adding a column whose correlation with the residual is below this cannot lower the
-  // residual by more than roundoff; it also stops the cycling dependent columns could cause.
   const double threshold = 1e-13 * std::max(1.0, b.norm());
   const int maxIterations = 3 * static_cast<int>(k) + 10;
   for (int iteration = 0; iteration < maxIterations; ++iteration) {
     const Eigen::VectorXd w = scaled.transpose() * (b - scaled * y);
     Eigen::Index entering = -1;
     for (Eigen::Index c = 0; c < k; ++c)
-      if (!passive[static_cast<std::size_t>(c)] && isUsable(c) && w[c] > threshold &&
+      if (!at(passive, c) && norms[c] > 0 && w[c] > threshold &&
           (entering < 0 || w[c] > w[entering]))
         entering = c;
     if (entering < 0) break;
@@ -62,24 +58,47 @@ Eigen::VectorXd signConstrainedLeastSquares(const Eigen::MatrixXd& A, const Eige
       double step = 1.0;
       Eigen::Index blocking = -1;
       for (Eigen::Index c = 0; c < k; ++c)
-        if (passive[static_cast<std::size_t>(c)] && !isFree(c) && trial[c] <= 0.0 &&
-            y[c] / (y[c] - trial[c]) < step) {
+        if (at(passive, c) && !at(free, c) && trial[c] <= 0.0 && y[c] / (y[c] - trial[c]) < step) {
           step = y[c] / (y[c] - trial[c]);
           blocking = c;
         }
       y += step * (trial - y);
       if (blocking < 0) break;
-      // The blocking column leaves exactly (roundoff could keep it a hair above zero).
       y[blocking] = 0.0;
       for (Eigen::Index c = 0; c < k; ++c)
-        if (passive[static_cast<std::size_t>(c)] && !isFree(c) && y[c] <= 0.0) {
+        if (at(passive, c) && !at(free, c) && y[c] <= 0.0) {
           passive[static_cast<std::size_t>(c)] = 0;
           y[c] = 0.0;
         }
     }
   }
-  for (Eigen::Index c = 0; c < k; ++c) y[c] = isUsable(c) ? y[c] / norms[c] : 0.0;
+  for (Eigen::Index c = 0; c < k; ++c) y[c] = norms[c] > 0 ? y[c] / norms[c] : 0.0;
   return y;
 }
 
-}  // namespace pemo::solvers::detail
+CertificateShape certificateShape(int n, int rows, int support, int bounds, int freeRows,
+                                  unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<int> first(0, n - 1 - support);
+  std::uniform_int_distribution<int> variable(0, n - 2);
+  CertificateShape s;
+  const int k = rows + bounds;
+  s.A = Eigen::MatrixXd::Zero(n, k);
+  for (int r = 0; r < rows; ++r) {
+    const int from = first(random);
+    for (int i = from; i < from + support; ++i) s.A(i, r) = normal(random);
+    s.A(n - 1, r) = normal(random);
+  }
+  for (int c = rows; c < k; ++c) s.A(variable(random), c) = normal(random) < 0 ? -1.0 : 1.0;
+  s.free.assign(static_cast<std::size_t>(k), 0);
+  for (int r = 0; r < freeRows && r < rows; ++r) s.free[static_cast<std::size_t>(r)] = 1;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(k);
+  for (int c = 0; c < k; ++c)
+    if (c % 2 == 0) y[c] = std::abs(normal(random));
+  s.b = s.A * y;
+  for (int i = 0; i < n; ++i) s.b[i] += 0.1 * normal(random);
+  return s;
+}
+
+}  // namespace pemo::solvers::test
