@@ -71,7 +71,7 @@ Eigen::VectorXd signConstrainedLeastSquares(const Eigen::MatrixXd& A, const Eige
   Eigen::VectorXd residual(n), w(k);
   for (int iteration = 0; iteration < maxIterations; ++iteration) {
     residual = b;
-    residual.noalias() -= scaled * y;
+    for (const Eigen::Index c : held) residual -= y[c] * scaled.col(c);
     w.noalias() = scaled.transpose() * residual;
     Eigen::Index entering = -1;
     for (Eigen::Index c = 0; c < k; ++c)
