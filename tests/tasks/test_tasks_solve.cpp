@@ -356,7 +356,10 @@ TEST(TasksSolveOptimality, AStallThroughEveryRestartTriesTheUnscaledFallback) {
 }
 
 // The same early stop with one restart: pemo restarts the backend from that point with the
-// tolerance tightened by 1e-4, says so, and the restart gets closer to stationarity.
+// tolerance tightened by 1e-4, says so, and the restart gets closer to stationarity. Whether the
+// restart reaches the certificate turns on roundoff (the Release build: stationarity 1e-6, as
+// tight as the tolerance; under the sanitizers it stalled at 5.4e-5, where a multiplier would
+// need the wrong sign), and where it does not, the unscaled fallback follows it.
 TEST(TasksSolveOptimality, AContinuationRestartsFromAnEarlyStop) {
   std::ostringstream sink;
   pemo::Log log(pemo::Verbosity::Normal, sink);
@@ -369,8 +372,13 @@ TEST(TasksSolveOptimality, AContinuationRestartsFromAnEarlyStop) {
                                       {"solver.backend=slsqp", "solver.options.tolerance=0.1",
                                        "solver.options.restarts=1", "verify.refine=false"});
   const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
-  ASSERT_EQ(result.continuations.size(), 1u);
+  ASSERT_FALSE(result.continuations.empty());
   const auto& c = result.continuations.front();
+  EXPECT_FALSE(isFallback(c));
+  if (result.continuations.size() > 1) {
+    EXPECT_EQ(result.continuations.size(), 2u);
+    EXPECT_TRUE(isFallback(result.continuations.back()));
+  }
   EXPECT_EQ(c.round, 1);
   EXPECT_DOUBLE_EQ(c.restart.tolerance, 1e-5);
   EXPECT_NE(c.restart.before.find("stationarity"), std::string::npos) << c.restart.before;
