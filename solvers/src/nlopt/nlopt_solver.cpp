@@ -119,16 +119,16 @@ struct ObjectiveData {
   nlopt_opt opt = nullptr;
   Eigen::VectorXd x, gradient;
   int evaluations = 0;
-  // When set, an iterate that violates a row the run leaves out ends the run (leftOutAt).
+  // The screen and the rows the run carries (keep), for both watches below.
   RowScreen* screen = nullptr;
   const std::vector<char>* keep = nullptr;
   double tolerance = 0.0;
+  // When set, an iterate that violates a row the run leaves out ends the run (leftOutAt).
+  bool watchLeftOut = false;
   bool leftOutViolated = false;
   Eigen::VectorXd leftOutAt;
   // Rebuild watch (nlopt.rescale_every, 0 = off): the run's first evaluation (its start) and
   // the iterate that ended it for a rebuilt map (rescaleAt).
-  RowScreen* rows = nullptr;
-  const std::vector<char>* carried = nullptr;
   int rescaleEvery = 0;
   int runStart = 0;
   double startF = 0.0;
@@ -149,11 +149,11 @@ void watchRescale(ObjectiveData& d, double f) {
   const int done = d.evaluations - d.runStart;
   if (done == 1) {
     d.startF = f;
-    d.startFeasible = d.rows->meetsCarried(d.x.data(), *d.carried, d.tolerance, true);
+    d.startFeasible = d.screen->meetsCarried(d.x.data(), *d.keep, d.tolerance, true);
     return;
   }
   if (done < d.rescaleEvery || (d.startFeasible && !(f < d.startF)) ||
-      !d.rows->meetsCarried(d.x.data(), *d.carried, d.tolerance, true))
+      !d.screen->meetsCarried(d.x.data(), *d.keep, d.tolerance, true))
     return;
   d.rescaled = true;
   d.rescaleAt = d.x;
@@ -172,7 +172,7 @@ double objectiveCallback(unsigned, const double* y, double* grad, void* data) {
   if (ok && grad != nullptr) d.map->gradientToY(d.gradient, grad);
   // SLSQP asks for the gradient at the points it moves to (c there comes from the Evaluator's
   // cache of this evaluation).
-  if (ok && grad != nullptr && d.screen != nullptr &&
+  if (ok && grad != nullptr && d.watchLeftOut &&
       d.screen->violatesLeftOut(d.x.data(), *d.keep, d.tolerance, !d.map->identity())) {
     d.leftOutViolated = true;
     d.leftOutAt = d.x;
@@ -386,9 +386,9 @@ class NloptSolver final : public Solver {
     objective.gradient.resize(n);
     objective.tolerance = options.constraintTolerance;
     RowScreen screen(evaluator, screenMargin(options));
-    objective.rows = &screen;
+    objective.screen = &screen;
     std::vector<char> keep = screen.start(x0.data());
-    objective.carried = &keep;
+    objective.keep = &keep;
     // With a linear f (time-optimal) nothing but the rows bounds a run's steps, so a run goes on
     // ignoring the rows it leaves out once it has crossed them: ur5_time_optimal's first run
     // took t_f to its lower bound, and its restart spent 65 of 72 iterations (each a dense QP
@@ -406,8 +406,7 @@ class NloptSolver final : public Solver {
       // their own tests: stopped at certified iterates, vertical_torque's third round started
       // elsewhere and, on the portable kernel path, stalled at a point no restart got past.
       if (defaults_.stopWhenCertified) evaluator.setStopWhenCertified(true);
-      objective.screen = &screen;
-      objective.keep = &keep;
+      objective.watchLeftOut = true;
     }
     const auto outOfBudget = [](nlopt_result c) {
       return c == NLOPT_MAXEVAL_REACHED || c == NLOPT_MAXTIME_REACHED;
