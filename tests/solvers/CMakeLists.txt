@@ -24,7 +24,8 @@ pemo_add_gtest(test_solvers_ldl
           ldl_test_support.cpp
   LIBS pemo_solvers_ldl Eigen3::Eigen)
 # Likewise the certificate's sign-constrained least squares, against the plain algorithm.
-pemo_add_gtest(test_solvers_nnls SOURCES test_solvers_nnls.cpp nnls_reference.cpp
+pemo_add_gtest(test_solvers_nnls SOURCES test_solvers_nnls.cpp test_solvers_regularized_nnls.cpp
+               nnls_reference.cpp
                LIBS pemo_solvers_nnls Eigen3::Eigen)
 pemo_add_gtest(test_solvers_ma27_slot SOURCES test_solvers_ma27_slot.cpp
                LIBS pemo_solvers_ldl Eigen3::Eigen)
