@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <string>
 
-#include "active_columns.hpp"
 #include "nnls/nnls.hpp"
 
 namespace pemo::solvers {
@@ -157,17 +156,72 @@ Optimality checkMultipliers(const KktPoint& p, const Eigen::VectorXd& lambda,
 }
 
 Optimality checkLeastSquares(const KktPoint& p, const OptimalityTolerances& tolerances) {
-  const detail::ActiveColumns columns = detail::activeColumns(p, tolerances.active);
+  const Eigen::Index n = p.x.size();
+  const Eigen::Index m = p.c.size();
+  // Active columns: +J_jᵀ (λ_j >= 0) near an upper bound, -J_jᵀ (λ_j = -y <= 0) near a lower
+  // one, free sign near both (an equality); likewise ±e_i for the variable bounds.
+  std::vector<int> columnOfRow(static_cast<std::size_t>(m), -1);
+  std::vector<double> signs;
+  std::vector<int> rows, bounds;  // which row / variable each column is (-1: the other kind)
+  auto activeSign = [&](double value, double lower, double upper, double& sign) {
+    const bool nearUpper = std::isfinite(upper) && upper - value <= tolerances.active;
+    const bool nearLower = std::isfinite(lower) && value - lower <= tolerances.active;
+    sign = nearUpper && nearLower ? 0.0 : (nearUpper ? 1.0 : -1.0);
+    return nearUpper || nearLower;
+  };
+  for (Eigen::Index j = 0; j < m; ++j) {
+    double sign = 0.0;
+    if (!activeSign(p.c[j], p.cLower[j], p.cUpper[j], sign)) continue;
+    columnOfRow[static_cast<std::size_t>(j)] = static_cast<int>(signs.size());
+    signs.push_back(sign);
+    rows.push_back(static_cast<int>(j));
+    bounds.push_back(-1);
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double sign = 0.0;
+    if (!activeSign(p.x[i], p.xLower[i], p.xUpper[i], sign)) continue;
+    signs.push_back(sign);
+    rows.push_back(-1);
+    bounds.push_back(static_cast<int>(i));
+  }
+  const int k = static_cast<int>(signs.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, k);
+  for (std::size_t e = 0; e < p.entries.size(); ++e) {
+    const int column = columnOfRow[static_cast<std::size_t>(p.entries[e].row)];
+    if (column >= 0)
+      A(p.entries[e].col, column) = p.jacobian[static_cast<Eigen::Index>(e)] *
+                                    (signs[static_cast<std::size_t>(column)] < 0 ? -1.0 : 1.0);
+  }
+  for (int column = 0; column < k; ++column) {
+    const int i = bounds[static_cast<std::size_t>(column)];
+    if (i >= 0) A(i, column) = signs[static_cast<std::size_t>(column)] < 0 ? -1.0 : 1.0;
+  }
+  std::vector<char> free(static_cast<std::size_t>(k));
+  for (int column = 0; column < k; ++column)
+    free[static_cast<std::size_t>(column)] = signs[static_cast<std::size_t>(column)] == 0.0;
+
+  // Multipliers from column coefficients y (signed columns carry y >= 0).
+  auto multipliers = [&](const Eigen::VectorXd& y, Eigen::VectorXd& lambda, Eigen::VectorXd& z) {
+    lambda = Eigen::VectorXd::Zero(m);
+    z = Eigen::VectorXd::Zero(n);
+    for (int column = 0; column < k; ++column) {
+      const double value = y[column] * (signs[static_cast<std::size_t>(column)] < 0 ? -1.0 : 1.0);
+      const int j = rows[static_cast<std::size_t>(column)];
+      if (j >= 0)
+        lambda[j] = value;
+      else
+        z[bounds[static_cast<std::size_t>(column)]] = value;
+    }
+  };
+  const Eigen::VectorXd b = -p.gradient;
   Eigen::VectorXd lambda, z;
-  columns.multipliers(detail::signConstrainedLeastSquares(columns.A, columns.b, columns.free),
-                      lambda, z);
+  multipliers(detail::signConstrainedLeastSquares(A, b, free), lambda, z);
   Optimality o = checkMultipliers(p, lambda, z, tolerances);
   o.multipliers = MultiplierSource::LeastSquares;
   if (o.stationarity > tolerances.stationarity) {
     Eigen::VectorXd freeLambda, freeZ;
-    columns.multipliers(detail::signConstrainedLeastSquares(
-                            columns.A, columns.b, std::vector<char>(columns.free.size(), 1)),
-                        freeLambda, freeZ);
+    multipliers(detail::signConstrainedLeastSquares(A, b, std::vector<char>(free.size(), 1)),
+                freeLambda, freeZ);
     o.freeSignStationarity = checkMultipliers(p, freeLambda, freeZ, tolerances).stationarity;
   }
   return o;

@@ -11,11 +11,8 @@ pemo_add_gtest(test_solvers
           test_solvers_ipopt_defaults.cpp
           test_solvers_row_screen.cpp
           test_solvers_precondition.cpp
-          test_solvers_hessian_weights.cpp
           test_solvers_optimality.cpp
   LIBS pemo::solvers pemo_ipopt_clock Threads::Threads)
-# The preconditioner's weights are internal to the module (src/nlopt/hessian_weights.hpp).
-target_include_directories(test_solvers PRIVATE ${PROJECT_SOURCE_DIR}/solvers/src)
 
 # The KKT LDLᵀ is internal to the solvers module; its tests link the module's object library of
 # it: on its own, and in Ipopt's MA27 slot, driven through libipopt's MA27 routines as Ipopt
@@ -27,8 +24,7 @@ pemo_add_gtest(test_solvers_ldl
           ldl_test_support.cpp
   LIBS pemo_solvers_ldl Eigen3::Eigen)
 # Likewise the certificate's sign-constrained least squares, against the plain algorithm.
-pemo_add_gtest(test_solvers_nnls SOURCES test_solvers_nnls.cpp test_solvers_regularized_nnls.cpp
-               nnls_reference.cpp
+pemo_add_gtest(test_solvers_nnls SOURCES test_solvers_nnls.cpp nnls_reference.cpp
                LIBS pemo_solvers_nnls Eigen3::Eigen)
 pemo_add_gtest(test_solvers_ma27_slot SOURCES test_solvers_ma27_slot.cpp
                LIBS pemo_solvers_ldl Eigen3::Eigen)

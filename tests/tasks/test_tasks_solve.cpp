@@ -322,14 +322,14 @@ bool isFallback(const pemo::tasks::Continuation& c) {
   return c.restart.variant == "from the initial guess, unscaled";
 }
 
-// From a 2.5 s guess preconditioned SLSQP stops short of stationarity in one of the refinement
-// rounds (round 2, stationarity 6.3e-6); the restart from there, whose map keeps the problem's
-// metric where the Lagrangian Hessian vanishes (the motions no active limit holds), reaches a
-// certified optimum. When that map raised those directions to its floor, every restart stalled
-// at stationarity 1.5e-3 and only the fallback below got through.
+// From a 3 s guess preconditioned SLSQP stops short of stationarity in one of the refinement
+// rounds (round 5); the restart from there, whose map keeps the problem's metric where the
+// Lagrangian Hessian vanishes (the motions no active limit holds), reaches a certified optimum.
+// When that map raised those directions to its floor, every restart stalled at stationarity 1.5e-3
+// and only the fallback below got through.
 TEST(TasksSolveOptimality, AnEarlyStoppedPreconditionedSlsqpSolveIsCertifiedByItsRestart) {
   pemo::Log log;
-  auto task = ur5StallTask("2.5", {});
+  auto task = ur5StallTask("3.0", {});
   const auto result = pemo::tasks::solveTask(task, task.spec.solverOptions, log);
   ASSERT_TRUE(result.success(task.spec.verify.tolerance)) << result.solve.message;
   ASSERT_FALSE(result.continuations.empty()) << "no round stops early any more";

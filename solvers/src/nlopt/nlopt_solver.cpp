@@ -11,9 +11,9 @@
 
 #include "builtin_solvers.hpp"
 #include "constraint_rows.hpp"
-#include "hessian_weights.hpp"
 #include "pemo/core/error.hpp"
 #include "pemo/solvers/evaluator.hpp"
+#include "pemo/solvers/optimality.hpp"
 #include "row_screen.hpp"
 #include "variable_map.hpp"
 
@@ -191,6 +191,29 @@ bool linearObjective(Evaluator& evaluator, const Eigen::VectorXd& x) {
   Eigen::VectorXd values(evaluator.hessianNonzeros());
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(evaluator.numConstraints());
   return evaluator.hessianValues(x.data(), 1.0, none.data(), values.data()) && values.isZero(0.0);
+}
+
+// Multipliers for the Hessian at the start of the next run: least squares (pemo's
+// certificate's) on the rows and bounds at or beyond a bound at x; empty when x cannot be
+// evaluated. When the bounds take the whole gradient (a time-optimal run that stopped with t_f
+// at its lower bound and the torque rows violated), the fit is redone on the rows alone: what
+// matters for the curvature is what the rows would have to carry. At a badly violated point
+// (panda_pick: 751 active rows and bounds, 113 variables) this fit is one of many exact ones,
+// and roundoff picks which. A unique fit, regularized by μ²|y|² on the unit columns, made the
+// weights stable to the printed digits but not the paths, which SLSQP's runs from such points
+// lose by themselves: from ten guesses of t_f within 5 ulps of 2 s, with μ = 1e-2 panda_pick
+// took 27-29 iterations nine times and 70 once (this fit: 27-85), but talos_arm_time_optimal
+// 71-400 (this fit: 25 every time); with μ = 3e-3 and 3e-2 panda_pick spread as before.
+Eigen::VectorXd multipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x, double active) {
+  KktPoint point;
+  if (!evaluator.finalPoint(x, point)) return {};
+  OptimalityTolerances tolerances;
+  tolerances.active = active;
+  Eigen::VectorXd lambda = checkLeastSquares(point, tolerances).constraintMultipliers;
+  if (lambda.size() == 0 || !lambda.isZero(0.0)) return lambda;
+  point.xLower.setConstant(-HUGE_VAL);
+  point.xUpper.setConstant(HUGE_VAL);
+  return checkLeastSquares(point, tolerances).constraintMultipliers;
 }
 
 using OptPtr = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
@@ -419,7 +442,7 @@ class NloptSolver final : public Solver {
           // reaches its own end, where they would (joint load: 3000 evaluations with left-out
           // torque rows crossed), and after the extension no row left out is active.
           screen.admit(x.data(), keep);
-          lambda = hessianWeights(evaluator, x, options.constraintTolerance);
+          lambda = multipliersAt(evaluator, x, options.constraintTolerance);
           continue;
         }
         if (c < 0 && c != NLOPT_FORCED_STOP && !map.identity()) {
@@ -439,7 +462,7 @@ class NloptSolver final : public Solver {
       const bool ended = code > 0 && !outOfBudget(code);
       if (!((ended || objective.leftOutViolated) && screen.extend(x.data(), keep, !map.identity())))
         break;
-      if (scaled) lambda = hessianWeights(evaluator, x, options.constraintTolerance);
+      if (scaled) lambda = multipliersAt(evaluator, x, options.constraintTolerance);
     }
     if (evaluator.stopReason() == StopReason::None && !outOfBudget(code) &&
         screen.shouldRetry(x.data(), options.constraintTolerance)) {
