@@ -197,7 +197,13 @@ bool linearObjective(Evaluator& evaluator, const Eigen::VectorXd& x) {
 // certificate's) on the rows and bounds at or beyond a bound at x; empty when x cannot be
 // evaluated. When the bounds take the whole gradient (a time-optimal run that stopped with t_f
 // at its lower bound and the torque rows violated), the fit is redone on the rows alone: what
-// matters for the curvature is what the rows would have to carry.
+// matters for the curvature is what the rows would have to carry. At a badly violated point
+// (panda_pick: 751 active rows and bounds, 113 variables) this fit is one of many exact ones,
+// and roundoff picks which. A unique fit, regularized by μ²|y|² on the unit columns, made the
+// weights stable to the printed digits but not the paths, which SLSQP's runs from such points
+// lose by themselves: from ten guesses of t_f within 5 ulps of 2 s, with μ = 1e-2 panda_pick
+// took 27-29 iterations nine times and 70 once (this fit: 27-85), but talos_arm_time_optimal
+// 71-400 (this fit: 25 every time); with μ = 3e-3 and 3e-2 panda_pick spread as before.
 Eigen::VectorXd multipliersAt(Evaluator& evaluator, const Eigen::VectorXd& x, double active) {
   KktPoint point;
   if (!evaluator.finalPoint(x, point)) return {};
