@@ -41,6 +41,29 @@ namespace pemo::multibody {
 #define PEMO_KERNEL_SOURCE "second_derivatives_kernel.inc"
 #include "kernel_per_path.inc"
 
+namespace {
+
+/// L_j = sum of lambda_a S_a over a strictly above j plus nu_a at or above j, so it is zero
+/// unless such a weight is non-zero; Ybar_j and Zbar_j sum lambda_k over j's subtree and the
+/// wrenches strictly below j. A mark is exact: unmarked sums are zero, not small.
+void markWeightedTerms(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       detail::SecondOrderWorkspace& w) {
+  const int nq = model.nq();
+  std::vector<char>& above = w.weightAbove;
+  std::vector<char>& below = w.weightBelow;
+  for (int j = 0; j < nq; ++j) {
+    const int p = model.joints[static_cast<std::size_t>(j)].parent;
+    above[j] = w.requested[j] || (p >= 0 && (above[p] || lambda[p] != 0.0));
+    below[j] = lambda[j] != 0.0;
+  }
+  for (int j = nq - 1; j >= 0; --j) {
+    const int p = model.joints[static_cast<std::size_t>(j)].parent;
+    if (p >= 0 && (below[j] || w.requested[j])) below[p] = 1;
+  }
+}
+
+}  // namespace
+
 SecondDerivativesData::SecondDerivativesData(const Model& model)
     : work(std::make_unique<detail::SecondOrderWorkspace>()) {
   const int n = model.nq();
@@ -53,6 +76,8 @@ SecondDerivativesData::SecondDerivativesData(const Model& model)
   work->g.resize(3 * n);
   work->mu.assign(n, Vector6d::Zero());
   work->requested.assign(n, 0);
+  work->weightAbove.assign(n, 0);
+  work->weightBelow.assign(n, 0);
 }
 SecondDerivativesData::~SecondDerivativesData() = default;
 SecondDerivativesData::SecondDerivativesData(SecondDerivativesData&&) noexcept = default;
@@ -95,6 +120,7 @@ void computeInverseDynamicsSecondDerivatives(
     w.requested[k] = 1;
     w.mu[k] += wrenchWeights.segment<6>(6 * static_cast<Eigen::Index>(i));
   }
+  markWeightedTerms(model, tauWeights, w);
 
   Eigen::MatrixXd& h = second.hessian;
 #if PEMO_HAVE_AVX2_PATH

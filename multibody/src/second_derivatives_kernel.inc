@@ -41,6 +41,13 @@ void addRotor(Inertia<G>& i, VelocityProduct<M>& b, Six<M>& h, const Node<G, M>&
   h.a = h.a + n.spin * n.axis;
 }
 
+/// Whether joint j's projections read its subtree's composites (inertia, B, momentum, forces):
+/// when its own weight or L is non-zero. If a joint's do, its children's do too (L_c
+/// includes j's weight and L), so the composites never sum over a node that skipped its own.
+bool composite(const SecondOrderWorkspace& w, const double* lambda, int j) {
+  return lambda[j] != 0.0 || w.weightAbove[j];
+}
+
 /// Forward pass: poses, motion, body forces and rotors (derivatives_kernel.inc's), and the
 /// ancestor sums L of the gradient. Without kQRows only what the qd entries of the
 /// gradient need: no accelerations, no forces.
@@ -80,35 +87,40 @@ void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspac
       n.S = six(n.axis, zero3<G>());
     }
 
-    // The body's inertia about the root origin: R I_c R^T + m (|c|^2 E - c c^T).
-    Vec3<G> ri[3], rows[3];
-    for (int i = 0; i < 3; ++i) ri[i] = times(n.R, load(k.lanes.inertiaCom[i]));
-    transpose(n.R, rows);
-    const Vec3<G> com = times(n.R, load(k.lanes.com)) + n.t;
-    n.I.m = k.mass;
-    n.I.h = k.mass * com;
-    const G mc2 = dot(n.I.h, com);
-    for (int i = 0; i < 3; ++i) {
-      n.I.theta[i] = times(ri, rows[i]) - com[i] * n.I.h;
-      n.I.theta[i].e[i] = n.I.theta[i].e[i] + mc2;
-    }
-
     const Six<M>& vp = k.parent < 0 ? rest : nodes[k.parent].v;
     n.cv = crossMotion(vp, n.S);
     n.v = vp + qd[j] * n.S;
-    n.H = times(n.I, n.v);
-    n.B = velocityProduct(n.I, n.v);
-    if (k.rotorInertia != 0.0) {
-      n.u = cross(vp.a, n.axis);
-      n.spin = k.rotorInertia * (dot(n.axis, vp.a) + k.gear * qd[j]);
+    const bool own = composite(w, lambda, j);
+    if (own) {
+      // The body's inertia about the root origin: R I_c R^T + m (|c|^2 E - c c^T).
+      Vec3<G> ri[3], rows[3];
+      for (int i = 0; i < 3; ++i) ri[i] = times(n.R, load(k.lanes.inertiaCom[i]));
+      transpose(n.R, rows);
+      const Vec3<G> com = times(n.R, load(k.lanes.com)) + n.t;
+      n.I.m = k.mass;
+      n.I.h = k.mass * com;
+      const G mc2 = dot(n.I.h, com);
+      for (int i = 0; i < 3; ++i) {
+        n.I.theta[i] = times(ri, rows[i]) - com[i] * n.I.h;
+        n.I.theta[i].e[i] = n.I.theta[i].e[i] + mc2;
+      }
+      n.H = times(n.I, n.v);
+      n.B = velocityProduct(n.I, n.v);
+      if (k.rotorInertia != 0.0) {
+        n.u = cross(vp.a, n.axis);
+        n.spin = k.rotorInertia * (dot(n.axis, vp.a) + k.gear * qd[j]);
+      }
     }
     if constexpr (kQRows) {
       const Six<M>& ap = k.parent < 0 ? rootAcc : nodes[k.parent].a;
       n.a = ap + qdd[j] * n.S + qd[j] * n.cv;
       n.ca = crossMotion(ap, n.S) - crossMotion(n.cv, vp);
-      n.F = times(n.I, n.a) + crossForce(n.v, n.H);
-      if (k.rotorInertia != 0.0) {
-        n.moment = (k.rotorInertia * (dot(n.axis, ap.a) + k.gear * qdd[j])) * n.axis + n.spin * n.u;
+      if (w.weightAbove[j]) {  // the forces only enter Dq, which L weights
+        n.F = times(n.I, n.a) + crossForce(n.v, n.H);
+        if (k.rotorInertia != 0.0) {
+          n.moment =
+              (k.rotorInertia * (dot(n.axis, ap.a) + k.gear * qdd[j])) * n.axis + n.spin * n.u;
+        }
       }
     }
 
@@ -138,29 +150,57 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
   for (int j = nq - 1; j >= 0; --j) {
     const Data::JointConstants& k = data.recursion[j];
     Node<G, M>& n = nodes[j];
-    Six<G> Y = times(n.I, n.S);
-    const Six<M> sh = crossForce(n.S, n.H);
-    Six<M> Z = times(n.B, n.S) - sh;
-    Six<M> Dv = 2.0 * times(n.I, n.cv) + Z + 2.0 * sh;
-    if (k.rotorInertia != 0.0) {
-      const double gj = k.gear * k.rotorInertia;
-      Y.a = Y.a + gj * n.axis;
-      Z.a = Z.a + gj * n.u;
-      Dv.a = Dv.a + gj * n.u;
+    // Unmarked terms (markWeightedTerms) are exactly zero: the projections they would weight
+    // are not formed.
+    const bool above = w.weightAbove[j], below = w.weightBelow[j], own = lambda[j] != 0.0;
+    const double gj = k.gear * k.rotorInertia;
+    Six<G> Y = zero6<G>();
+    if (own || above) {
+      Y = times(n.I, n.S);
+      if (k.rotorInertia != 0.0) Y.a = Y.a + gj * n.axis;
     }
-    n.Ybar = n.Ybar + lambda[j] * Y;
-    n.Zbar = n.Zbar + lambda[j] * Z;
-    const Six<G> L = n.A - lambda[j] * n.S;
-    g[nq + j] = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar) + dot(Dv, L);
+    Six<M> sh = zero6<M>(), bs = zero6<M>();
+    if (own || above) {
+      sh = crossForce(n.S, n.H);
+      bs = times(n.B, n.S);
+    }
+    if (own) {
+      Six<M> Z = bs - sh;
+      if (k.rotorInertia != 0.0) Z.a = Z.a + gj * n.u;
+      n.Ybar = n.Ybar + lambda[j] * Y;
+      n.Zbar = n.Zbar + lambda[j] * Z;
+    }
+    M gqd = zero;
+    [[maybe_unused]] M gq = zero;
+    [[maybe_unused]] G gqdd = Scalar<G>::constant(0.0);
+    if (below) {
+      gqd = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar);
+      if constexpr (kQRows) {
+        gq = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar);
+        gqdd = dot(n.S, n.Ybar);
+      }
+    }
+    if (above) {
+      const Six<G> L = n.A - lambda[j] * n.S;
+      // Dv = 2 I cv + B S + S x* H, and the rotor's i J u.
+      Six<M> Dv = 2.0 * times(n.I, n.cv) + bs + sh;
+      if (k.rotorInertia != 0.0) Dv.a = Dv.a + gj * n.u;
+      gqd = gqd + dot(Dv, L);
+      if constexpr (kQRows) {
+        const Six<M> Dq =
+            times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
+        gq = gq + dot(Dq, L);
+        gqdd = gqdd + dot(Y, L);
+      }
+    }
+    g[nq + j] = gqd;
     if constexpr (kQRows) {
-      const Six<M> Dq =
-          times(n.I, n.ca) + times(n.B, n.cv) + crossForce(n.cv, n.H) + crossForce(n.S, n.F);
-      g[j] = dot(n.ca, n.Ybar) + dot(n.cv, n.Zbar) + dot(Dq, L);
+      g[j] = gq;
       // Y carries i J a for the rotor's coupling to the joints above; M_jj has i^2 J instead
       // of the i J a . S_j that S_j . Ybar_j counts. A constant: it leaves the Hessian alone.
       const double reflected =
           lambda[j] * k.gear * k.rotorInertia * (k.gear - (k.revolute ? 1.0 : 0.0));
-      g[2 * nq + j] = (dot(n.S, n.Ybar) + dot(Y, L)) + (zero + reflected);
+      g[2 * nq + j] = gqdd + (zero + reflected);
     }
     if (k.parent < 0) continue;
 
@@ -176,6 +216,7 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
       p.Ybar = p.Ybar + times(I, n.nu);
       p.Zbar = p.Zbar + (times(B, n.nu) - crossForce(n.nu, H));
     }
+    if (!composite(w, lambda, k.parent)) continue;
     p.I.m += n.I.m;
     p.I.h = p.I.h + n.I.h;
     p.B.beta = p.B.beta + n.B.beta;
@@ -185,7 +226,7 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
     }
     p.H = p.H + n.H;
     if (k.rotorInertia != 0.0) addRotor(p.I, p.B, p.H, n, k.rotorInertia);
-    if constexpr (kQRows) {
+    if (kQRows && w.weightAbove[k.parent]) {
       p.F = p.F + n.F;
       if (k.rotorInertia != 0.0) p.F.a = p.F.a + n.moment;
     }

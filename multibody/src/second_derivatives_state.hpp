@@ -70,6 +70,11 @@ struct SecondOrderWorkspace {
   std::vector<D> q, qd, g;      // seeded inputs, differentiated gradient
   std::vector<Vector6d> mu;     // wrench weights per joint
   std::vector<char> requested;  // joint has a weighted wrench
+  // Which weighted terms can reach a joint: a weight or wrench above it makes its L non-zero,
+  // one in its subtree its Ybar and Zbar. Where neither can, the terms they multiply are
+  // exactly zero and the sweeps skip them (a constraint's sample weights one torque row).
+  std::vector<char> weightAbove;  // L_j != 0 possible
+  std::vector<char> weightBelow;  // Ybar_j, Zbar_j != 0 possible (after j's own weight)
 };
 
 }  // namespace pemo::multibody::detail

@@ -117,6 +117,22 @@ void secondDerivatives(benchmark::State& st, const Model* model) {
   }
 }
 
+// The same Hessian at a constraint's sample: one weighted torque row (the middle joint's), no
+// wrench, the contraction the refined samples of a torque-limited solve ask for.
+void secondDerivativesOneRow(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  SecondDerivativesData second(*model);
+  const int n = model->nq();
+  const State s = randomState(n);
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(n);
+  lambda[n / 2] = 1.0;
+  const Eigen::VectorXd mu(0);
+  for (auto _ : st) {
+    computeInverseDynamicsSecondDerivatives(*model, data, second, s.q, s.qd, s.qdd, lambda, {}, mu);
+    benchmark::DoNotOptimize(second.hessian.data());
+  }
+}
+
 void kdlRne(benchmark::State& st, const Model* model) {
   const KDL::Chain chain = toKdlChain(*model);
   const Eigen::Vector3d g = model->gravity;
@@ -210,6 +226,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("Derivatives_TauAndOneWrench" + tag).c_str(), derivatives, m);
     benchmark::RegisterBenchmark(("SecondDerivatives_TauAndOneWrench" + tag).c_str(),
                                  secondDerivatives, m);
+    benchmark::RegisterBenchmark(("SecondDerivatives_OneTorqueRow" + tag).c_str(),
+                                 secondDerivativesOneRow, m);
     benchmark::RegisterBenchmark(("KDL_ChainIdSolver_RNE" + tag).c_str(), kdlRne, m);
     benchmark::RegisterBenchmark(("FrameJacobian" + tag).c_str(), frameJacobian, m);
     benchmark::RegisterBenchmark(("FrameKinematicsDerivatives" + tag).c_str(), frameDerivatives, m);

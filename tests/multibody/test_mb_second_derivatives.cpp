@@ -143,6 +143,50 @@ TEST(MultibodySecondDerivatives, RobotsMatchCentralDifferences) {
   }
 }
 
+// A constraint's sample weights one torque row, or a load cost one wrench: the sweeps then skip
+// the terms no weight reaches (markWeightedTerms). Each such contraction must still match central
+// differences, and the contractions must add up to the one with every weight.
+TEST(MultibodySecondDerivatives, SparseWeightsMatchCentralDifferencesAndAddUp) {
+  std::mt19937 rng(515);
+  for (int trial = 0; trial < 6; ++trial) {
+    RandomTreeOptions options;
+    options.joints = 3 + trial;
+    options.chain = trial % 2 == 0;
+    const Model model = randomModel(rng, options);
+    const int n = model.nq();
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Eigen::VectorXd x(3 * n);
+    x << randomVector(rng, n, 2.5), randomVector(rng, n, 2.0), randomVector(rng, n, 4.0);
+    const Weights all = randomWeights(rng, n);
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+    Eigen::VectorXd gradientSum = Eigen::VectorXd::Zero(3 * n);
+    auto check = [&](const Weights& w, const std::string& what) {
+      SCOPED_TRACE(what);
+      const Result r = secondDerivatives(model, x, w);
+      Data data(model);
+      EXPECT_TRUE(nearRelative(r.gradient, contractedFirstDerivatives(model, data, x, w), 1e-12));
+      EXPECT_TRUE(checkHessianAgainst(model, x, w, r.hessian));
+      sum += r.hessian;
+      gradientSum += r.gradient;
+    };
+    for (int j = 0; j < n; ++j) {
+      Weights one{Eigen::VectorXd::Zero(n), {}, Eigen::VectorXd(0)};
+      one.tau[j] = all.tau[j];
+      check(one, "torque row " + std::to_string(j));
+    }
+    for (std::size_t k = 0; k < all.joints.size(); ++k) {
+      Weights one{Eigen::VectorXd::Zero(n), {all.joints[k]}, all.wrench.segment<6>(6 * k)};
+      check(one, "wrench of joint " + std::to_string(all.joints[k]));
+    }
+    const Result whole = secondDerivatives(model, x, all);
+    EXPECT_TRUE(nearRelative(sum, whole.hessian, 1e-12));
+    EXPECT_TRUE(nearRelative(gradientSum, whole.gradient, 1e-12));
+    const Result none = secondDerivatives(model, x, {Eigen::VectorXd::Zero(n), {}, {}});
+    EXPECT_EQ(none.hessian.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(none.gradient.cwiseAbs().maxCoeff(), 0.0);
+  }
+}
+
 // The comparison must be able to fail: one wrong entry, or the second derivatives of a model
 // whose rotors are 1 % off (reflected inertia and gyroscopic terms), must not pass.
 TEST(MultibodySecondDerivatives, ABrokenTermFailsTheComparison) {
