@@ -67,6 +67,27 @@ Dual<K> constantDual(double x) {
   return r;
 }
 
+template <int K>
+Tangent<K> operator+(const Tangent<K>& x, const Tangent<K>& y) {
+  return {x.d + y.d};
+}
+template <int K>
+Tangent<K> operator-(const Tangent<K>& x, const Tangent<K>& y) {
+  return {x.d - y.d};
+}
+template <int K>
+Tangent<K> operator-(const Tangent<K>& x) {
+  return {-x.d};
+}
+template <int K>
+Tangent<K> operator*(double s, const Tangent<K>& x) {
+  return {s * x.d};
+}
+template <int K>
+Tangent<K> operator*(const Tangent<K>& x, double s) {
+  return {s * x.d};
+}
+
 void sinCos(double x, double* s, double* c) {
   detail::sinCos(x, s, c);
 }
@@ -80,14 +101,21 @@ void sinCos(const Dual<K>& x, Dual<K>* s, Dual<K>* c) {
   c->d = -sv * x.d;
 }
 
-/// Constants of either scalar: Scalar<T>::constant(x).
+/// Constants of each scalar: Scalar<T>::constant(x), and zero (the only constant of a
+/// Tangent, a homogeneous quantity).
 template <class T>
 struct Scalar {
   static T constant(double x) { return x; }
+  static T zero() { return 0.0; }
 };
 template <int K>
 struct Scalar<Dual<K>> {
   static Dual<K> constant(double x) { return constantDual<K>(x); }
+  static Dual<K> zero() { return constantDual<K>(0.0); }
+};
+template <int K>
+struct Scalar<Tangent<K>> {
+  static Tangent<K> zero() { return {typename TangentOf<K>::type{}}; }
 };
 
 template <class A, class B>
@@ -105,7 +133,7 @@ Vec3<T> lift(const Vec3<double>& x) {
 }
 template <class T>
 Vec3<T> zero3() {
-  return lift<T>({{0.0, 0.0, 0.0}});
+  return {{Scalar<T>::zero(), Scalar<T>::zero(), Scalar<T>::zero()}};
 }
 template <class A, class B>
 Vec3<Sum<A, B>> operator+(const Vec3<A>& x, const Vec3<B>& y) {

@@ -74,6 +74,8 @@ SecondDerivativesData::SecondDerivativesData(const Model& model)
   work->q.resize(n);
   work->qd.resize(n);
   work->g.resize(3 * n);
+  work->qdLinear.resize(n);
+  work->gLinear.resize(3 * n);
   work->mu.assign(n, Vector6d::Zero());
   work->requested.assign(n, 0);
   work->weightAbove.assign(n, 0);

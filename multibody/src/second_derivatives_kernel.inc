@@ -56,8 +56,7 @@ void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspac
                  const double* lambda, Node<G, M>* nodes, const G* q, const M* qd,
                  const double* qdd) {
   const Six<M> rest = zero6<M>();
-  const Vec3<double> up{{-model.gravity[0], -model.gravity[1], -model.gravity[2]}};
-  const Six<M> rootAcc{lift<M>(up), zero3<M>()};  // gravity as an upward root acceleration
+  [[maybe_unused]] const Vec3<double> up{{-model.gravity[0], -model.gravity[1], -model.gravity[2]}};
   for (int j = 0; j < model.nq(); ++j) {
     const Data::JointConstants& k = data.recursion[j];
     Node<G, M>& n = nodes[j];
@@ -112,7 +111,8 @@ void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspac
       }
     }
     if constexpr (kQRows) {
-      const Six<M>& ap = k.parent < 0 ? rootAcc : nodes[k.parent].a;
+      // The root's acceleration is gravity's, upward.
+      const Six<M> ap = k.parent < 0 ? Six<M>{lift<M>(up), zero3<M>()} : nodes[k.parent].a;
       n.a = ap + qdd[j] * n.S + qd[j] * n.cv;
       n.ca = crossMotion(ap, n.S) - crossMotion(n.cv, vp);
       if (w.weightAbove[j]) {  // the forces only enter Dq, which L weights
@@ -146,7 +146,7 @@ template <bool kQRows, class G, class M>
 void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspace& w,
                   const double* lambda, Node<G, M>* nodes, M* g) {
   const int nq = model.nq();
-  const M zero = Scalar<M>::constant(0.0);
+  const M zero = Scalar<M>::zero();
   for (int j = nq - 1; j >= 0; --j) {
     const Data::JointConstants& k = data.recursion[j];
     Node<G, M>& n = nodes[j];
@@ -172,7 +172,7 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
     }
     M gqd = zero;
     [[maybe_unused]] M gq = zero;
-    [[maybe_unused]] G gqdd = Scalar<G>::constant(0.0);
+    [[maybe_unused]] G gqdd = Scalar<G>::zero();
     if (below) {
       gqd = 2.0 * dot(n.cv, n.Ybar) + dot(n.S, n.Zbar);
       if constexpr (kQRows) {
@@ -249,9 +249,21 @@ void seed(std::vector<D>& x, const double* value, int first, bool seeded) {
   }
 }
 
+/// The unit vectors of coordinates first .. first + kDirections - 1, one per lane.
+void seedUnits(std::vector<T>& x, int first) {
+  for (int j = 0; j < static_cast<int>(x.size()); ++j) {
+    x[j] = Scalar<T>::zero();
+    if (j >= first && j < first + kDirections) x[j].d[j - first] = 1.0;
+  }
+}
+
 /// The Hessian's q columns, kDirections per sweep, and the gradient (their value part); then
-/// the qd rows of its qd columns. The rest of the qd columns is the caller's to mirror: the q
-/// rows from the q columns' qd rows, and the qdd rows are zero (dphi/dqdd depends on q only).
+/// the qd rows of its qd columns. dphi/dqd is linear and homogeneous in qd (tau and W are
+/// quadratic forms in qd plus terms free of it), so its qd-qd block times e_m is dphi/dqd at
+/// qd = e_m: those sweeps evaluate it at unit vectors, kDirections at once, with no value part
+/// (Tangent) and no derivative arithmetic. The rest of the qd columns is the caller's to
+/// mirror: the q rows from the q columns' qd rows, and the qdd rows are zero (dphi/dqdd depends
+/// on q only).
 void secondDerivativesKernel(const Model& model, const Data& data, SecondOrderWorkspace& w,
                              const double* q, const double* qd, const double* qdd,
                              const double* lambda, Eigen::MatrixXd& h, Eigen::VectorXd& gradient) {
@@ -266,10 +278,11 @@ void secondDerivativesKernel(const Model& model, const Data& data, SecondOrderWo
   }
   for (int r = 0; r < 3 * nq; ++r) gradient[r] = w.g[r].v;
   for (int first = 0; first < nq; first += kDirections) {
-    seed(w.qd, qd, first, true);
-    sweep<false>(model, data, w, w.qdNodes.data(), q, w.qd.data(), qdd, lambda, w.g.data());
+    seedUnits(w.qdLinear, first);
+    sweep<false>(model, data, w, w.qdNodes.data(), q, w.qdLinear.data(), qdd, lambda,
+                 w.gLinear.data());
     for (int l = 0; l < kDirections && first + l < nq; ++l) {
-      for (int r = nq; r < 2 * nq; ++r) h(r, nq + first + l) = w.g[r].d[l];
+      for (int r = nq; r < 2 * nq; ++r) h(r, nq + first + l) = w.gLinear[r].d[l];
     }
   }
 }

@@ -30,6 +30,16 @@ struct alignas(32) Dual {
 };
 using D = Dual<kDirections>;
 
+/// K values of a quantity that is linear and homogeneous in the seeded inputs: with input i
+/// seeded as the unit vector of lane i, lane i holds the quantity's derivative along input i,
+/// exactly (a linear map's columns), without a value part to carry. dual.inc defines no
+/// product of two Tangents, so a computation that is not linear in them does not compile.
+template <int K>
+struct alignas(32) Tangent {
+  typename TangentOf<K>::type d;
+};
+using T = Tangent<kDirections>;
+
 template <class T>
 struct Vec3 {
   T e[3];
@@ -66,10 +76,11 @@ struct Node {
 
 struct SecondOrderWorkspace {
   std::vector<Node<D, D>> qNodes;
-  std::vector<Node<double, D>> qdNodes;
-  std::vector<D> q, qd, g;      // seeded inputs, differentiated gradient
-  std::vector<Vector6d> mu;     // wrench weights per joint
-  std::vector<char> requested;  // joint has a weighted wrench
+  std::vector<Node<double, T>> qdNodes;
+  std::vector<D> q, qd, g;           // seeded inputs, differentiated gradient
+  std::vector<T> qdLinear, gLinear;  // the same for the qd sweeps
+  std::vector<Vector6d> mu;          // wrench weights per joint
+  std::vector<char> requested;       // joint has a weighted wrench
   // Which weighted terms can reach a joint: a weight or wrench above it makes its L non-zero,
   // one in its subtree its Ybar and Zbar. Where neither can, the terms they multiply are
   // exactly zero and the sweeps skip them (a constraint's sample weights one torque row).
