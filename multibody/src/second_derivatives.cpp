@@ -15,9 +15,10 @@
 // That gradient is written once over two scalar types: G for what depends on q only (poses,
 // motion subspaces, inertias) and M for what also depends on qd. A sweep with G = M = Dual
 // differentiates it along K directions of q at once: K full columns of the Hessian. By symmetry
-// only the qd-qd block is missing then, so a sweep along K directions of qd has G = double
-// (no derivative arithmetic for the geometry) and computes the qd entries alone (no
-// accelerations or forces).
+// only the qd-qd block is missing then; dphi/dqd is linear in qd, so a sweep with G = double
+// and M = K lanes evaluates it at K unit vectors of qd (no derivative arithmetic at all) and
+// computes the qd entries alone (no accelerations or forces). Terms that no non-zero weight
+// reaches are skipped (markWeightedTerms).
 
 #include "pemo/multibody/second_derivatives.hpp"
 

@@ -42,9 +42,11 @@ struct SecondDerivativesData {
 /// Fills second.gradient and second.hessian at (q, qd, qdd) for the weights @p tauWeights
 /// (lambda, N; [1/(N m) | 1/N] times the unit of phi) and, for every joint wrenchJoints[k],
 /// @p wrenchWeights(6k .. 6k+5) (mu_k, weights of data.wrench's (fx, fy, fz, mx, my, mz)); a
-/// joint listed twice has its weights added. Exact: forward-mode differentiation, in the q and
-/// qd directions, of the analytic gradient of phi (the contraction of the first-derivative
-/// recursion of derivatives.hpp). Reads only the constants of @p data; allocation-free.
+/// joint listed twice has its weights added. Exact: forward-mode differentiation, in the q
+/// directions, of the analytic gradient of phi (the contraction of the first-derivative
+/// recursion of derivatives.hpp), and that gradient's qd part, linear in qd, at unit qd. Terms
+/// no non-zero weight reaches are skipped, so sparse weights (one torque row) cost less.
+/// Reads only the constants of @p data; allocation-free.
 /// @throws pemo::InputError on a size mismatch or a joint index out of range.
 void computeInverseDynamicsSecondDerivatives(
     const Model& model, const Data& data, SecondDerivativesData& second,
