@@ -89,8 +89,7 @@ void forwardPass(const Model& model, const Data& data, const SecondOrderWorkspac
     const Six<M>& vp = k.parent < 0 ? rest : nodes[k.parent].v;
     n.cv = crossMotion(vp, n.S);
     n.v = vp + qd[j] * n.S;
-    const bool own = composite(w, lambda, j);
-    if (own) {
+    if (composite(w, lambda, j)) {
       // The body's inertia about the root origin: R I_c R^T + m (|c|^2 E - c c^T).
       Vec3<G> ri[3], rows[3];
       for (int i = 0; i < 3; ++i) ri[i] = times(n.R, load(k.lanes.inertiaCom[i]));
@@ -155,12 +154,10 @@ void backwardPass(const Model& model, const Data& data, const SecondOrderWorkspa
     const bool above = w.weightAbove[j], below = w.weightBelow[j], own = lambda[j] != 0.0;
     const double gj = k.gear * k.rotorInertia;
     Six<G> Y = zero6<G>();
+    Six<M> sh = zero6<M>(), bs = zero6<M>();
     if (own || above) {
       Y = times(n.I, n.S);
       if (k.rotorInertia != 0.0) Y.a = Y.a + gj * n.axis;
-    }
-    Six<M> sh = zero6<M>(), bs = zero6<M>();
-    if (own || above) {
       sh = crossForce(n.S, n.H);
       bs = times(n.B, n.S);
     }
