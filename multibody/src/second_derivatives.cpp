@@ -15,9 +15,10 @@
 // That gradient is written once over two scalar types: G for what depends on q only (poses,
 // motion subspaces, inertias) and M for what also depends on qd. A sweep with G = M = Dual
 // differentiates it along K directions of q at once: K full columns of the Hessian. By symmetry
-// only the qd-qd block is missing then, so a sweep along K directions of qd has G = double
-// (no derivative arithmetic for the geometry) and computes the qd entries alone (no
-// accelerations or forces).
+// only the qd-qd block is missing then; dphi/dqd is linear in qd, so a sweep with G = double
+// and M = K lanes evaluates it at K unit vectors of qd (no derivative arithmetic at all) and
+// computes the qd entries alone (no accelerations or forces). Terms that no non-zero weight
+// reaches are skipped (markWeightedTerms).
 
 #include "pemo/multibody/second_derivatives.hpp"
 
@@ -41,6 +42,29 @@ namespace pemo::multibody {
 #define PEMO_KERNEL_SOURCE "second_derivatives_kernel.inc"
 #include "kernel_per_path.inc"
 
+namespace {
+
+/// L_j = sum of lambda_a S_a over a strictly above j plus nu_a at or above j, so it is zero
+/// unless such a weight is non-zero; Ybar_j and Zbar_j sum lambda_k over j's subtree and the
+/// wrenches strictly below j. A mark is exact: unmarked sums are zero, not small.
+void markWeightedTerms(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       detail::SecondOrderWorkspace& w) {
+  const int nq = model.nq();
+  std::vector<char>& above = w.weightAbove;
+  std::vector<char>& below = w.weightBelow;
+  for (int j = 0; j < nq; ++j) {
+    const int p = model.joints[static_cast<std::size_t>(j)].parent;
+    above[j] = w.requested[j] || (p >= 0 && (above[p] || lambda[p] != 0.0));
+    below[j] = lambda[j] != 0.0;
+  }
+  for (int j = nq - 1; j >= 0; --j) {
+    const int p = model.joints[static_cast<std::size_t>(j)].parent;
+    if (p >= 0 && (below[j] || w.requested[j])) below[p] = 1;
+  }
+}
+
+}  // namespace
+
 SecondDerivativesData::SecondDerivativesData(const Model& model)
     : work(std::make_unique<detail::SecondOrderWorkspace>()) {
   const int n = model.nq();
@@ -51,8 +75,12 @@ SecondDerivativesData::SecondDerivativesData(const Model& model)
   work->q.resize(n);
   work->qd.resize(n);
   work->g.resize(3 * n);
+  work->qdLinear.resize(n);
+  work->gLinear.resize(3 * n);
   work->mu.assign(n, Vector6d::Zero());
   work->requested.assign(n, 0);
+  work->weightAbove.assign(n, 0);
+  work->weightBelow.assign(n, 0);
 }
 SecondDerivativesData::~SecondDerivativesData() = default;
 SecondDerivativesData::SecondDerivativesData(SecondDerivativesData&&) noexcept = default;
@@ -95,6 +123,7 @@ void computeInverseDynamicsSecondDerivatives(
     w.requested[k] = 1;
     w.mu[k] += wrenchWeights.segment<6>(6 * static_cast<Eigen::Index>(i));
   }
+  markWeightedTerms(model, tauWeights, w);
 
   Eigen::MatrixXd& h = second.hessian;
 #if PEMO_HAVE_AVX2_PATH
