@@ -6,36 +6,18 @@
 #include <string>
 
 #include "check.hpp"
+#include "frame_motion.hpp"
 #include "joint_motion.hpp"
 
-// Spatial vectors at the root origin make every q-derivative a Lie bracket: moving q_l turns
-// everything beyond joint l rigidly about joint l's screw s_l, so any spatial quantity X
-// carried by that part changes by s_l x X. With V_l, A_l the velocity and acceleration of
-// joint l's child body and V, A those of the frame's body:
-//   dV/dq_l   = s_l x (V - V_l)
-//   dA/dq_l   = s_l x (A - A_l - V_l x (V - V_l)) + V_l x (s_l x (V - V_l))
-//   dA/dqd_l  = s_l x (V - V_l) + V_l x s_l
-// and the frame origin's point quantities follow from v_p = v + w x p,
-// a_p = a + dw x p + w x v_p.
+// Spatial vectors at the root origin make every q-derivative a Lie bracket (frame_motion.hpp
+// has the algebra, shared with the second derivatives).
 
 namespace pemo::multibody {
 
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-
-// Motion cross product of spatial vectors stored (linear, angular).
-Vector6d cross(const Vector6d& x, const Vector6d& y) {
-  Vector6d r;
-  r.head<3>() = x.tail<3>().cross(y.head<3>()) + x.head<3>().cross(y.tail<3>());
-  r.tail<3>() = x.tail<3>().cross(y.tail<3>());
-  return r;
-}
-
-// Linear velocity at point p of a spatial motion given at the root origin.
-Vec3 atPoint(const Vector6d& m, const Vec3& p) {
-  return m.head<3>() + m.tail<3>().cross(p);
-}
+using detail::atPoint;
 
 enum class Level { Jacobian, Motion, Derivatives };
 
@@ -78,9 +60,7 @@ void compute(const Model& model, Data& data, const BodyFrame& frame,
       s << z, Vec3::Zero();
     }
     if (level == Level::Jacobian) continue;
-    const Vector6d sl = s;
-    v += sl * (*qd)[l];
-    a += sl * (*qdd)[l] + cross(v, sl) * (*qd)[l];
+    detail::stepMotion<double>(s, (*qd)[l], (*qdd)[l], v, a);
     out.bodyVelocity.col(l) = v;
     out.bodyAcceleration.col(l) = a;
   }
@@ -103,22 +83,14 @@ void compute(const Model& model, Data& data, const BodyFrame& frame,
   out.dvelocity_dq.setZero();
   out.dacceleration_dq.setZero();
   out.dacceleration_dqd.setZero();
+  detail::FrameColumns<double> columns;
   for (const int l : out.path) {
-    const Vector6d sl = out.screw.col(l);
-    const Vector6d vl = out.bodyVelocity.col(l);
-    const Vector6d beyond = v - vl;  // velocity of the body relative to joint l's child body
-    const Vector6d dV = cross(sl, beyond);
-    const Vector6d dA =
-        cross(sl, a - out.bodyAcceleration.col(l) - cross(vl, beyond)) + cross(vl, dV);
-    const Vector6d dAd = dV + cross(vl, sl);
-    const Vec3 jp = out.jacobian.col(l).head<3>();
-    const Vec3 dvp = atPoint(dV, p) + w.cross(jp);
-    out.dvelocity_dq.col(l) << dvp, dV.tail<3>();
-    out.dacceleration_dq.col(l) << atPoint(dA, p) + dw.cross(jp) + dV.tail<3>().cross(vp) +
-                                       w.cross(dvp),
-        dA.tail<3>();
-    out.dacceleration_dqd.col(l) << atPoint(dAd, p) + sl.tail<3>().cross(vp) + w.cross(jp),
-        dAd.tail<3>();
+    detail::frameColumns<double>(out.screw.col(l), out.bodyVelocity.col(l),
+                                 out.bodyAcceleration.col(l), v, a, p, vp,
+                                 out.jacobian.col(l).head<3>(), columns);
+    out.dvelocity_dq.col(l) = columns.dvelocity_dq;
+    out.dacceleration_dq.col(l) = columns.dacceleration_dq;
+    out.dacceleration_dqd.col(l) = columns.dacceleration_dqd;
   }
 }
 

@@ -20,6 +20,10 @@ pemo_add_gtest(test_mb_second_derivatives
   SOURCES test_mb_second_derivatives.cpp ${_mb_support}
   LIBS pemo::multibody)
 
+pemo_add_gtest(test_mb_frame_second_derivatives
+  SOURCES test_mb_frame_second_derivatives.cpp mb_shared_robots.cpp ${_mb_support}
+  LIBS pemo::multibody urdfdom::urdfdom_model)
+
 pemo_add_gtest(test_mb_identities
   SOURCES test_mb_identities.cpp ${_mb_support}
   LIBS pemo::multibody)

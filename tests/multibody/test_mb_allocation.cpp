@@ -7,6 +7,7 @@
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
+#include "pemo/multibody/frame_second_derivatives.hpp"
 #include "pemo/multibody/kinematics.hpp"
 #include "pemo/multibody/second_derivatives.hpp"
 
@@ -28,6 +29,9 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
   FrameKinematics frame(model);
   const BodyFrame tool{6, Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.0, 0.2))};
   Eigen::MatrixXd hessian(7, 7);
+  FrameSecondDerivatives frameSecond(model);
+  FrameWeight weight;
+  weight.rotation(0, 1) = weight.acceleration[2] = 1.0;
   const long before = pemo::test::heapAllocations();
   for (int i = 0; i < 3; ++i) {
     computeTorques(model, data, q, qd, qdd);
@@ -39,6 +43,7 @@ TEST(MultibodyAllocation, HotCallsDoNotAllocate) {
     computeFrameKinematics(model, data, tool, q, qd, qdd, frame);
     computeFrameKinematicsDerivatives(model, data, tool, q, qd, qdd, frame);
     computeFramePositionHessian(model, frame, Eigen::Vector3d::UnitZ(), hessian);
+    computeFrameSecondDerivatives(model, frame, qd, qdd, weight, frameSecond);
     computeInverseDynamicsDerivatives(model, data, q, qd, qdd, wrenches);
     computeInverseDynamicsSecondDerivatives(model, data, second, q, qd, qdd, lambda, wrenches, mu);
   }
