@@ -1,14 +1,7 @@
 #include "cost_links.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace pemo::tasks::detail {
 namespace {
-
-// As cost_curvature.cpp: central differences of an exact first derivative in q, error O(h²)
-// times the kinematics' third derivative plus rounding of eps |∂ζ| / h.
-constexpr double kRelativeStep = 1e-5;
 
 constexpr int kRows = PEMO_COST_LINK_SIZE;
 
@@ -21,18 +14,12 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
 }  // namespace
 
 CostLinks::CostLinks(const multibody::Model& model, const CostInstance& cost)
-    : model_(model), data_(model), kin_(model) {
+    : model_(model), data_(model), kin_(model), second_(model) {
   for (const auto& request : cost.links()) {
     multibody::BodyFrame frame = model.linkFrame(request.name);
     frame.placement = frame.placement * Eigen::Translation3d(request.offset);
     frames_.push_back(frame);
   }
-  const int n = model.nq();
-  y_.resize(3 * n);
-  block_.resize(kRows, 3 * n);
-  row_.resize(3 * n);
-  plus_.resize(3 * n);
-  base_.resize(n);
 }
 
 void CostLinks::store(int k, LinkMatrix& out) const {
@@ -86,57 +73,23 @@ void CostLinks::differentiate(const Eigen::Ref<const Eigen::VectorXd>& q,
   }
 }
 
-void CostLinks::weightedJacobian(int k, const Eigen::Ref<const Eigen::VectorXd>& weight) {
-  const int n = model_.nq();
-  multibody::computeFrameKinematicsDerivatives(model_, data_, frames_[static_cast<std::size_t>(k)],
-                                               y_.head(n), y_.segment(n, n), y_.tail(n), kin_);
-  storeJacobian(block_);
-  row_.noalias() = block_.transpose() * weight;
-}
-
 void CostLinks::addCurvature(const Eigen::Ref<const Eigen::VectorXd>& q,
                              const Eigen::Ref<const Eigen::VectorXd>& qd,
                              const Eigen::Ref<const Eigen::VectorXd>& qdd,
                              const Eigen::Ref<const Eigen::VectorXd>& weight,
                              Eigen::Ref<Eigen::MatrixXd> hessian) {
-  const int n = model_.nq();
-  y_ << q, qd, qdd;
   for (int k = 0; k < size(); ++k) {
     const auto w = weight.segment(kRows * k, kRows);
     if (w.isZero(0.0)) continue;  // the cost does not read this link here
-    // The rows of q by central differences in q; the rows of q̇ and q̈ follow by symmetry but
-    // for the (q̇, q̇) block, where ζ is quadratic in q̇ (the acceleration's velocity-product
-    // terms) and ∂ζ/∂q̇ linear: a one-sided difference of any step is exact there. ζ is linear in
-    // q̈, so its (q̈, q̇) and (q̈, q̈) blocks are zero.
-    for (int m = 0; m < n; ++m) {
-      double& y = y_[m];
-      const double y0 = y;
-      const double h = kRelativeStep * std::max(1.0, std::abs(y0));
-      y = y0 + h;
-      weightedJacobian(k, w);
-      plus_ = row_;
-      y = y0 - h;
-      weightedJacobian(k, w);
-      y = y0;
-      const double scale = 0.5 / h;
-      for (int i = 0; i < 3 * n; ++i) {
-        const double d = scale * (plus_[i] - row_[i]);
-        // The (q, q) block is symmetric only to rounding: average it.
-        const double share = i < n ? 0.5 : 1.0;
-        hessian(i, m) += share * d;
-        hessian(m, i) += share * d;
-      }
-    }
-    weightedJacobian(k, w);
-    base_ = row_.segment(n, n);
-    for (int m = n; m < 2 * n; ++m) {
-      double& y = y_[m];
-      const double y0 = y;
-      y = y0 + 1.0;
-      weightedJacobian(k, w);
-      y = y0;
-      hessian.col(m).segment(n, n) += row_.segment(n, n) - base_;
-    }
+    multibody::computeFrameJacobian(model_, data_, frames_[static_cast<std::size_t>(k)], q, kin_);
+    multibody::FrameWeight fw;
+    fw.position = w.segment<3>(PEMO_COST_LINK_POSITION);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) fw.rotation(a, b) = w[PEMO_COST_LINK_ROTATION + 3 * a + b];
+    fw.velocity = w.segment<6>(PEMO_COST_LINK_VELOCITY);
+    fw.acceleration = w.segment<6>(PEMO_COST_LINK_ACCELERATION);
+    multibody::computeFrameSecondDerivatives(model_, kin_, qd, qdd, fw, second_);
+    hessian += second_.hessian;
   }
 }
 

@@ -3,9 +3,7 @@
 // The link kinematics a cost plugin asks for (CostInstance::links()), from the model's frame
 // kinematics: their values in a sample, their exact Jacobian in y = (q, q̇, q̈) for the chain
 // rule of the cost's gradient, and for the exact Lagrangian Hessian the kinematics' curvature
-// contracted with the cost's gradient, Σ_r g_r ∇²ζ_r(y), as differences of that exact Jacobian
-// (central in q, as the fallback cost_curvature.hpp uses for a plugin's own second
-// derivatives; in q̇, where ∂ζ/∂q̇ is linear, exact).
+// contracted with the cost's gradient, Σ_r g_r ∇²ζ_r(y), exact (frame_second_derivatives.hpp).
 
 #include <vector>
 
@@ -13,6 +11,7 @@
 
 #include "pemo/multibody/data.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
+#include "pemo/multibody/frame_second_derivatives.hpp"
 #include "pemo/multibody/model.hpp"
 #include "pemo/tasks/cost_plugin.hpp"
 
@@ -51,17 +50,12 @@ class CostLinks {
   // Jacobian).
   void store(int k, LinkMatrix& out) const;
   void storeJacobian(Eigen::Ref<Eigen::MatrixXd> block) const;
-  // The weighted Jacobian rows of link k at y, weightᵀ ∂ζ_k/∂y (3 nq).
-  void weightedJacobian(int k, const Eigen::Ref<const Eigen::VectorXd>& weight);
 
   const multibody::Model& model_;
   std::vector<multibody::BodyFrame> frames_;
   multibody::Data data_;
   multibody::FrameKinematics kin_;
-  Eigen::VectorXd y_;           ///< (q, q̇, q̈), perturbed in place
-  Eigen::MatrixXd block_;       ///< 24 x 3 nq, one link's Jacobian
-  Eigen::VectorXd row_, plus_;  ///< weightedJacobian()'s result, and the one at +h
-  Eigen::VectorXd base_;        ///< its q̇ part at the unperturbed point
+  multibody::FrameSecondDerivatives second_;
 };
 
 }  // namespace pemo::tasks::detail
