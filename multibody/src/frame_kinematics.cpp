@@ -17,7 +17,10 @@ namespace pemo::multibody {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-using detail::atPoint;
+
+Vec3 atPoint(const Vector6d& m, const Vec3& p) {
+  return detail::atPoint<1>(m, p);
+}
 
 enum class Level { Jacobian, Motion, Derivatives };
 
@@ -60,7 +63,7 @@ void compute(const Model& model, Data& data, const BodyFrame& frame,
       s << z, Vec3::Zero();
     }
     if (level == Level::Jacobian) continue;
-    detail::stepMotion<double>(s, (*qd)[l], (*qdd)[l], v, a);
+    detail::stepMotion<1>(s, detail::Lanes<1>((*qd)[l]), (*qdd)[l], v, a);
     out.bodyVelocity.col(l) = v;
     out.bodyAcceleration.col(l) = a;
   }
@@ -83,11 +86,10 @@ void compute(const Model& model, Data& data, const BodyFrame& frame,
   out.dvelocity_dq.setZero();
   out.dacceleration_dq.setZero();
   out.dacceleration_dqd.setZero();
-  detail::FrameColumns<double> columns;
+  detail::FrameColumns<1> columns;
   for (const int l : out.path) {
-    detail::frameColumns<double>(out.screw.col(l), out.bodyVelocity.col(l),
-                                 out.bodyAcceleration.col(l), v, a, p, vp,
-                                 out.jacobian.col(l).head<3>(), columns);
+    detail::frameColumns<1>(out.screw.col(l), out.bodyVelocity.col(l), out.bodyAcceleration.col(l),
+                            v, a, p, vp, out.jacobian.col(l).head<3>(), columns);
     out.dvelocity_dq.col(l) = columns.dvelocity_dq;
     out.dacceleration_dq.col(l) = columns.dacceleration_dq;
     out.dacceleration_dqd.col(l) = columns.dacceleration_dqd;

@@ -1,9 +1,8 @@
 #include "pemo/multibody/frame_second_derivatives.hpp"
 
-#include <unsupported/Eigen/AutoDiff>
-
 #include <pemo/core/error.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -14,37 +13,20 @@
 // are polynomials in the path's screws s_l, the frame's pose (p, R), qd and qdd; their
 // q-derivatives are exact brackets: ds_l/dq_k = s_k x s_l for k at or above l on the path,
 // dp/dq_k = the point Jacobian column k, dR/dq_k = [w_k]x R. Seeding those as the tangents of
-// dual numbers and re-running the algebra differentiates r exactly, without the joint
-// transforms (no trigonometry). Directions are q_k and qd_k of the path's joints; qdd needs
-// none (r is linear in qdd, its qdd columns follow by symmetry).
+// dual numbers (the lanes of frame_motion.hpp) and re-running the algebra differentiates r exactly,
+// without the joint transforms (no trigonometry). Directions are q_k and qd_k of the path's joints;
+// qdd needs none (r is linear in qdd, its qdd columns follow by symmetry).
 
 namespace pemo::multibody {
 
 namespace {
 
-// Directions per forward-mode pass: one AVX2 register of tangents.
-constexpr int kLanes = 4;
-using Tangent = Eigen::Matrix<double, kLanes, 1>;
-using Ad = Eigen::AutoDiffScalar<Tangent>;
-using AdMotion = detail::Motion<Ad>;
-using AdPoint = detail::Point<Ad>;
-
-template <int N>
-Ad weighted(const Eigen::Matrix<double, N, 1>& w, const Eigen::Matrix<Ad, N, 1>& x) {
-  Ad r(0.0, Tangent::Zero());
-  for (int i = 0; i < N; ++i) r += w[i] * x[i];
-  return r;
-}
-
-template <int N>
-void lift(const Eigen::Matrix<double, N, 1>& x, Eigen::Matrix<Ad, N, 1>& out) {
-  for (int i = 0; i < N; ++i) out[i] = Ad(x[i], Tangent::Zero());
-}
-
-template <int N>
-void seed(const Eigen::Matrix<double, N, 1>& dx, int lane, Eigen::Matrix<Ad, N, 1>& out) {
-  for (int i = 0; i < N; ++i) out[i].derivatives()[lane] = dx[i];
-}
+// Directions per forward-mode pass (lanes after the value's): a 6-joint arm in two passes.
+constexpr int kDirections = 6;
+constexpr int kLanes = 1 + kDirections;
+using LaneMotion = detail::Motion<kLanes>;
+using LanePoint = detail::Point<kLanes>;
+using LaneScalar = detail::Lanes<kLanes>;
 
 }  // namespace
 
@@ -53,8 +35,8 @@ struct FrameSecondDerivatives::Workspace {
   template <class V>
   using Aligned = std::vector<V, Eigen::aligned_allocator<V>>;
   /// Per path position: screw, child body velocity and acceleration, qd.
-  Aligned<AdMotion> screw, velocity, acceleration;
-  Aligned<Ad> qd;
+  Aligned<LaneMotion> screw, velocity, acceleration;
+  Aligned<LaneScalar> qd;
 };
 
 FrameSecondDerivatives::FrameSecondDerivatives(const Model& model)
@@ -67,82 +49,89 @@ FrameSecondDerivatives& FrameSecondDerivatives::operator=(FrameSecondDerivatives
 
 namespace {
 
-// One pass: directions [first, first + kLanes) of the 2m (q of the path's joints, then their
-// qd) into their columns of H (q_k -> column k, qd_k -> column N + k), every row.
+// One pass: directions [first, first + kDirections) of the 2m (q of the path's joints, then
+// their qd) into their columns of H (q_k -> column k, qd_k -> column N + k), every row.
 void pass(const FrameKinematics& kin, const Eigen::Ref<const Eigen::VectorXd>& qd,
           const Eigen::Ref<const Eigen::VectorXd>& qdd, const FrameWeight& weight, int first,
           FrameSecondDerivatives::Workspace& ws, Eigen::MatrixXd& H) {
   const int n = static_cast<int>(kin.jacobian.cols());
   const int m = static_cast<int>(kin.path.size());
-  const int lanes = std::min(kLanes, 2 * m - first);
-  const auto qLane = [&](int i) { return i - first; };       // lane of q of path position i
-  const auto qdLane = [&](int i) { return m + i - first; };  // lane of its qd
-  const auto inPass = [&](int lane) { return lane >= 0 && lane < lanes; };
+  const int count = std::min(kDirections, 2 * m - first);
+  // Lane of q (and of qd) of path position i, or 0 if not in this pass.
+  const auto lane = [&](int d) { return d >= first && d < first + count ? 1 + d - first : 0; };
 
-  AdPoint p;
-  lift<3>(kin.pose.translation(), p);
-  AdPoint r[3];
-  for (int b = 0; b < 3; ++b) lift<3>(kin.pose.linear().col(b), r[b]);
+  LanePoint p = LanePoint::Zero();
+  p.col(0) = kin.pose.translation();
+  LanePoint r[3];
+  for (int b = 0; b < 3; ++b) {
+    r[b].setZero();
+    r[b].col(0) = kin.pose.linear().col(b);
+  }
   for (int i = 0; i < m; ++i) {
     const auto u = static_cast<std::size_t>(i);
     const int l = kin.path[u];
-    lift<6>(kin.screw.col(l), ws.screw[u]);
-    ws.qd[u] = Ad(qd[l], Tangent::Zero());
-    if (inPass(qdLane(i))) ws.qd[u].derivatives()[qdLane(i)] = 1.0;
+    ws.screw[u].setZero();
+    ws.screw[u].col(0) = kin.screw.col(l);
+    ws.qd[u].setZero();
+    ws.qd[u][0] = qd[l];
+    if (const int t = lane(m + i)) ws.qd[u][t] = 1.0;
   }
   for (int i = 0; i < m; ++i) {
-    if (!inPass(qLane(i))) continue;
+    const int t = lane(i);
+    if (t == 0) continue;
     const int l = kin.path[static_cast<std::size_t>(i)];
     const Vector6d s = kin.screw.col(l);
     const Eigen::Vector3d w = s.tail<3>();
-    seed<3>(kin.jacobian.col(l).head<3>(), qLane(i), p);
-    for (int b = 0; b < 3; ++b) seed<3>(w.cross(kin.pose.linear().col(b)), qLane(i), r[b]);
+    p.col(t) = kin.jacobian.col(l).head<3>();
+    for (int b = 0; b < 3; ++b) r[b].col(t) = w.cross(kin.pose.linear().col(b));
     for (int k = i + 1; k < m; ++k) {
-      const Vector6d sk = kin.screw.col(kin.path[static_cast<std::size_t>(k)]);
-      seed<6>(detail::cross<double>(s, sk), qLane(i), ws.screw[static_cast<std::size_t>(k)]);
+      const auto uk = static_cast<std::size_t>(k);
+      ws.screw[uk].col(t) = detail::cross<1>(s, kin.screw.col(kin.path[uk]));
     }
   }
 
-  AdMotion v = AdMotion::Zero(), a = AdMotion::Zero();
+  LaneMotion v = LaneMotion::Zero(), a = LaneMotion::Zero();
   for (int i = 0; i < m; ++i) {
     const auto u = static_cast<std::size_t>(i);
-    detail::stepMotion<Ad>(ws.screw[u], ws.qd[u], qdd[kin.path[u]], v, a);
+    detail::stepMotion<kLanes>(ws.screw[u], ws.qd[u], qdd[kin.path[u]], v, a);
     ws.velocity[u] = v;
     ws.acceleration[u] = a;
   }
-  const AdPoint vp = detail::atPoint(v, p);
+  const LanePoint vp = detail::atPoint<kLanes>(v, p);
   const bool turning = !weight.rotation.isZero(0.0);
-  detail::FrameColumns<Ad> c;
+  detail::FrameColumns<kLanes> c;
   for (int i = 0; i < m; ++i) {
     const auto u = static_cast<std::size_t>(i);
     const int l = kin.path[u];
-    const AdMotion& s = ws.screw[u];
-    const AdPoint jp = detail::atPoint(s, p);
-    detail::frameColumns<Ad>(s, ws.velocity[u], ws.acceleration[u], v, a, p, vp, jp, c);
-    AdMotion jl;
-    jl << jp, s.tail<3>();
-    Ad rq = weighted<3>(weight.position, jp) + weighted<6>(weight.velocity, c.dvelocity_dq) +
-            weighted<6>(weight.acceleration, c.dacceleration_dq);
+    const LaneMotion& s = ws.screw[u];
+    const LanePoint jp = detail::atPoint<kLanes>(s, p);
+    detail::frameColumns<kLanes>(s, ws.velocity[u], ws.acceleration[u], v, a, p, vp, jp, c);
+    LaneMotion jl;
+    jl << jp, detail::angular<kLanes>(s);
+    LaneScalar rq = weight.position.transpose() * jp +
+                    weight.velocity.transpose() * c.dvelocity_dq +
+                    weight.acceleration.transpose() * c.dacceleration_dq;
     if (turning) {
-      const AdPoint w = s.tail<3>();
-      for (int b = 0; b < 3; ++b) rq += weighted<3>(weight.rotation.col(b), w.cross(r[b]));
+      const LanePoint w = detail::angular<kLanes>(s);
+      for (int b = 0; b < 3; ++b) {
+        rq += weight.rotation.col(b).transpose() * detail::cross<kLanes>(w, r[b]);
+      }
     }
-    const Ad rqd =
-        weighted<6>(weight.velocity, jl) + weighted<6>(weight.acceleration, c.dacceleration_dqd);
-    const Ad rqdd = weighted<6>(weight.acceleration, jl);
-    for (int lane = 0; lane < lanes; ++lane) {
-      const int d = first + lane;
+    const LaneScalar rqd =
+        weight.velocity.transpose() * jl + weight.acceleration.transpose() * c.dacceleration_dqd;
+    const LaneScalar rqdd = weight.acceleration.transpose() * jl;
+    for (int t = 1; t <= count; ++t) {
+      const int d = first + t - 1;
       const int column = d < m ? kin.path[static_cast<std::size_t>(d)]
                                : n + kin.path[static_cast<std::size_t>(d - m)];
-      H(l, column) = rq.derivatives()[lane];
-      H(n + l, column) = rqd.derivatives()[lane];
-      H(2 * n + l, column) = rqdd.derivatives()[lane];
+      H(l, column) = rq[t];
+      H(n + l, column) = rqd[t];
+      H(2 * n + l, column) = rqdd[t];
     }
   }
 }
 
 }  // namespace
-
 void computeFrameSecondDerivatives(const Model& model, const FrameKinematics& kin,
                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
                                    const Eigen::Ref<const Eigen::VectorXd>& qdd,
@@ -161,7 +150,7 @@ void computeFrameSecondDerivatives(const Model& model, const FrameKinematics& ki
   Eigen::MatrixXd& H = out.hessian;
   H.setZero();
   const int m = static_cast<int>(kin.path.size());
-  for (int first = 0; first < 2 * m; first += kLanes) {
+  for (int first = 0; first < 2 * m; first += kDirections) {
     pass(kin, qd, qdd, weight, first, *out.workspace, H);
   }
   // Both triangles of the (q, qd) blocks came out, equal to rounding: average them; the qdd

@@ -16,6 +16,7 @@
 #include "pemo/multibody/derivatives.hpp"
 #include "pemo/multibody/dynamics.hpp"
 #include "pemo/multibody/frame_kinematics.hpp"
+#include "pemo/multibody/frame_second_derivatives.hpp"
 #include "pemo/multibody/second_derivatives.hpp"
 #include "pemo/multibody/urdf.hpp"
 
@@ -158,6 +159,82 @@ void frameDerivatives(benchmark::State& st, const Model* model) {
   }
 }
 
+// The weighted curvature of the tool point's kinematics, sum_r w_r d^2 zeta_r / dy^2 over
+// y = (q, qd, qdd), as the exact Hessian of a cost on the tool's motion needs per sample: exact
+// (forward mode), and the central differences in q of the weighted first derivatives plus
+// one-sided ones in qd (exact there: linear) that it replaces, 3 N + 1 derivative passes.
+FrameWeight toolWeight() {
+  FrameWeight w;
+  w.position = Eigen::Vector3d(0.3, -0.2, 0.1);
+  w.rotation = Eigen::Matrix3d::Identity() * 0.5;
+  w.velocity = Vector6d::LinSpaced(-1.0, 1.0);
+  w.acceleration = Vector6d::LinSpaced(1.0, -0.5);
+  return w;
+}
+
+void frameSecondDerivatives(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  FrameKinematics kin(*model);
+  FrameSecondDerivatives second(*model);
+  const BodyFrame tool{model->nq() - 1, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.1))};
+  const State s = randomState(model->nq());
+  const FrameWeight w = toolWeight();
+  for (auto _ : st) {
+    computeFrameJacobian(*model, data, tool, s.q, kin);
+    computeFrameSecondDerivatives(*model, kin, s.qd, s.qdd, w, second);
+    benchmark::DoNotOptimize(second.hessian.data());
+  }
+}
+
+void frameSecondDerivativesByDifferences(benchmark::State& st, const Model* model) {
+  Data data(*model);
+  FrameKinematics kin(*model);
+  const int n = model->nq();
+  const BodyFrame tool{n - 1, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.1))};
+  const State s = randomState(n);
+  const FrameWeight w = toolWeight();
+  Eigen::VectorXd y(3 * n), plus(3 * n), minus(3 * n);
+  y << s.q, s.qd, s.qdd;
+  Eigen::MatrixXd hessian(3 * n, 3 * n);
+  const auto weighted = [&](Eigen::VectorXd& g) {
+    computeFrameKinematicsDerivatives(*model, data, tool, y.head(n), y.segment(n, n), y.tail(n),
+                                      kin);
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d wk = kin.jacobian.col(k).tail<3>();
+      double rotation = 0.0;
+      for (int b = 0; b < 3; ++b)
+        rotation += w.rotation.col(b).dot(wk.cross(kin.pose.linear().col(b)));
+      g[k] = w.position.dot(kin.jacobian.col(k).head<3>()) + rotation +
+             w.velocity.dot(kin.dvelocity_dq.col(k)) +
+             w.acceleration.dot(kin.dacceleration_dq.col(k));
+      g[n + k] =
+          w.velocity.dot(kin.jacobian.col(k)) + w.acceleration.dot(kin.dacceleration_dqd.col(k));
+      g[2 * n + k] = w.acceleration.dot(kin.jacobian.col(k));
+    }
+  };
+  for (auto _ : st) {
+    hessian.setZero();
+    for (int m = 0; m < n; ++m) {
+      const double h = 1e-5 * std::max(1.0, std::abs(y[m])), y0 = y[m];
+      y[m] = y0 + h;
+      weighted(plus);
+      y[m] = y0 - h;
+      weighted(minus);
+      y[m] = y0;
+      hessian.col(m) = (plus - minus) / (2 * h);
+    }
+    weighted(minus);
+    for (int m = n; m < 2 * n; ++m) {
+      const double y0 = y[m];
+      y[m] = y0 + 1.0;
+      weighted(plus);
+      y[m] = y0;
+      hessian.col(m).segment(n, n) = plus.segment(n, n) - minus.segment(n, n);
+    }
+    benchmark::DoNotOptimize(hessian.data());
+  }
+}
+
 void kdlJacobian(benchmark::State& st, const Model* model) {
   const KDL::Chain chain = toKdlChain(*model);
   KDL::ChainJntToJacSolver solver(chain);
@@ -213,6 +290,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("KDL_ChainIdSolver_RNE" + tag).c_str(), kdlRne, m);
     benchmark::RegisterBenchmark(("FrameJacobian" + tag).c_str(), frameJacobian, m);
     benchmark::RegisterBenchmark(("FrameKinematicsDerivatives" + tag).c_str(), frameDerivatives, m);
+    benchmark::RegisterBenchmark(("FrameSecondDerivatives" + tag).c_str(), frameSecondDerivatives,
+                                 m);
+    benchmark::RegisterBenchmark(("FrameSecondDerivatives_differences" + tag).c_str(),
+                                 frameSecondDerivativesByDifferences, m);
     benchmark::RegisterBenchmark(("KDL_ChainJntToJacSolver" + tag).c_str(), kdlJacobian, m);
   }
   benchmark::Initialize(&argc, argv);
