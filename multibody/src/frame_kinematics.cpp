@@ -63,7 +63,7 @@ void compute(const Model& model, Data& data, const BodyFrame& frame,
       s << z, Vec3::Zero();
     }
     if (level == Level::Jacobian) continue;
-    detail::stepMotion<1>(s, detail::Lanes<1>((*qd)[l]), (*qdd)[l], v, a);
+    detail::stepMotion<1>(s, (*qd)[l], (*qdd)[l], v, a);
     out.bodyVelocity.col(l) = v;
     out.bodyAcceleration.col(l) = a;
   }

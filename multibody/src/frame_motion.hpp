@@ -13,8 +13,6 @@ template <int L>
 using Motion = Eigen::Matrix<double, 6, L>;
 template <int L>
 using Point = Eigen::Matrix<double, 3, L>;
-template <int L>
-using Lanes = Eigen::Matrix<double, 1, L>;  ///< a scalar with its derivatives
 
 /// x × y of 3-vectors, with the product rule along the lanes.
 template <int L>
@@ -22,15 +20,6 @@ Point<L> cross(const Point<L>& x, const Point<L>& y) {
   Point<L> r;
   r.col(0) = x.col(0).cross(y.col(0));
   for (int t = 1; t < L; ++t) r.col(t) = x.col(t).cross(y.col(0)) + x.col(0).cross(y.col(t));
-  return r;
-}
-
-/// s m for a scalar s with lanes.
-template <int L>
-Motion<L> scale(const Motion<L>& m, const Lanes<L>& s) {
-  Motion<L> r;
-  r.col(0) = m.col(0) * s[0];
-  for (int t = 1; t < L; ++t) r.col(t) = m.col(t) * s[0] + m.col(0) * s[t];
   return r;
 }
 
@@ -61,9 +50,9 @@ Point<L> atPoint(const Motion<L>& m, const Point<L>& p) {
 /// Velocity and acceleration of a body one joint further down: joint screw s moving at
 /// (qd, qdd), v and a that of the parent body on entry.
 template <int L>
-void stepMotion(const Motion<L>& s, const Lanes<L>& qd, double qdd, Motion<L>& v, Motion<L>& a) {
-  v += scale<L>(s, qd);
-  a += s * qdd + scale<L>(cross<L>(v, s), qd);
+void stepMotion(const Motion<L>& s, double qd, double qdd, Motion<L>& v, Motion<L>& a) {
+  v += s * qd;
+  a += s * qdd + cross<L>(v, s) * qd;
 }
 
 /// One joint's columns of the frame's derivatives (point quantities at the frame origin p):
