@@ -42,8 +42,9 @@ struct FrameSecondDerivatives {
 };
 
 /// The contracted second derivatives of the frame of @p kin at (q, @p qd, @p qdd): forward-mode
-/// derivatives in q and qd of the exact first derivatives. @p kin must come from one of the
-/// functions of frame_kinematics.hpp for this frame at this q (it reads path, screws and pose).
+/// derivatives in q of the exact first derivatives, the (qd, qd) block in closed form. @p kin
+/// must come from one of the functions of frame_kinematics.hpp for this frame at this q (it
+/// reads path, screws and pose).
 /// Allocates nothing. @throws pemo::InputError on a size mismatch.
 void computeFrameSecondDerivatives(const Model& model, const FrameKinematics& kin,
                                    const Eigen::Ref<const Eigen::VectorXd>& qd,
