@@ -247,9 +247,9 @@ void seed(std::vector<D>& x, const double* value, int first, bool seeded) {
 }
 
 /// The unit vectors of coordinates first .. first + kDirections - 1, one per lane.
-void seedUnits(std::vector<T>& x, int first) {
+void seedUnits(std::vector<DT>& x, int first) {
   for (int j = 0; j < static_cast<int>(x.size()); ++j) {
-    x[j] = Scalar<T>::zero();
+    x[j] = Scalar<DT>::zero();
     if (j >= first && j < first + kDirections) x[j].d[j - first] = 1.0;
   }
 }

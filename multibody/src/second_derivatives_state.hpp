@@ -38,7 +38,7 @@ template <int K>
 struct alignas(32) Tangent {
   typename TangentOf<K>::type d;
 };
-using T = Tangent<kDirections>;
+using DT = Tangent<kDirections>;
 
 template <class T>
 struct Vec3 {
@@ -76,11 +76,11 @@ struct Node {
 
 struct SecondOrderWorkspace {
   std::vector<Node<D, D>> qNodes;
-  std::vector<Node<double, T>> qdNodes;
-  std::vector<D> q, qd, g;           // seeded inputs, differentiated gradient
-  std::vector<T> qdLinear, gLinear;  // the same for the qd sweeps
-  std::vector<Vector6d> mu;          // wrench weights per joint
-  std::vector<char> requested;       // joint has a weighted wrench
+  std::vector<Node<double, DT>> qdNodes;
+  std::vector<D> q, qd, g;            // seeded inputs, differentiated gradient
+  std::vector<DT> qdLinear, gLinear;  // the same for the qd sweeps
+  std::vector<Vector6d> mu;           // wrench weights per joint
+  std::vector<char> requested;        // joint has a weighted wrench
   // Which weighted terms can reach a joint: a weight or wrench above it makes its L non-zero,
   // one in its subtree its Ybar and Zbar. Where neither can, the terms they multiply are
   // exactly zero and the sweeps skip them (a constraint's sample weights one torque row).
